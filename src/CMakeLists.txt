@@ -1,0 +1,24 @@
+# nhmd::core: the implementation under test (NHMD structure, I/O, geometry, insertion).
+# It must not link CGAL or TetGen: those belong to reference/ (the oracles).
+file(GLOB NHMD_CORE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesh/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/geometry/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/insert/*.cpp)
+add_library(nhmd_core STATIC ${NHMD_CORE_SOURCES})
+add_library(nhmd::core ALIAS nhmd_core)
+target_include_directories(nhmd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(nhmd_core PUBLIC cxx_std_20)
+if(NHMD_INDEX64)
+  target_compile_definitions(nhmd_core PUBLIC NHMD_INDEX64=1)
+endif()
+# OpenMesh serves src/io/openmesh_surface.cpp only (OFF/OBJ/STL/PLY).
+target_link_libraries(nhmd_core PUBLIC fmt::fmt PRIVATE ZLIB::ZLIB OpenMeshCore)
+
+# The rule that keeps the oracles independent: fail the configure if core links them.
+get_target_property(_nhmd_core_libs nhmd_core LINK_LIBRARIES)
+foreach(_lib IN LISTS _nhmd_core_libs)
+  if(_lib MATCHES "CGAL|tet")
+    message(FATAL_ERROR "nhmd::core must not link ${_lib}: CGAL and TetGen belong to reference/")
+  endif()
+endforeach()

@@ -1,0 +1,25 @@
+// nhmd convert IN OUT: rewrite a mesh in another format (formats chosen by extension).
+#include "cli/command.hpp"
+#include "io/mesh_io.hpp"
+
+namespace nhmd::cli {
+
+Command add_convert(CLI::App& root) {
+  auto* app = root.add_subcommand("convert", "Convert a mesh between formats, chosen by file extension");
+  auto in = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto opts = std::make_shared<io::WriteOptions>();
+  app->add_option("IN", *in, "Input mesh")->required();
+  app->add_option("OUT", *out, "Output mesh (.vtk .vtu .msh .mesh .off .obj .stl .ply)")->required();
+  app->add_flag("--binary", opts->binary, "Write binary where the format allows (VTK, VTU, MSH, STL, PLY)");
+  app->add_option("--msh-version", opts->msh_version, "MSH version to write")
+      ->check(CLI::IsMember({"4.1", "2.2"}))
+      ->default_val("4.1");
+  return {app, [in, out, opts]() {
+            const MeshArrays mesh = io::read_mesh(*in);
+            io::write_mesh(*out, mesh, *opts);
+            return 0;
+          }};
+}
+
+}  // namespace nhmd::cli

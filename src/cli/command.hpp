@@ -1,0 +1,18 @@
+// How the nhmd commands plug into main.cpp: each cmd_<name>.cpp defines one add_<name>()
+// that declares its CLI11 subcommand and returns the function that runs it.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace nhmd::cli {
+
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;  // returns an exit code (README "Exit codes"); may throw
+};
+
+Command add_info(CLI::App& root);
+Command add_convert(CLI::App& root);
+Command add_demo(CLI::App& root);
+
+}  // namespace nhmd::cli

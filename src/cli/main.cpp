@@ -1,0 +1,45 @@
+// nhmd: command-line entry. Turns exceptions into the documented exit codes:
+// 0 ok, 1 check failed, 2 bad input, 3 usage, 4 internal error.
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <exception>
+#include <new>
+#include <vector>
+
+#include "cli/command.hpp"
+#include "mesh/error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace nhmd;
+  CLI::App root{"nhmd: hybrid mesh insertion (Ebeida et al.), with the oracles to check it"};
+  root.require_subcommand(1);
+  root.set_version_flag("--version", "nhmd 0.1.0");
+  std::vector<cli::Command> commands;
+  commands.push_back(cli::add_info(root));
+  commands.push_back(cli::add_convert(root));
+  commands.push_back(cli::add_demo(root));
+  try {
+    root.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int rc = root.exit(e);
+    return rc == 0 ? 0 : static_cast<int>(ExitCode::usage);
+  }
+  try {
+    for (auto& c : commands)
+      if (c.app->parsed()) return c.run();
+    return static_cast<int>(ExitCode::usage);
+  } catch (const InputError& e) {
+    fmt::print(stderr, "nhmd: error: {}\n", e.what());
+    return static_cast<int>(ExitCode::bad_input);
+  } catch (const UsageError& e) {
+    fmt::print(stderr, "nhmd: usage error: {}\n", e.what());
+    return static_cast<int>(ExitCode::usage);
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "nhmd: internal error: out of memory\n");
+    return static_cast<int>(ExitCode::internal);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "nhmd: internal error: {}\n", e.what());
+    return static_cast<int>(ExitCode::internal);
+  }
+}

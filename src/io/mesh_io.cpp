@@ -1,0 +1,51 @@
+#include "io/mesh_io.hpp"
+
+#include <fmt/format.h>
+
+#include "io/file_util.hpp"
+
+namespace nhmd::io {
+
+bool is_supported_extension(const std::string& ext) {
+  return ext == "vtk" || ext == "vtu" || ext == "msh" || ext == "mesh" || ext == "off" || ext == "obj" ||
+         ext == "stl" || ext == "ply";
+}
+
+MeshArrays read_mesh(const std::string& path) {
+  const std::string ext = extension_of(path);
+  MeshArrays m;
+  if (ext == "off" || ext == "obj" || ext == "stl" || ext == "ply") {
+    m = read_surface(path);
+  } else if (ext == "vtk" || ext == "vtu" || ext == "msh" || ext == "mesh") {
+    const std::string data = read_file_bytes(path);
+    if (ext == "vtk") m = parse_vtk(data, path);
+    else if (ext == "vtu") m = parse_vtu(data, path);
+    else if (ext == "msh") m = parse_msh(data, path);
+    else m = parse_medit(data, path);
+  } else {
+    throw InputError(fmt::format("{}: unknown mesh format '.{}' (known: .vtk .vtu .msh .mesh .off .obj .stl .ply)",
+                                 path, ext));
+  }
+  validate_arrays(m, path);
+  return m;
+}
+
+void write_mesh(const std::string& path, const MeshArrays& mesh, const WriteOptions& options) {
+  const std::string ext = extension_of(path);
+  validate_arrays(mesh, "mesh to write to " + path);
+  if (ext == "off" || ext == "obj" || ext == "stl" || ext == "ply") {
+    write_surface(path, mesh, options.binary);
+    return;
+  }
+  if (ext != "vtk" && ext != "vtu" && ext != "msh" && ext != "mesh")
+    throw UsageError(fmt::format("{}: unknown output format '.{}' (known: .vtk .vtu .msh .mesh .off .obj .stl .ply)",
+                                 path, ext));
+  write_file_atomically(path, [&](std::ostream& out) {
+    if (ext == "vtk") format_vtk(out, mesh, options.binary);
+    else if (ext == "vtu") format_vtu(out, mesh, options.binary);
+    else if (ext == "msh") format_msh(out, mesh, options.msh_version, options.binary);
+    else format_medit(out, mesh);
+  });
+}
+
+}  // namespace nhmd::io

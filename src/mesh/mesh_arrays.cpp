@@ -1,0 +1,58 @@
+#include "mesh/mesh_arrays.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <stdexcept>
+
+#include "mesh/error.hpp"
+
+namespace nhmd {
+
+void MeshArrays::add_cell(CellType type, std::span<const index_t> nodes) {
+  if (static_cast<int>(nodes.size()) != num_nodes(type))
+    throw std::invalid_argument(fmt::format("add_cell: {} needs {} nodes, got {}", name(type),
+                                            num_nodes(type), nodes.size()));
+  cell_types.push_back(type);
+  connectivity.insert(connectivity.end(), nodes.begin(), nodes.end());
+  offsets.push_back(static_cast<index_t>(connectivity.size()));
+}
+
+int MeshArrays::dimension() const {
+  int d = 0;
+  for (CellType t : cell_types) d = std::max(d, nhmd::dimension(t));
+  return d;
+}
+
+std::array<std::size_t, 7> MeshArrays::count_by_type() const {
+  std::array<std::size_t, 7> n{};
+  for (CellType t : cell_types) ++n[static_cast<int>(t)];
+  return n;
+}
+
+void validate_arrays(const MeshArrays& m, const std::string& source) {
+  if (m.offsets.size() != m.cell_types.size() + 1 || m.offsets.front() != 0 ||
+      m.offsets.back() != m.connectivity.size())
+    throw InputError(fmt::format("{}: inconsistent cell offsets", source));
+  for (std::size_t c = 0; c < m.cell_types.size(); ++c) {
+    if (static_cast<int>(m.cell_types[c]) >= num_cell_types)
+      throw InputError(fmt::format("{}: cell {}: unknown cell type", source, c));
+    if (m.offsets[c + 1] - m.offsets[c] != static_cast<index_t>(num_nodes(m.cell_types[c])))
+      throw InputError(fmt::format("{}: cell {}: {} needs {} nodes, has {}", source, c,
+                                   name(m.cell_types[c]), num_nodes(m.cell_types[c]),
+                                   m.offsets[c + 1] - m.offsets[c]));
+    for (index_t v : m.cell(c))
+      if (v >= m.points.size())
+        throw InputError(fmt::format("{}: cell {}: node index {} out of range (mesh has {} nodes)",
+                                     source, c, v, m.points.size()));
+  }
+  for (std::size_t i = 0; i < m.points.size(); ++i)
+    for (double x : m.points[i])
+      if (!std::isfinite(x))
+        throw InputError(fmt::format("{}: node {}: coordinate is not finite ({})", source, i, x));
+  for (const auto& [key, values] : m.cell_data)
+    if (values.size() != m.cell_types.size())
+      throw InputError(fmt::format("{}: cell data '{}' has {} values for {} cells", source, key,
+                                   values.size(), m.cell_types.size()));
+}
+
+}  // namespace nhmd

@@ -1,0 +1,46 @@
+// MeshArrays: the plain form of a mesh that files, generators and the oracles exchange.
+// Cells are kept in file order with the internal (Gmsh) node order of cell_type.hpp; the NHMD
+// structure (nhmd.hpp) is built from it and keeps the map back to this order.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <map>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "mesh/cell_type.hpp"
+#include "mesh/index.hpp"
+
+namespace nhmd {
+
+struct MeshArrays {
+  std::vector<std::array<double, 3>> points;
+  std::vector<CellType> cell_types;
+  /// offsets.size() == cell_types.size() + 1; cell c has nodes connectivity[offsets[c] .. offsets[c+1]).
+  std::vector<index_t> offsets{0};
+  std::vector<index_t> connectivity;
+  /// Integer cell data by name (e.g. "gmsh:physical", "gmsh:geometrical", "medit:ref", "origin").
+  std::map<std::string, std::vector<std::int64_t>> cell_data;
+
+  [[nodiscard]] std::size_t num_points() const { return points.size(); }
+  [[nodiscard]] std::size_t num_cells() const { return cell_types.size(); }
+  [[nodiscard]] std::span<const index_t> cell(std::size_t c) const {
+    return {connectivity.data() + offsets[c], connectivity.data() + offsets[c + 1]};
+  }
+  /// Appends one cell; nodes.size() must equal num_nodes(type).
+  void add_cell(CellType type, std::span<const index_t> nodes);
+  void add_cell(CellType type, std::initializer_list<index_t> nodes) {
+    add_cell(type, std::span<const index_t>(nodes.begin(), nodes.size()));
+  }
+  /// Highest topological dimension of any cell (0 for a mesh without cells).
+  [[nodiscard]] int dimension() const;
+  /// Number of cells of each type, in the paper's order.
+  [[nodiscard]] std::array<std::size_t, 7> count_by_type() const;
+};
+
+/// Throws InputError (prefixed by `source`) unless offsets, types, node indices and cell data
+/// sizes are consistent and every coordinate is finite.
+void validate_arrays(const MeshArrays& m, const std::string& source);
+
+}  // namespace nhmd

@@ -1,0 +1,344 @@
+#include "mesh/nhmd.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <numeric>
+#include <utility>
+
+#include "mesh/error.hpp"
+
+namespace nhmd {
+
+namespace {
+template <std::size_t N>
+std::array<index_t, N> sorted_ids(const LocalNodes& f) {
+  std::array<index_t, N> s{};
+  for (std::size_t i = 0; i < N; ++i) s[i] = i < f.size ? f.nodes[i].value : invalid_index;
+  std::sort(s.begin(), s.end());
+  return s;
+}
+bool same_node_set(const LocalNodes& a, const LocalNodes& b) {
+  return a.size == b.size && sorted_ids<4>(a) == sorted_ids<4>(b);
+}
+}  // namespace
+
+Nhmd::Nhmd(const MeshArrays& mesh) {
+  validate_arrays(mesh, "mesh");
+  if (mesh.connectivity.size() >= static_cast<std::size_t>(invalid_index) ||
+      mesh.points.size() >= static_cast<std::size_t>(invalid_index))
+    throw InputError("mesh: too large for 32-bit indices: rebuild with -DNHMD_INDEX64=ON");
+  const std::size_t n_cells = mesh.num_cells();
+  for (CellType t : mesh.cell_types) ++num_elements_[static_cast<int>(t)];
+  for (int t = 0; t < 7; ++t) {
+    nodes_per_type_[t] = static_cast<index_t>(descriptor(static_cast<CellType>(t)).num_nodes);
+    cell_begin_[t + 1] = cell_begin_[t] + num_elements_[t];
+    entry_begin_[t + 1] = entry_begin_[t] + num_elements_[t] * nodes_per_type_[t];
+  }
+  // Stable sort of the cells by type: a counting sort over the 7 types.
+  to_input_.resize(n_cells);
+  from_input_.resize(n_cells);
+  {
+    std::array<index_t, 8> next = cell_begin_;
+    for (std::size_t c = 0; c < n_cells; ++c) {
+      const index_t id = next[static_cast<int>(mesh.cell_types[c])]++;
+      to_input_[id] = static_cast<index_t>(c);
+      from_input_[c] = id;
+    }
+  }
+  ci_.resize(mesh.connectivity.size());
+  for (std::size_t id = 0; id < n_cells; ++id) {
+    auto src = mesh.cell(to_input_[id]);
+    std::copy(src.begin(), src.end(), ci_.begin() + first_entry(CellId(static_cast<index_t>(id))));
+  }
+  // CJ: positions of CI sorted by node, stable (a counting sort); CK: first position per node.
+  const std::size_t n_nodes = mesh.points.size();
+  ck_.assign(n_nodes, 0);
+  for (index_t v : ci_) ++ck_[v];
+  index_t run = 0;
+  for (std::size_t i = 0; i < n_nodes; ++i) run += std::exchange(ck_[i], run);
+  cj_.resize(ci_.size());
+  {
+    std::vector<index_t> fill(ck_);
+    for (std::size_t k = 0; k < ci_.size(); ++k) cj_[fill[ci_[k]]++] = static_cast<index_t>(k);
+  }
+  x_.resize(n_nodes);
+  y_.resize(n_nodes);
+  z_.resize(n_nodes);
+  for (std::size_t i = 0; i < n_nodes; ++i) {
+    x_[i] = mesh.points[i][0];
+    y_[i] = mesh.points[i][1];
+    z_[i] = mesh.points[i][2];
+  }
+}
+
+void Nhmd::cells_around_node(NodeId n, std::vector<CellId>& out) const {
+  out.clear();
+  for (index_t k = cells_begin(n), e = cells_end(n); k < e; ++k) {
+    CellId c = cell_of_entry(cj_[k]);
+    if (out.empty() || out.back() != c) out.push_back(c);  // a degenerate cell may repeat a node
+  }
+}
+
+std::vector<CellId> Nhmd::cells_around_node(NodeId n) const {
+  std::vector<CellId> out;
+  cells_around_node(n, out);
+  return out;
+}
+
+std::vector<NodeId> Nhmd::isolated_nodes() const {
+  std::vector<NodeId> out;
+  for (index_t i = 0; i < num_nodes(); ++i)
+    if (is_isolated(NodeId(i))) out.push_back(NodeId(i));
+  return out;
+}
+
+std::array<NodeId, 2> Nhmd::edge_nodes(EdgeId e) const {
+  const auto& d = descriptor(type(e.cell));
+  const index_t b = first_entry(e.cell);
+  return {NodeId(ci_[b + d.edges[e.local][0]]), NodeId(ci_[b + d.edges[e.local][1]])};
+}
+
+int Nhmd::local_edge(CellId c, NodeId a, NodeId b) const {
+  const auto& d = descriptor(type(c));
+  const index_t f = first_entry(c);
+  for (int i = 0; i < d.num_edges; ++i) {
+    const index_t p = ci_[f + d.edges[i][0]], q = ci_[f + d.edges[i][1]];
+    if ((p == a.value && q == b.value) || (p == b.value && q == a.value)) return i;
+  }
+  return -1;
+}
+
+void Nhmd::edge_occurrences(NodeId a, NodeId b, std::vector<EdgeId>& out) const {
+  out.clear();
+  const NodeId pivot = valence(a) <= valence(b) ? a : b;
+  CellId last;
+  for (index_t k = cells_begin(pivot), e = cells_end(pivot); k < e; ++k) {
+    const CellId c = cell_of_entry(cj_[k]);
+    if (c == last) continue;
+    last = c;
+    if (int le = local_edge(c, a, b); le >= 0) out.push_back({c, static_cast<std::uint8_t>(le)});
+  }
+}
+
+std::vector<CellId> Nhmd::cells_around_edge(EdgeId e) const {
+  auto [a, b] = edge_nodes(e);
+  std::vector<EdgeId> occ;
+  edge_occurrences(a, b, occ);
+  std::vector<CellId> out;
+  for (auto& o : occ) out.push_back(o.cell);
+  return out;
+}
+
+std::vector<FaceId> Nhmd::faces_around_edge(EdgeId e) const {
+  auto [a, b] = edge_nodes(e);
+  std::vector<EdgeId> occ;
+  edge_occurrences(a, b, occ);
+  std::vector<FaceId> out;
+  for (auto& o : occ) {
+    const auto& d = descriptor(type(o.cell));
+    for (int i = 0; i < d.faces_per_edge; ++i) out.push_back({o.cell, d.edge_faces[o.local][i]});
+  }
+  return out;
+}
+
+bool Nhmd::is_canonical(EdgeId e) const {
+  auto [a, b] = edge_nodes(e);
+  std::vector<EdgeId> occ;
+  edge_occurrences(a, b, occ);
+  return !occ.empty() && occ.front() == e;
+}
+
+std::vector<EdgeId> Nhmd::unique_edges() const {
+  std::vector<EdgeId> out;
+  std::vector<EdgeId> occ;
+  for (index_t c = 0; c < num_cells(); ++c) {
+    const auto& d = descriptor(type(CellId(c)));
+    for (int i = 0; i < d.num_edges; ++i) {
+      const EdgeId e{CellId(c), static_cast<std::uint8_t>(i)};
+      auto [a, b] = edge_nodes(e);
+      edge_occurrences(a, b, occ);
+      if (!occ.empty() && occ.front() == e) out.push_back(e);
+    }
+  }
+  return out;
+}
+
+LocalNodes Nhmd::face_nodes(FaceId f) const {
+  const auto& d = descriptor(type(f.cell));
+  const auto& lf = d.faces[f.local];
+  const index_t b = first_entry(f.cell);
+  LocalNodes out;
+  out.size = lf.size;
+  for (int i = 0; i < lf.size; ++i) out.nodes[i] = NodeId(ci_[b + lf.nodes[i]]);
+  return out;
+}
+
+namespace {
+// Faces with f's node set among the cells around f's least-valent node; `dim` < 0: any of 2D/3D.
+template <class Self>
+void same_faces(const Self& m, FaceId f, int dim, std::vector<FaceId>& out) {
+  out.clear();
+  const LocalNodes fn = m.face_nodes(f);
+  NodeId pivot = fn.nodes[0];
+  for (int i = 1; i < fn.size; ++i)
+    if (m.valence(fn.nodes[i]) < m.valence(pivot)) pivot = fn.nodes[i];
+  CellId last;
+  for (index_t k = m.cells_begin(pivot), e = m.cells_end(pivot); k < e; ++k) {
+    const CellId c = m.cell_of_entry(m.cj()[k]);
+    if (c == last) continue;
+    last = c;
+    const auto& d = descriptor(m.type(c));
+    if (dim >= 0 ? d.dimension != dim : d.dimension < 2) continue;
+    for (int lf = 0; lf < d.num_faces; ++lf) {
+      const FaceId g{c, static_cast<std::uint8_t>(lf)};
+      if (g == f || d.faces[lf].size != fn.size) continue;
+      if (same_node_set(fn, m.face_nodes(g))) out.push_back(g);
+    }
+  }
+}
+}  // namespace
+
+void Nhmd::faces_across(FaceId f, std::vector<FaceId>& out) const {
+  same_faces(*this, f, nhmd::dimension(type(f.cell)), out);
+}
+
+std::vector<FaceId> Nhmd::faces_across(FaceId f) const {
+  std::vector<FaceId> out;
+  faces_across(f, out);
+  return out;
+}
+
+std::vector<FaceId> Nhmd::boundary_faces() const {
+  std::vector<FaceId> out, across;
+  for (index_t c = cell_begin_[0]; c < cell_begin_[4]; ++c) {  // the 3D blocks
+    const auto& d = descriptor(type(CellId(c)));
+    for (int lf = 0; lf < d.num_faces; ++lf) {
+      const FaceId f{CellId(c), static_cast<std::uint8_t>(lf)};
+      faces_across(f, across);
+      if (across.empty()) out.push_back(f);
+    }
+  }
+  return out;
+}
+
+bool Nhmd::is_canonical(FaceId f) const {
+  std::vector<FaceId> same;
+  same_faces(*this, f, -1, same);
+  return same.empty() || f < same.front();
+}
+
+std::vector<FaceId> Nhmd::unique_faces() const {
+  std::vector<FaceId> out, same;
+  for (index_t c = 0; c < cell_begin_[6]; ++c) {  // 3D and 2D blocks
+    const auto& d = descriptor(type(CellId(c)));
+    for (int lf = 0; lf < d.num_faces; ++lf) {
+      const FaceId f{CellId(c), static_cast<std::uint8_t>(lf)};
+      same_faces(*this, f, -1, same);
+      if (same.empty() || f < same.front()) out.push_back(f);
+    }
+  }
+  return out;
+}
+
+namespace {
+// 2D-cell occurrences of edge e.
+void surface_occurrences(const Nhmd& m, EdgeId e, std::vector<EdgeId>& occ) {
+  auto [a, b] = m.edge_nodes(e);
+  m.edge_occurrences(a, b, occ);
+  std::erase_if(occ, [&](EdgeId o) { return nhmd::dimension(m.type(o.cell)) != 2; });
+}
+template <class Pred>
+std::vector<EdgeId> surface_edges_where(const Nhmd& m, Pred keep) {
+  std::vector<EdgeId> out, occ;
+  for (index_t c = m.cell_begin()[4]; c < m.cell_begin()[6]; ++c) {
+    const auto& d = descriptor(m.type(CellId(c)));
+    for (int i = 0; i < d.num_edges; ++i) {
+      const EdgeId e{CellId(c), static_cast<std::uint8_t>(i)};
+      surface_occurrences(m, e, occ);
+      if (occ.front() == e && keep(occ.size())) out.push_back(e);
+    }
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<EdgeId> Nhmd::boundary_edges() const {
+  return surface_edges_where(*this, [](std::size_t n) { return n == 1; });
+}
+
+std::vector<EdgeId> Nhmd::non_manifold_edges() const {
+  return surface_edges_where(*this, [](std::size_t n) { return n >= 3; });
+}
+
+std::vector<FaceId> Nhmd::non_manifold_faces() const {
+  std::vector<FaceId> out, across;
+  for (index_t c = cell_begin_[0]; c < cell_begin_[4]; ++c) {
+    const auto& d = descriptor(type(CellId(c)));
+    for (int lf = 0; lf < d.num_faces; ++lf) {
+      const FaceId f{CellId(c), static_cast<std::uint8_t>(lf)};
+      faces_across(f, across);
+      if (across.size() >= 2 && f < across.front()) out.push_back(f);
+    }
+  }
+  return out;
+}
+
+std::vector<NodeId> Nhmd::non_manifold_nodes() const {
+  std::vector<NodeId> out;
+  std::vector<CellId> around, top;
+  std::vector<int> parent;
+  std::vector<EdgeId> occ;
+  for (index_t v = 0; v < num_nodes(); ++v) {
+    const NodeId n(v);
+    cells_around_node(n, around);
+    int dim = 0;
+    for (CellId c : around) dim = std::max(dim, nhmd::dimension(type(c)));
+    if (dim < 2) continue;
+    top.clear();
+    for (CellId c : around)
+      if (nhmd::dimension(type(c)) == dim) top.push_back(c);
+    parent.resize(top.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](int i) {
+      while (parent[i] != i) i = parent[i] = parent[parent[i]];
+      return i;
+    };
+    bool bad = false;
+    // Two top cells are joined if they share a (dim-1)-entity through n: an edge {n, m}
+    // for surfaces, a face containing n for volumes.
+    for (std::size_t i = 0; i < top.size(); ++i) {
+      const auto& di = descriptor(type(top[i]));
+      if (dim == 2) {
+        for (int le = 0; le < di.num_edges; ++le) {
+          const EdgeId e{top[i], static_cast<std::uint8_t>(le)};
+          auto [a, b] = edge_nodes(e);
+          if (a != n && b != n) continue;
+          surface_occurrences(*this, e, occ);
+          if (occ.size() >= 3) bad = true;
+          for (EdgeId o : occ) {
+            auto it = std::lower_bound(top.begin(), top.end(), o.cell);
+            if (it != top.end() && *it == o.cell) parent[find(static_cast<int>(i))] = find(static_cast<int>(it - top.begin()));
+          }
+        }
+      } else {
+        std::vector<FaceId> across;
+        for (int lf = 0; lf < di.num_faces; ++lf) {
+          const FaceId f{top[i], static_cast<std::uint8_t>(lf)};
+          auto fn = face_nodes(f);
+          if (std::find(fn.nodes.begin(), fn.nodes.begin() + fn.size, n) == fn.nodes.begin() + fn.size) continue;
+          faces_across(f, across);
+          for (FaceId g : across) {
+            auto it = std::lower_bound(top.begin(), top.end(), g.cell);
+            if (it != top.end() && *it == g.cell) parent[find(static_cast<int>(i))] = find(static_cast<int>(it - top.begin()));
+          }
+        }
+      }
+    }
+    int roots = 0;
+    for (std::size_t i = 0; i < top.size(); ++i) roots += find(static_cast<int>(i)) == static_cast<int>(i);
+    if (bad || roots > 1) out.push_back(n);
+  }
+  return out;
+}
+
+}  // namespace nhmd

@@ -1,0 +1,37 @@
+# One test program per area (tests/<area>/*.cpp -> nhmd_<area>_tests), mirroring src/ and
+# reference/. Each GoogleTest case becomes one CTest test.
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+include(GoogleTest)
+
+set(NHMD_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Path to the shared/ folder (data, guide)")
+file(GLOB _areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(area IN LISTS _areas)
+  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area})
+    continue()
+  endif()
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(NOT _src)
+    continue()
+  endif()
+  if(area STREQUAL "reference" AND NOT TARGET nhmd::reference)
+    continue()
+  endif()
+  set(exe nhmd_${area}_tests)
+  add_executable(${exe} ${_src})
+  target_link_libraries(${exe} PRIVATE nhmd::core nhmd::generators GTest::gtest_main GTest::gmock
+                        rapidcheck rapidcheck_gtest nlohmann_json::nlohmann_json fmt::fmt)
+  if(TARGET nhmd::reference)
+    target_link_libraries(${exe} PRIVATE nhmd::reference)
+    target_compile_definitions(${exe} PRIVATE NHMD_HAVE_REFERENCE=1)
+  endif()
+  if(area STREQUAL "io" OR area STREQUAL "reference")
+    target_link_libraries(${exe} PRIVATE OpenMeshCore)
+  endif()
+  target_compile_definitions(${exe} PRIVATE
+    NHMD_SHARED_DIR="${NHMD_SHARED_DIR}"
+    NHMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    NHMD_CLI="$<TARGET_FILE:nhmd>")
+  add_dependencies(${exe} nhmd)
+  gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${area}")
+endforeach()
