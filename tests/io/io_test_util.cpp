@@ -1,0 +1,179 @@
+#include "io_test_util.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace nhmd::test {
+namespace {
+
+using P = std::array<double, 3>;
+
+// Reference cells in internal (Gmsh) order, each of positive orientation.
+const std::vector<std::pair<CellType, std::vector<P>>>& reference_cells() {
+  static const std::vector<std::pair<CellType, std::vector<P>>> cells = {
+      {CellType::hexahedron, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}},
+      {CellType::prism, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}}},
+      {CellType::pyramid, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}}},
+      {CellType::tetrahedron, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}},
+      {CellType::quadrilateral, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}},
+      {CellType::triangle, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}},
+      {CellType::line, {{0, 0, 0}, {1, 0.5, 0.25}}},
+  };
+  return cells;
+}
+
+// Affine map of positive determinant (1.261) that keeps z = const planes, so 2D cells stay
+// counter-clockwise seen from +z.
+P map_point(const P& r, std::size_t cell) {
+  const P q = {r[0] + 1.5 * static_cast<double>(cell), r[1] + 0.25 * static_cast<double>(cell), r[2]};
+  return {1.1 * q[0] + 0.2 * q[1] + 0.05 * q[2] + 0.1,
+          0.1 * q[0] + 0.9 * q[1] + 0.3 * q[2] - 2.3,
+          1.3 * q[2] + 3.7};
+}
+
+double det3(const P& a, const P& b, const P& c) {
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+
+P sub(const P& a, const P& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+
+}  // namespace
+
+MeshArrays one_cell_of_each_type() {
+  MeshArrays m;
+  const auto& cells = reference_cells();
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    std::vector<index_t> nodes;
+    for (const P& r : cells[c].second) {
+      nodes.push_back(static_cast<index_t>(m.points.size()));
+      m.points.push_back(map_point(r, c));
+    }
+    m.add_cell(cells[c].first, nodes);
+  }
+  return m;
+}
+
+double signed_volume(const MeshArrays& m, std::size_t c) {
+  const CellDescriptor& d = descriptor(m.cell_types[c]);
+  if (d.dimension != 3) return 0;
+  const auto nodes = m.cell(c);
+  P ctr{0, 0, 0};
+  for (index_t v : nodes)
+    for (int k = 0; k < 3; ++k) ctr[k] += m.points[v][k] / static_cast<double>(nodes.size());
+  double vol = 0;
+  for (int f = 0; f < d.num_faces; ++f) {
+    const LocalFace& face = d.faces[f];
+    const P a = sub(m.points[nodes[face.nodes[0]]], ctr);
+    for (int i = 1; i + 1 < face.size; ++i)
+      vol += det3(a, sub(m.points[nodes[face.nodes[i]]], ctr), sub(m.points[nodes[face.nodes[i + 1]]], ctr)) / 6.0;
+  }
+  return vol;
+}
+
+TempDir::TempDir() {
+  static int counter = 0;
+  std::string name = "nhmd-test";
+  if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info())
+    name = fmt::format("nhmd-{}-{}", info->test_suite_name(), info->name());
+  for (char& ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
+  path_ = std::filesystem::temp_directory_path() / fmt::format("{}-{}-{}", name, static_cast<long>(::getpid()), counter++);
+  std::filesystem::remove_all(path_);
+  std::filesystem::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+  if (std::getenv("NHMD_KEEP_TMP") != nullptr || ::testing::Test::HasFailure()) {
+    std::fprintf(stderr, "kept temporary folder %s\n", path_.c_str());
+    return;
+  }
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
+}
+
+std::string TempDir::file(const std::string& name) const { return (path_ / name).string(); }
+
+void write_text_file(const std::string& path, const std::string& content) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << content;
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+CommandResult run_command(const std::string& command) {
+  CommandResult r;
+  std::FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  r.exit_code = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char ch : s) {
+    if (ch == '\'') q += "'\\''";
+    else q += ch;
+  }
+  return q + "'";
+}
+
+std::map<std::string, std::size_t> MeshioReport::counts() const {
+  std::map<std::string, std::size_t> n;
+  for (const auto& b : blocks) n[b.type] += b.count;
+  return n;
+}
+
+double MeshioReport::min_measure(const std::string& type) const {
+  double m = std::numeric_limits<double>::infinity();
+  for (const auto& b : blocks)
+    if (b.type == type) m = std::min(m, b.min_measure);
+  return m;
+}
+
+MeshioReport meshio_report(const std::string& file, const std::string& meshio_format) {
+  const std::string script = std::string(NHMD_SOURCE_DIR) + "/tests/io/meshio_volumes.py";
+  std::string cmd = fmt::format("{} {} {}", meshio_python, shell_quote(script), shell_quote(file));
+  if (!meshio_format.empty()) cmd += " " + shell_quote(meshio_format);
+  const CommandResult run = run_command(cmd + " 2>&1");
+  MeshioReport rep;
+  rep.exit_code = run.exit_code;
+  rep.output = run.output;
+  std::istringstream lines(run.output);
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::istringstream in(line);
+    std::string key;
+    in >> key;
+    if (key == "points") {
+      in >> rep.points;
+    } else if (key == "block") {
+      MeshioBlock b;
+      std::string measure;
+      in >> b.type >> b.count >> measure;
+      b.min_measure = std::strtod(measure.c_str(), nullptr);
+      rep.blocks.push_back(b);
+    } else if (key == "cell_data") {
+      std::string name;
+      in >> name;
+      auto& values = rep.cell_data[name];
+      std::int64_t v = 0;
+      while (in >> v) values.push_back(v);
+    }
+  }
+  return rep;
+}
+
+}  // namespace nhmd::test
