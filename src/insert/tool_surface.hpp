@@ -1,0 +1,77 @@
+// The tool's closed triangle surface (paper 3.1): the 2D cells of a surface tool, or the
+// boundary faces of a volume tool (faces of 3D cells not shared by another 3D cell, outward),
+// with quads split into two triangles; then validated as closed and consistently oriented.
+//
+// Rules (README "nhmd inside"):
+// - A tool with any 3D cell is a volume tool: its 2D and 1D cells are ignored. Otherwise its
+//   2D cells are the surface. A tool with neither is rejected.
+// - A quad (n0 n1 n2 n3) is split on the diagonal through its smallest node id: rotated so
+//   that node comes first, (m0 m1 m2) and (m0 m2 m3). The choice does not depend on where the
+//   quad's node list starts.
+// - Triangles with a repeated node id (collapsed quads) are dropped: they bound nothing.
+// - Closed means: every edge is used by an even number of triangles (2 for a manifold
+//   surface; 4, 6, ... where closed sheets touch along an edge, e.g. two cubes sharing an
+//   edge). Consistently oriented means: every edge is used as often in one direction as in
+//   the other. Both hold for the boundary of any valid volume mesh, non-manifold ones
+//   included, and are exactly what the parity inside test needs to be well defined.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "geometry/vec3.hpp"
+#include "mesh/index.hpp"
+#include "mesh/mesh_arrays.hpp"
+
+namespace nhmd::insert {
+
+struct ToolSurface {
+  /// All points of the tool mesh, same ids (triangle corners are ids into this array).
+  std::vector<geo::Point3> points;
+  /// Triangles, outward for a volume tool (right-hand rule), as given for a surface tool.
+  std::vector<std::array<index_t, 3>> triangles;
+  /// For each triangle, the input cell (index into the tool MeshArrays) it comes from: the
+  /// 2D cell, or the 3D cell whose boundary face it is.
+  std::vector<index_t> source_cell;
+  /// For each triangle, the local face of source_cell (0 for a 2D cell).
+  std::vector<std::uint8_t> source_face;
+  bool from_volume = false;
+};
+
+/// An edge whose use breaks a rule: its nodes (a < b), how many triangles use it, and how
+/// many of those go a -> b.
+struct EdgeUse {
+  index_t a = 0, b = 0;
+  std::uint32_t uses = 0;
+  std::uint32_t forward = 0;
+};
+
+struct SurfaceDefects {
+  std::vector<EdgeUse> open_edges;        // odd number of uses, ascending (a, b)
+  std::vector<EdgeUse> misoriented_edges; // even, but forward != uses - forward, ascending
+  [[nodiscard]] bool ok() const { return open_edges.empty() && misoriented_edges.empty(); }
+};
+
+/// The triangle surface of `tool` by the rules above, not validated. Throws InputError
+/// (prefixed by `source`) if the tool has no 2D or 3D cell or its arrays are inconsistent.
+[[nodiscard]] ToolSurface extract_tool_surface(const MeshArrays& tool, const std::string& source);
+
+/// The edges that make `surface` not closed or not consistently oriented.
+[[nodiscard]] SurfaceDefects find_defects(const ToolSurface& surface);
+
+/// Throws InputError (prefixed by `source`) unless `surface` is closed and consistently
+/// oriented. The message gives the count of bad edges and the first few with their node ids
+/// and coordinates, e.g. "not closed: 56 open edges (used by an odd number of triangles),
+/// first 5: 12-40 (0.1, 0.2, 0.3)-(0.4, 0.5, 0.6) used 1x, ...".
+void validate_tool_surface(const ToolSurface& surface, const std::string& source);
+
+/// extract_tool_surface + validate_tool_surface.
+[[nodiscard]] ToolSurface build_tool_surface(const MeshArrays& tool, const std::string& source);
+
+/// Six times the signed volume enclosed by the triangles (sum of orient determinants with
+/// the origin, in double: a diagnostic, not a predicate). Positive for an outward surface.
+[[nodiscard]] double signed_volume6(const ToolSurface& surface);
+
+}  // namespace nhmd::insert
