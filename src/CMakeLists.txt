@@ -14,6 +14,9 @@ if(NHMD_INDEX64)
 endif()
 # OpenMesh serves src/io/openmesh_surface.cpp only (OFF/OBJ/STL/PLY).
 target_link_libraries(nhmd_core PUBLIC fmt::fmt PRIVATE ZLIB::ZLIB OpenMeshCore)
+# GMP rationals: the exact fallback of the geometric predicates (src/geometry/predicates.cpp).
+find_library(NHMD_GMP_LIB gmp REQUIRED)
+target_link_libraries(nhmd_core PRIVATE ${NHMD_GMP_LIB})
 
 # The rule that keeps the oracles independent: fail the configure if core links them.
 get_target_property(_nhmd_core_libs nhmd_core LINK_LIBRARIES)
