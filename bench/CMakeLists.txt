@@ -1,0 +1,21 @@
+# Benchmarks (-DNHMD_BUILD_BENCH=ON; build Release for numbers). nhmd_links_bench times NHMD's
+# construction and queries; with VTK found (NHMD_WITH_VTK=1 scripts/install-deps.sh) the same
+# program times vtkStaticCellLinksTemplate<int> on the same connectivity. Without VTK it builds
+# NHMD-only. See bench/README.md.
+find_package(benchmark REQUIRED)
+find_package(VTK COMPONENTS CommonCore CommonDataModel QUIET)
+
+add_executable(nhmd_links_bench links_bench.cpp hex_case.cpp bench_alloc.cpp)
+target_link_libraries(nhmd_links_bench PRIVATE nhmd::core nhmd::generators benchmark::benchmark fmt::fmt)
+if(VTK_FOUND)
+  # VTK 9.1's vtkSMPTools.h does not compile as C++20 (template-id constructors, an error in
+  # g++ >= 11), so VTK is seen only by this C++17 library with a plain interface.
+  add_library(nhmd_bench_vtk STATIC vtk_links.cpp)
+  set_target_properties(nhmd_bench_vtk PROPERTIES CXX_STANDARD 17)
+  target_link_libraries(nhmd_bench_vtk PRIVATE VTK::CommonCore VTK::CommonDataModel)
+  target_link_libraries(nhmd_links_bench PRIVATE nhmd_bench_vtk)
+  target_compile_definitions(nhmd_links_bench PRIVATE NHMD_BENCH_HAVE_VTK=1)
+  message(STATUS "nhmd bench: VTK ${VTK_VERSION} found, comparing against vtkStaticCellLinksTemplate")
+else()
+  message(STATUS "nhmd bench: VTK not found, building the NHMD-only benchmark")
+endif()
