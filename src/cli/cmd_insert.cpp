@@ -1,0 +1,124 @@
+// nhmd insert TARGET TOOL -o OUT [--report FILE.json] [--extra-layers N] [--threads N] [--quiet]:
+// the insertion pipeline of insert/insert.hpp for line and surface targets. A failed
+// self-check writes no mesh: it prints the evidence, writes the report, and exits 1.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "cli/command.hpp"
+#include "insert/insert.hpp"
+#include "io/file_util.hpp"
+#include "io/mesh_io.hpp"
+#include "mesh/error.hpp"
+
+namespace nhmd::cli {
+
+namespace {
+
+struct InsertArgs {
+  std::string target, tool, out, report;
+  int extra_layers = 0;
+  unsigned threads = 1;
+  bool quiet = false;
+};
+
+nlohmann::json per_type(const std::array<std::size_t, 7>& n) {
+  nlohmann::json j = nlohmann::json::object();
+  for (CellType t : all_cell_types)
+    if (n[static_cast<int>(t)] > 0) j[std::string(name(t))] = n[static_cast<int>(t)];
+  return j;
+}
+
+nlohmann::json report_json(const InsertArgs& a, const insert::InsertReport& r, double read_s, double write_s) {
+  nlohmann::json j;
+  j["ok"] = r.ok();
+  j["target"] = a.target;
+  j["tool"] = a.tool;
+  j["output"] = r.ok() ? nlohmann::json(a.out) : nlohmann::json(nullptr);
+  j["extra_layers"] = a.extra_layers;
+  j["cells"] = {{"target", per_type(r.target_cells)}, {"tool", per_type(r.tool_cells)},
+                {"removed", per_type(r.removed)},     {"modified", per_type(r.modified)},
+                {"added", per_type(r.added)},         {"output", r.output_cells}};
+  j["removal"] = {{"node_inside", r.removed_node_inside},
+                  {"touching_tool", r.removed_touching},
+                  {"extra_layers", r.removed_extra}};
+  j["nodes"] = {{"target_inside", r.target_nodes_inside},
+                {"target_on_tool_surface", r.target_nodes_boundary},
+                {"output", r.output_nodes}};
+  j["terminal"] = {{"nodes", r.terminal_nodes},
+                   {"edges", r.terminal_edges},
+                   {"faces", r.terminal_faces},
+                   {"non_manifold_nodes", r.non_manifold_nodes}};
+  j["connection"] = {{"strip_triangles", r.strip_triangles},
+                     {"path_triangles", r.path_triangles},
+                     {"lines_not_to_closest_node", r.lines_not_to_closest}};
+  nlohmann::json t = nlohmann::json::array();
+  t.push_back({{"phase", "read"}, {"seconds", read_s}});
+  for (const auto& p : r.timings) t.push_back({{"phase", p.phase}, {"seconds", p.seconds}});
+  if (r.ok()) t.push_back({{"phase", "write"}, {"seconds", write_s}});
+  j["timings"] = t;
+  j["failures"] = r.failures;
+  return j;
+}
+
+}  // namespace
+
+Command add_insert(CLI::App& root) {
+  auto* app = root.add_subcommand(
+      "insert", "Insert a tool mesh into a line or surface target mesh (paper section 3.1-3.2); "
+                "volume targets are refused (exit 3) until part 2");
+  auto a = std::make_shared<InsertArgs>();
+  app->add_option("TARGET", a->target, "Target mesh (lines and/or triangles and quads)")->required();
+  app->add_option("TOOL", a->tool, "Tool mesh: a closed surface, or a volume mesh whose boundary is used")->required();
+  app->add_option("-o,--output", a->out, "Output mesh (format by extension), with cell data \"origin\": "
+                                         "0 target kept, 1 target modified, 2 tool, 3 filler")
+      ->required();
+  app->add_option("--report", a->report, "Write a JSON report: counts removed/modified/added per type, timings");
+  app->add_option("--extra-layers", a->extra_layers, "Remove N more layers of target cells around the tool")
+      ->check(CLI::Range(0, 1000));
+  app->add_option("--threads", a->threads, "Threads for the inside classification (0: all cores); "
+                                           "the output does not depend on it")
+      ->check(CLI::Range(0u, 1024u));
+  app->add_flag("--quiet", a->quiet, "No progress messages on stderr");
+  return {app, [a]() {
+            using clock = std::chrono::steady_clock;
+            const auto start = clock::now();
+            auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
+            // Progress only once the run has lasted a second: short runs stay silent.
+            auto progress = [&, quiet = a->quiet](std::string_view phase) {
+              if (!quiet && elapsed() >= 1.0) fmt::print(stderr, "nhmd insert: {:.1f} s: {}\n", elapsed(), phase);
+            };
+            if (!io::is_supported_extension(io::extension_of(a->out)))
+              throw UsageError(fmt::format("{}: unsupported output format", a->out));
+            const MeshArrays target = io::read_mesh(a->target);
+            const MeshArrays tool = io::read_mesh(a->tool);
+            const double read_s = elapsed();
+            insert::InsertOptions options;
+            options.extra_layers = a->extra_layers;
+            options.threads = a->threads;
+            options.progress = progress;
+            const insert::InsertResult result = insert::insert_mesh(target, tool, options, a->target, a->tool);
+            double write_s = 0;
+            if (result.report.ok()) {
+              progress("write");
+              const double w0 = elapsed();
+              io::write_mesh(a->out, result.mesh);
+              write_s = elapsed() - w0;
+            }
+            if (!a->report.empty()) {
+              const std::string text = report_json(*a, result.report, read_s, write_s).dump(2) + "\n";
+              io::write_file_atomically(a->report, [&](std::ostream& os) { os << text; });
+            }
+            if (!result.report.ok()) {
+              fmt::print(stderr, "nhmd insert: the result breaks a guarantee; {} not written. Evidence:\n", a->out);
+              for (const auto& f : result.report.failures) fmt::print(stderr, "  {}\n", f);
+              return static_cast<int>(ExitCode::check_failed);
+            }
+            if (!a->quiet && elapsed() >= 1.0) fmt::print(stderr, "nhmd insert: done in {:.1f} s\n", elapsed());
+            return 0;
+          }};
+}
+
+}  // namespace nhmd::cli

@@ -1,0 +1,169 @@
+#include "insert/insert.hpp"
+
+#include <chrono>
+#include <fmt/format.h>
+#include <set>
+
+#include "insert/connect_lines.hpp"
+#include "insert/connect_surface.hpp"
+#include "insert/detect.hpp"
+#include "insert/inside.hpp"
+#include "insert/origin.hpp"
+#include "insert/tool_graph.hpp"
+#include "insert/tool_surface.hpp"
+#include "mesh/error.hpp"
+
+namespace nhmd::insert {
+
+namespace {
+
+class Phases {
+ public:
+  Phases(InsertReport& r, const InsertOptions& o) : report_(r), options_(o) {}
+  ~Phases() { stop(); }
+  void start(std::string name) {
+    stop();
+    if (options_.progress) options_.progress(name);
+    name_ = std::move(name);
+    begin_ = std::chrono::steady_clock::now();
+  }
+  void stop() {
+    if (name_.empty()) return;
+    const std::chrono::duration<double> d = std::chrono::steady_clock::now() - begin_;
+    report_.timings.push_back({name_, d.count()});
+    name_.clear();
+  }
+
+ private:
+  InsertReport& report_;
+  const InsertOptions& options_;
+  std::string name_;
+  std::chrono::steady_clock::time_point begin_;
+};
+
+MeshArrays assemble(const MeshArrays& target, const MeshArrays& tool, const Detection& det,
+                    const LineConnection& lines, const SurfaceConnection& surface) {
+  MeshArrays out;
+  const index_t tool_n = static_cast<index_t>(tool.num_points());
+  out.points = tool.points;
+  // Kept target nodes: those the kept cells or the new cells use, in target order.
+  std::vector<index_t> new_id(target.num_points(), invalid_index);
+  for (index_t c = 0; c < target.num_cells(); ++c)
+    if (!det.removed(c))
+      for (index_t v : target.cell(c)) new_id[v] = 0;
+  for (const auto& l : lines.lines) new_id[l[0]] = 0;
+  for (const auto& t : surface.triangles)
+    for (index_t w : t)
+      if (w >= tool_n) new_id[w - tool_n] = 0;
+  for (index_t v = 0; v < target.num_points(); ++v)
+    if (new_id[v] == 0) {
+      new_id[v] = static_cast<index_t>(out.points.size());
+      out.points.push_back(target.points[v]);
+    }
+  auto work = [&](index_t w) { return w < tool_n ? w : new_id[w - tool_n]; };
+
+  std::set<std::string> keys;
+  for (const auto& [k, v] : target.cell_data) keys.insert(k);
+  for (const auto& [k, v] : tool.cell_data) keys.insert(k);
+  keys.erase("origin");
+  std::vector<std::int64_t> origin;
+  std::map<std::string, std::vector<std::int64_t>> data;
+  auto carry = [&](const MeshArrays& from, index_t c) {
+    for (const std::string& k : keys) {
+      auto it = from.cell_data.find(k);
+      data[k].push_back(it == from.cell_data.end() ? 0 : it->second[c]);
+    }
+  };
+  auto none = [&]() {
+    for (const std::string& k : keys) data[k].push_back(0);
+  };
+
+  for (index_t c = 0; c < tool.num_cells(); ++c) {
+    out.add_cell(tool.cell_types[c], tool.cell(c));
+    origin.push_back(origin::tool);
+    carry(tool, c);
+  }
+  std::vector<index_t> nodes;
+  for (index_t c = 0; c < target.num_cells(); ++c) {
+    if (det.removed(c)) continue;
+    nodes.clear();
+    for (index_t v : target.cell(c)) nodes.push_back(new_id[v]);
+    out.add_cell(target.cell_types[c], nodes);
+    origin.push_back(origin::target_kept);
+    carry(target, c);
+  }
+  for (const auto& l : lines.lines) {
+    out.add_cell(CellType::line, {new_id[l[0]], l[1]});
+    origin.push_back(origin::filler);
+    none();
+  }
+  for (const auto& t : surface.triangles) {
+    out.add_cell(CellType::triangle, {work(t[0]), work(t[1]), work(t[2])});
+    origin.push_back(origin::filler);
+    none();
+  }
+  out.cell_data = std::move(data);
+  out.cell_data["origin"] = std::move(origin);
+  return out;
+}
+
+}  // namespace
+
+InsertResult insert_mesh(const MeshArrays& target, const MeshArrays& tool, const InsertOptions& options,
+                         const std::string& target_name, const std::string& tool_name) {
+  validate_arrays(target, target_name);
+  validate_arrays(tool, tool_name);
+  if (target.dimension() == 3)
+    throw UsageError(fmt::format("{}: volume targets (3D cells) are not supported yet (insertion part 2); "
+                                 "nhmd insert handles line and surface targets",
+                                 target_name));
+  if (target.num_cells() == 0) throw InputError(fmt::format("{}: the target has no cells", target_name));
+
+  InsertResult result;
+  InsertReport& r = result.report;
+  r.target_cells = target.count_by_type();
+  r.tool_cells = tool.count_by_type();
+  Phases phases(r, options);
+
+  phases.start("tool surface");
+  const ToolSurface surface = build_tool_surface(tool, tool_name);
+  const InsideTest inside(surface);
+  const ToolGraph graph(tool, surface);
+
+  phases.start("detect");
+  const Detection det = detect_undesired(target, surface, inside, options.extra_layers, options.threads);
+  for (Side s : det.node_side) {
+    r.target_nodes_inside += s == Side::inside;
+    r.target_nodes_boundary += s == Side::boundary;
+  }
+  r.removed = det.removed_by_type;
+  r.removed_node_inside = det.removed_node_inside;
+  r.removed_touching = det.removed_touching;
+  r.removed_extra = det.removed_extra;
+  r.terminal_nodes = det.terminal_nodes.size();
+  r.terminal_edges = det.terminal_edges.size();
+  r.terminal_faces = det.terminal_faces.size();
+
+  phases.start("connect lines");
+  const LineConnection lines = connect_lines(target, det, surface, graph);
+  r.lines_not_to_closest = lines.not_closest;
+  for (const auto& f : lines.failures) r.failures.push_back("connect lines: " + f);
+
+  phases.start("connect surface");
+  const SurfaceConnection strip = connect_surface(target, det, surface, graph);
+  r.strip_triangles = strip.strip_triangles;
+  r.path_triangles = strip.path_triangles;
+  r.non_manifold_nodes = strip.non_manifold_nodes;
+  for (const auto& f : strip.failures) r.failures.push_back("connect surface: " + f);
+  r.added[static_cast<int>(CellType::line)] = lines.lines.size();
+  r.added[static_cast<int>(CellType::triangle)] = strip.triangles.size();
+
+  phases.start("assemble");
+  result.mesh = assemble(target, tool, det, lines, strip);
+  r.output_nodes = result.mesh.num_points();
+  r.output_cells = result.mesh.num_cells();
+  phases.stop();
+  return result;
+}
+
+}  // namespace nhmd::insert
