@@ -14,5 +14,6 @@ struct Command {
 Command add_info(CLI::App& root);
 Command add_convert(CLI::App& root);
 Command add_demo(CLI::App& root);
+Command add_insert(CLI::App& root);
 
 }  // namespace nhmd::cli

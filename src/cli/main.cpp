@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   commands.push_back(cli::add_info(root));
   commands.push_back(cli::add_convert(root));
   commands.push_back(cli::add_demo(root));
+  commands.push_back(cli::add_insert(root));
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
