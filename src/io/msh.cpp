@@ -1,7 +1,517 @@
-// PLACEHOLDER: being written (owner: io helper). Replace this whole file.
-#include <stdexcept>
+// Gmsh MSH reader: versions 2.x (2.0-2.2) and 4.1, ASCII and binary (either byte order, size_t
+// of 4 or 8 bytes in 4.1). What is kept and what is not:
+// - $Nodes: node tags may be sparse and in any order; they become dense indices in file order.
+//   Parametric coordinates (4.1) are read and dropped.
+// - $Elements: the seven linear types (Gmsh ids 1-7) become cells in file order; point elements
+//   (type 15) are dropped (their node stays, possibly isolated); any other type (higher order,
+//   unknown) is rejected with the line or byte offset and the type.
+// - Tags: cell data "gmsh:geometrical" (the elementary entity) and "gmsh:physical" (2.x: the
+//   element's first two tags; 4.1: the entity tag of the block and the first physical tag of that
+//   entity in $Entities; 0 where there is none).
+// - Every other section ($PhysicalNames, $Periodic, $NodeData, $Comments, ...) is skipped.
+// Counts are checked against the bytes left before anything is allocated, node references are
+// resolved and range-checked, non-finite coordinates are rejected.
+#include <fmt/format.h>
+
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <span>
+
+#include "io/file_util.hpp"
 #include "io/mesh_io.hpp"
+#include "io/msh_common.hpp"
+
 namespace nhmd::io {
-MeshArrays parse_msh(std::string_view, const std::string& name) { throw std::logic_error(name + ": .msh reader not yet written"); }
-void format_msh(std::ostream&, const MeshArrays&, const std::string&, bool) { throw std::logic_error("msh writer not yet written"); }
+namespace {
+
+// A token as it may appear in a message: short and printable.
+std::string shown(std::string_view t) {
+  std::string s(t.substr(0, 40));
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) c = '?';
+  return t.size() > 40 ? s + "..." : s;
 }
+
+constexpr std::size_t at_cursor = std::numeric_limits<std::size_t>::max();
+
+class MshReader {
+ public:
+  MshReader(std::string_view data, const std::string& name) : data_(data), name_(name), tc_(data, name) {}
+  MeshArrays read();
+
+ private:
+  // Where: at_cursor = the text cursor (line in ASCII files, byte offset in binary ones).
+  [[noreturn]] void fail(std::string_view message, std::size_t byte = at_cursor) const;
+  void read_format();
+  void read_nodes_v2();
+  void read_elements_v2();
+  void read_entities_v4();
+  void read_nodes_v4();
+  void read_elements_v4();
+  void skip_section(std::string_view name);
+  void expect_end(std::string_view section);
+  ByteCursor binary_block();
+  std::uint64_t size_value(ByteCursor& bc);
+  double coordinate(ByteCursor& bc);
+  std::uint64_t text_count(std::uint64_t min_bytes_each, std::string_view what);
+  std::uint64_t positive_tag(std::int64_t v, std::string_view what, std::size_t byte = at_cursor) const;
+  void finish_nodes(const std::vector<std::uint64_t>& tags);
+  index_t node_index(std::uint64_t tag, std::int64_t element, std::size_t byte) const;
+  void add_cell(int gmsh_type, std::span<const index_t> nodes, std::int64_t geometrical,
+                std::int64_t physical, int entity_dim, std::size_t byte);
+
+  std::string_view data_;
+  std::string name_;
+  TextCursor tc_;
+  int major_ = 0;
+  bool binary_ = false;
+  int size_bytes_ = 8;  // sizeof(size_t) in 4.1 binary files
+  bool swap_ = false;
+  bool have_nodes_ = false;
+  bool have_elements_ = false;
+  bool have_entities_ = false;
+  msh::NodeTagMap tags_;
+  MeshArrays mesh_;
+  std::vector<std::int64_t> physical_;
+  std::vector<std::int64_t> geometrical_;
+  std::vector<std::int8_t> entity_dim_;                          // 4.1: dimension of the block's entity
+  std::map<std::pair<int, std::int64_t>, std::int64_t> entity_physical_;  // 4.1: (dim, tag) -> physical
+};
+
+void MshReader::fail(std::string_view message, std::size_t byte) const {
+  if (byte == at_cursor && !binary_) tc_.fail(message);
+  throw InputError(at_byte(name_, byte == at_cursor ? tc_.offset() : byte) + std::string(message));
+}
+
+std::uint64_t MshReader::text_count(std::uint64_t min_bytes_each, std::string_view what) {
+  const std::int64_t n = tc_.integer();
+  if (n < 0) fail(fmt::format("negative number of {}: {}", what, n));
+  if (min_bytes_each != 0 && static_cast<std::uint64_t>(n) > tc_.remaining() / min_bytes_each)
+    fail(fmt::format("declared {} {} cannot fit in the {} bytes that remain", n, what, tc_.remaining()));
+  return static_cast<std::uint64_t>(n);
+}
+
+std::uint64_t MshReader::positive_tag(std::int64_t v, std::string_view what, std::size_t byte) const {
+  if (v <= 0) fail(fmt::format("{} {} is not a positive tag", what, v), byte);
+  return static_cast<std::uint64_t>(v);
+}
+
+ByteCursor MshReader::binary_block() {
+  tc_.skip_line();  // binary data starts on the line after the header or count line
+  return ByteCursor(data_, name_, tc_.offset(), swap_);
+}
+
+std::uint64_t MshReader::size_value(ByteCursor& bc) {
+  return size_bytes_ == 8 ? bc.read<std::uint64_t>() : bc.read<std::uint32_t>();
+}
+
+double MshReader::coordinate(ByteCursor& bc) {
+  const std::size_t at = bc.offset();
+  const double v = bc.read<double>();
+  if (!std::isfinite(v)) fail(fmt::format("coordinate is not finite ({})", v), at);
+  return v;
+}
+
+void MshReader::expect_end(std::string_view section) {
+  const std::string end = fmt::format("$End{}", section);
+  if (tc_.at_end()) fail(fmt::format("missing {} (file truncated?)", end));
+  const std::string_view t = tc_.token();
+  if (t != end) fail(fmt::format("expected {}, found '{}'", end, shown(t)));
+}
+
+void MshReader::skip_section(std::string_view name) {
+  const std::string end = fmt::format("$End{}", name);
+  std::size_t from = tc_.offset();
+  for (;;) {
+    const std::size_t p = data_.find(end, from);
+    if (p == std::string_view::npos) fail(fmt::format("section ${} has no {} (file truncated?)", name, end));
+    const std::size_t after = p + end.size();
+    const bool starts_line = p == 0 || data_[p - 1] == '\n';
+    const bool ends_word = after == data_.size() || std::isspace(static_cast<unsigned char>(data_[after]));
+    if (starts_line && ends_word) {
+      tc_.seek(after);
+      return;
+    }
+    from = p + 1;
+  }
+}
+
+void MshReader::read_format() {
+  const std::string_view version = tc_.token();
+  const std::int64_t file_type = tc_.integer_in(0, 1, "file-type");
+  const std::int64_t data_size = tc_.integer();
+  if (version == "4.1") {
+    major_ = 4;
+  } else if (version == "2" || version == "2.0" || version == "2.1" || version == "2.2") {
+    major_ = 2;
+  } else if (version == "4" || version == "4.0") {
+    fail("MSH version 4.0 is not supported (nhmd reads 2.2 and 4.1; re-save the file with Gmsh)");
+  } else {
+    fail(fmt::format("unsupported MSH version '{}' (nhmd reads 2.2 and 4.1)", shown(version)));
+  }
+  if (major_ == 2 && data_size != 8)
+    fail(fmt::format("data-size {} is not supported (MSH 2 files store 8-byte doubles)", data_size));
+  if (major_ == 4 && data_size != 4 && data_size != 8)
+    fail(fmt::format("data-size {} is not supported (sizeof(size_t) must be 4 or 8)", data_size));
+  size_bytes_ = static_cast<int>(data_size);
+  if (file_type == 1) {
+    ByteCursor bc = binary_block();
+    const std::size_t at = bc.offset();
+    const auto one = bc.read<std::uint32_t>();
+    if (one == 0x01000000u) swap_ = true;
+    else if (one != 1u) fail(fmt::format("binary MSH: the endianness check integer is {}, not 1", one), at);
+    binary_ = true;
+    tc_.seek(bc.offset());
+  }
+  expect_end("MeshFormat");
+}
+
+void MshReader::finish_nodes(const std::vector<std::uint64_t>& tags) {
+  if (auto dup = tags_.build(tags)) fail(fmt::format("node tag {} is defined twice in $Nodes", *dup));
+  have_nodes_ = true;
+}
+
+index_t MshReader::node_index(std::uint64_t tag, std::int64_t element, std::size_t byte) const {
+  const index_t i = tags_.find(tag);
+  if (i == invalid_index)
+    fail(fmt::format("element {} refers to node {}, which $Nodes does not define", element, tag), byte);
+  return i;
+}
+
+void MshReader::add_cell(int gmsh_type, std::span<const index_t> nodes, std::int64_t geometrical,
+                         std::int64_t physical, int entity_dim, std::size_t byte) {
+  if (gmsh_type == msh::gmsh_point_type) return;  // points are dropped (documented above)
+  if (mesh_.connectivity.size() + nodes.size() >= invalid_index)
+    fail("too many cell nodes for 32-bit indices (build with NHMD_INDEX64)", byte);
+  mesh_.add_cell(*cell_type_from_gmsh(gmsh_type), nodes);
+  geometrical_.push_back(geometrical);
+  physical_.push_back(physical);
+  entity_dim_.push_back(static_cast<std::int8_t>(entity_dim));
+}
+
+// ---- MSH 2.x ----------------------------------------------------------------------------
+
+void MshReader::read_nodes_v2() {
+  const std::uint64_t n = text_count(binary_ ? 28 : 8, "nodes");
+  if (n >= invalid_index) fail(fmt::format("{} nodes do not fit 32-bit indices", n));
+  std::vector<std::uint64_t> tags;
+  tags.reserve(n);
+  mesh_.points.reserve(n);
+  if (!binary_) {
+    for (std::uint64_t i = 0; i < n; ++i) {
+      tags.push_back(positive_tag(tc_.integer(), "node tag"));
+      const double x = tc_.real(), y = tc_.real(), z = tc_.real();
+      mesh_.points.push_back({x, y, z});
+    }
+  } else {
+    ByteCursor bc = binary_block();
+    bc.check_count(n, 28, "nodes");
+    for (std::uint64_t i = 0; i < n; ++i) {
+      const std::size_t at = bc.offset();
+      tags.push_back(positive_tag(bc.read<std::int32_t>(), "node tag", at));
+      const double x = coordinate(bc), y = coordinate(bc), z = coordinate(bc);
+      mesh_.points.push_back({x, y, z});
+    }
+    tc_.seek(bc.offset());
+  }
+  finish_nodes(tags);
+}
+
+void MshReader::read_elements_v2() {
+  const std::uint64_t n = text_count(8, "elements");
+  std::array<index_t, 8> nodes{};
+  if (!binary_) {
+    for (std::uint64_t e = 0; e < n; ++e) {
+      const std::int64_t tag = tc_.integer();
+      const std::int64_t type = tc_.integer();
+      const int nn = (type > 0 && type < 1000) ? msh::supported_type_nodes(static_cast<int>(type)) : 0;
+      if (nn == 0) fail(fmt::format("element {}: {}", tag, msh::unsupported_type_message(type)));
+      const std::uint64_t ntags = text_count(2, "element tags");
+      std::int64_t physical = 0, geometrical = 0;
+      for (std::uint64_t k = 0; k < ntags; ++k) {
+        const std::int64_t v = tc_.integer();
+        if (k == 0) physical = v;
+        if (k == 1) geometrical = v;
+      }
+      for (int j = 0; j < nn; ++j) {
+        const std::int64_t t = tc_.integer();
+        if (t <= 0) fail(fmt::format("element {} refers to node {}, which is not a positive tag", tag, t));
+        nodes[j] = node_index(static_cast<std::uint64_t>(t), tag, at_cursor);
+      }
+      add_cell(static_cast<int>(type), std::span<const index_t>(nodes.data(), nn), geometrical, physical, 0,
+               at_cursor);
+    }
+    return;
+  }
+  ByteCursor bc = binary_block();
+  std::uint64_t done = 0;
+  while (done < n) {
+    const std::size_t at = bc.offset();
+    const std::int32_t type = bc.read<std::int32_t>();
+    const std::int32_t count = bc.read<std::int32_t>();
+    const std::int32_t ntags = bc.read<std::int32_t>();
+    const int nn = msh::supported_type_nodes(type);
+    if (nn == 0) fail(msh::unsupported_type_message(type), at);
+    if (count <= 0 || static_cast<std::uint64_t>(count) > n - done)
+      fail(fmt::format("element block of {} elements: {} of the {} declared remain", count, n - done, n), at);
+    if (ntags < 0) fail(fmt::format("negative number of element tags: {}", ntags), at);
+    bc.check_count(static_cast<std::uint64_t>(count), 4 * (1 + static_cast<std::uint64_t>(ntags) + nn), "elements");
+    for (std::int32_t e = 0; e < count; ++e) {
+      const std::size_t eat = bc.offset();
+      const std::int32_t tag = bc.read<std::int32_t>();
+      std::int64_t physical = 0, geometrical = 0;
+      for (std::int32_t k = 0; k < ntags; ++k) {
+        const std::int32_t v = bc.read<std::int32_t>();
+        if (k == 0) physical = v;
+        if (k == 1) geometrical = v;
+      }
+      for (int j = 0; j < nn; ++j) {
+        const std::int32_t t = bc.read<std::int32_t>();
+        if (t <= 0) fail(fmt::format("element {} refers to node {}, which is not a positive tag", tag, t), eat);
+        nodes[j] = node_index(static_cast<std::uint64_t>(t), tag, eat);
+      }
+      add_cell(type, std::span<const index_t>(nodes.data(), nn), geometrical, physical, 0, eat);
+    }
+    done += static_cast<std::uint64_t>(count);
+  }
+  tc_.seek(bc.offset());
+}
+
+// ---- MSH 4.1 ----------------------------------------------------------------------------
+
+void MshReader::read_entities_v4() {
+  std::array<std::uint64_t, 4> counts{};
+  if (!binary_) {
+    for (auto& c : counts) c = text_count(10, "entities");
+    for (int d = 0; d < 4; ++d) {
+      for (std::uint64_t i = 0; i < counts[d]; ++i) {
+        const std::int64_t tag = tc_.integer();
+        for (int k = 0; k < (d == 0 ? 3 : 6); ++k) (void)tc_.token();  // bounding box: unused
+        const std::uint64_t np = text_count(2, "physical tags");
+        std::int64_t first = 0;
+        for (std::uint64_t k = 0; k < np; ++k) {
+          const std::int64_t v = tc_.integer();
+          if (k == 0) first = v;
+        }
+        if (d > 0) {
+          const std::uint64_t nb = text_count(2, "bounding entities");
+          for (std::uint64_t k = 0; k < nb; ++k) (void)tc_.integer();
+        }
+        entity_physical_[{d, tag}] = first;
+      }
+    }
+  } else {
+    ByteCursor bc = binary_block();
+    for (auto& c : counts) c = size_value(bc);
+    for (int d = 0; d < 4; ++d) {
+      bc.check_count(counts[d], 4 + 24 + static_cast<std::uint64_t>(size_bytes_), "entities");
+      for (std::uint64_t i = 0; i < counts[d]; ++i) {
+        const std::int32_t tag = bc.read<std::int32_t>();
+        (void)bc.bytes(d == 0 ? 24 : 48);
+        const std::uint64_t np = size_value(bc);
+        bc.check_count(np, 4, "physical tags");
+        std::int64_t first = 0;
+        for (std::uint64_t k = 0; k < np; ++k) {
+          const std::int32_t v = bc.read<std::int32_t>();
+          if (k == 0) first = v;
+        }
+        if (d > 0) {
+          const std::uint64_t nb = size_value(bc);
+          bc.check_count(nb, 4, "bounding entities");
+          (void)bc.bytes(static_cast<std::size_t>(nb) * 4);
+        }
+        entity_physical_[{d, tag}] = first;
+      }
+    }
+    tc_.seek(bc.offset());
+  }
+  have_entities_ = true;
+}
+
+void MshReader::read_nodes_v4() {
+  std::vector<std::uint64_t> tags;
+  const auto start_nodes = [&](std::uint64_t total) {
+    if (total >= invalid_index) fail(fmt::format("{} nodes do not fit 32-bit indices", total));
+    tags.reserve(total);
+    mesh_.points.reserve(total);
+  };
+  const auto check_block = [&](std::uint64_t n, std::uint64_t total, std::size_t at) {
+    if (n > total - tags.size())
+      fail(fmt::format("node blocks hold more nodes than the {} the $Nodes header declares", total), at);
+  };
+  std::uint64_t total = 0;
+  if (!binary_) {
+    const std::uint64_t blocks = text_count(8, "node blocks");
+    total = text_count(8, "nodes");
+    (void)tc_.integer();  // min and max node tags: not needed
+    (void)tc_.integer();
+    start_nodes(total);
+    for (std::uint64_t b = 0; b < blocks; ++b) {
+      const int dim = static_cast<int>(tc_.integer_in(0, 3, "entity dimension"));
+      (void)tc_.integer();  // entity tag
+      const bool parametric = tc_.integer_in(0, 1, "parametric flag") == 1;
+      const std::uint64_t n = text_count(8, "nodes in block");
+      check_block(n, total, at_cursor);
+      const std::size_t first = tags.size();
+      for (std::uint64_t i = 0; i < n; ++i) tags.push_back(positive_tag(tc_.integer(), "node tag"));
+      const int extra = parametric ? dim : 0;
+      for (std::uint64_t i = first; i < tags.size(); ++i) {
+        const double x = tc_.real(), y = tc_.real(), z = tc_.real();
+        mesh_.points.push_back({x, y, z});
+        for (int k = 0; k < extra; ++k) (void)tc_.real();
+      }
+    }
+  } else {
+    ByteCursor bc = binary_block();
+    const std::uint64_t sz = static_cast<std::uint64_t>(size_bytes_);
+    const std::uint64_t blocks = size_value(bc);
+    total = size_value(bc);
+    (void)size_value(bc);
+    (void)size_value(bc);
+    bc.check_count(blocks, 12 + sz, "node blocks");
+    bc.check_count(total, sz + 24, "nodes");
+    start_nodes(total);
+    for (std::uint64_t b = 0; b < blocks; ++b) {
+      const std::size_t at = bc.offset();
+      const std::int32_t dim = bc.read<std::int32_t>();
+      (void)bc.read<std::int32_t>();  // entity tag
+      const std::int32_t parametric = bc.read<std::int32_t>();
+      const std::uint64_t n = size_value(bc);
+      if (dim < 0 || dim > 3) fail(fmt::format("entity dimension {} out of range [0, 3]", dim), at);
+      if (parametric != 0 && parametric != 1) fail(fmt::format("parametric flag {} is not 0 or 1", parametric), at);
+      check_block(n, total, at);
+      const int extra = parametric ? dim : 0;
+      bc.check_count(n, sz + 8 * (3 + static_cast<std::uint64_t>(extra)), "nodes in block");
+      for (std::uint64_t i = 0; i < n; ++i) {
+        const std::size_t tat = bc.offset();
+        const std::uint64_t t = size_value(bc);
+        if (t == 0 || t > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+          fail(fmt::format("node tag {} is not a positive tag", t), tat);
+        tags.push_back(t);
+      }
+      for (std::uint64_t i = 0; i < n; ++i) {
+        const double x = coordinate(bc), y = coordinate(bc), z = coordinate(bc);
+        mesh_.points.push_back({x, y, z});
+        (void)bc.bytes(8 * static_cast<std::size_t>(extra));
+      }
+    }
+    tc_.seek(bc.offset());
+  }
+  if (tags.size() != total)
+    fail(fmt::format("the $Nodes header declares {} nodes, its blocks hold {}", total, tags.size()));
+  finish_nodes(tags);
+}
+
+void MshReader::read_elements_v4() {
+  std::array<index_t, 8> nodes{};
+  std::uint64_t done = 0, total = 0;
+  if (!binary_) {
+    const std::uint64_t blocks = text_count(8, "element blocks");
+    total = text_count(4, "elements");
+    (void)tc_.integer();  // min and max element tags: not needed
+    (void)tc_.integer();
+    for (std::uint64_t b = 0; b < blocks; ++b) {
+      const int dim = static_cast<int>(tc_.integer_in(0, 3, "entity dimension"));
+      const std::int64_t entity = tc_.integer();
+      const std::int64_t type = tc_.integer();
+      const int nn = (type > 0 && type < 1000) ? msh::supported_type_nodes(static_cast<int>(type)) : 0;
+      if (nn == 0) fail(msh::unsupported_type_message(type));
+      const std::uint64_t n = text_count(2 * (1 + static_cast<std::uint64_t>(nn)), "elements in block");
+      if (n > total - done)
+        fail(fmt::format("element blocks hold more elements than the {} the $Elements header declares", total));
+      for (std::uint64_t e = 0; e < n; ++e) {
+        const std::int64_t tag = tc_.integer();
+        for (int j = 0; j < nn; ++j) {
+          const std::int64_t t = tc_.integer();
+          if (t <= 0) fail(fmt::format("element {} refers to node {}, which is not a positive tag", tag, t));
+          nodes[j] = node_index(static_cast<std::uint64_t>(t), tag, at_cursor);
+        }
+        add_cell(static_cast<int>(type), std::span<const index_t>(nodes.data(), nn), entity, 0, dim, at_cursor);
+      }
+      done += n;
+    }
+  } else {
+    ByteCursor bc = binary_block();
+    const std::uint64_t sz = static_cast<std::uint64_t>(size_bytes_);
+    const std::uint64_t blocks = size_value(bc);
+    total = size_value(bc);
+    (void)size_value(bc);
+    (void)size_value(bc);
+    bc.check_count(blocks, 12 + sz, "element blocks");
+    for (std::uint64_t b = 0; b < blocks; ++b) {
+      const std::size_t at = bc.offset();
+      const std::int32_t dim = bc.read<std::int32_t>();
+      const std::int32_t entity = bc.read<std::int32_t>();
+      const std::int32_t type = bc.read<std::int32_t>();
+      const std::uint64_t n = size_value(bc);
+      if (dim < 0 || dim > 3) fail(fmt::format("entity dimension {} out of range [0, 3]", dim), at);
+      const int nn = msh::supported_type_nodes(type);
+      if (nn == 0) fail(msh::unsupported_type_message(type), at);
+      if (n > total - done)
+        fail(fmt::format("element blocks hold more elements than the {} the $Elements header declares", total), at);
+      bc.check_count(n, sz * (1 + static_cast<std::uint64_t>(nn)), "elements in block");
+      for (std::uint64_t e = 0; e < n; ++e) {
+        const std::size_t eat = bc.offset();
+        const std::uint64_t tag = size_value(bc);
+        for (int j = 0; j < nn; ++j) {
+          const std::uint64_t t = size_value(bc);
+          nodes[j] = node_index(t, static_cast<std::int64_t>(tag), eat);
+        }
+        add_cell(type, std::span<const index_t>(nodes.data(), nn), entity, 0, dim, eat);
+      }
+      done += n;
+    }
+    tc_.seek(bc.offset());
+  }
+  if (done != total) fail(fmt::format("the $Elements header declares {} elements, its blocks hold {}", total, done));
+}
+
+MeshArrays MshReader::read() {
+  if (tc_.at_end()) fail("empty file: expected $MeshFormat");
+  if (tc_.token() != "$MeshFormat") fail("not a Gmsh MSH file: expected $MeshFormat first");
+  read_format();
+  while (!tc_.at_end()) {
+    const std::string_view t = tc_.token();
+    if (t.size() < 2 || t[0] != '$') fail(fmt::format("expected a section header ($Name), found '{}'", shown(t)));
+    const std::string_view section = t.substr(1);
+    if (section.starts_with("End")) fail(fmt::format("'{}' without its opening section", shown(t)));
+    if (section == "MeshFormat") fail("second $MeshFormat section");
+    if (section == "Nodes") {
+      if (have_nodes_) fail("second $Nodes section");
+      if (major_ == 2) read_nodes_v2();
+      else read_nodes_v4();
+      expect_end(section);
+    } else if (section == "Elements") {
+      if (have_elements_) fail("second $Elements section");
+      if (!have_nodes_) fail("$Elements before $Nodes");
+      if (major_ == 2) read_elements_v2();
+      else read_elements_v4();
+      have_elements_ = true;
+      expect_end(section);
+    } else if (section == "Entities" && major_ == 4) {
+      if (have_entities_) fail("second $Entities section");
+      read_entities_v4();
+      expect_end(section);
+    } else {
+      skip_section(section);
+    }
+  }
+  if (major_ == 4) {
+    for (std::size_t c = 0; c < physical_.size(); ++c) {
+      auto it = entity_physical_.find({entity_dim_[c], geometrical_[c]});
+      physical_[c] = it == entity_physical_.end() ? 0 : it->second;
+    }
+  }
+  mesh_.cell_data["gmsh:geometrical"] = std::move(geometrical_);
+  mesh_.cell_data["gmsh:physical"] = std::move(physical_);
+  return std::move(mesh_);
+}
+
+}  // namespace
+
+MeshArrays parse_msh(std::string_view data, const std::string& name) { return MshReader(data, name).read(); }
+
+}  // namespace nhmd::io
