@@ -1,0 +1,53 @@
+// The catalogue of generator kinds behind `nhmd generate KIND`: targets, tools, and insertion
+// cases (target + tool: the paper's examples and the edge cases). One table, so the CLI, the
+// corpus and the tests all see the same kinds with the same parameters.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "mesh/mesh_arrays.hpp"
+
+namespace nhmd::gen {
+
+/// Options of `nhmd generate`; each kind reads the ones it lists and has its own defaults.
+struct Params {
+  std::uint64_t seed = 1;
+  std::optional<std::array<double, 3>> lo, hi;  // box corners
+  std::optional<std::array<int, 3>> cells;      // cells per axis
+  std::optional<double> jitter;                 // interior node jitter, fraction of a cell (<= 0.1)
+  std::optional<int> split;                     // tet-box: 5 or 6
+  std::optional<double> radius, inner_radius, length;
+  std::optional<std::array<double, 3>> center;  // ball/shell centre, cylinder base centre
+  std::optional<int> axis;                      // 0, 1, 2 (x, y, z)
+  std::optional<int> subdivisions, block, rings, layers, around, spacing;
+  /// Applied last to every mesh of the kind: "none", "rotate" (seeded exact rational
+  /// rotation about the centre of the first mesh's box) or "translate" (seeded shift).
+  std::string transform = "none";
+};
+
+enum class Role : std::uint8_t { target, tool, insertion_case };
+
+struct Generated {
+  MeshArrays mesh;                 // the target for a case
+  std::optional<MeshArrays> tool;  // set for cases only
+};
+
+struct Kind {
+  std::string_view name;
+  Role role;
+  std::string_view summary;  // one line: what it makes and what is special about it
+  std::string_view options;  // the Params it reads, e.g. "--cells --lo --hi --jitter"
+  Generated (*make)(const Params&);
+};
+
+[[nodiscard]] std::span<const Kind> all_kinds();
+/// nullptr if there is no kind of that name.
+[[nodiscard]] const Kind* find_kind(std::string_view name);
+/// Runs the kind and applies p.transform. Throws std::invalid_argument for bad parameters.
+[[nodiscard]] Generated generate(const Kind& kind, const Params& p);
+
+}  // namespace nhmd::gen
