@@ -15,5 +15,6 @@ Command add_info(CLI::App& root);
 Command add_convert(CLI::App& root);
 Command add_demo(CLI::App& root);
 Command add_insert(CLI::App& root);
+Command add_generate(CLI::App& root);
 
 }  // namespace nhmd::cli

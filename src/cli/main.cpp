@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   commands.push_back(cli::add_convert(root));
   commands.push_back(cli::add_demo(root));
   commands.push_back(cli::add_insert(root));
+  commands.push_back(cli::add_generate(root));
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
