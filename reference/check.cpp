@@ -1,0 +1,123 @@
+// check.hpp: runs the oracles and formats their verdicts. Plain C++.
+#include "reference/check.hpp"
+
+#include <chrono>
+#include <fmt/format.h>
+
+#include "reference/conformity.hpp"
+#include "reference/insertion.hpp"
+#include "reference/overlap.hpp"
+#include "reference/validity.hpp"
+
+namespace nhmd::ref {
+namespace {
+template <class F>
+void timed(CheckReport& r, F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  r.verdicts.push_back(f());
+  r.seconds[r.verdicts.back().oracle] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+CheckReport check_mesh(const MeshArrays& m) {
+  validate_arrays(m, "mesh to check");
+  CheckReport r;
+  timed(r, [&] { return check_validity(m); });
+  timed(r, [&] { return check_conformity(m); });
+  timed(r, [&] { return check_overlap(m); });
+  return r;
+}
+
+CheckReport check_insertion_output(const MeshArrays& out, const MeshArrays& target, const MeshArrays& tool) {
+  validate_arrays(target, "target");
+  validate_arrays(tool, "tool");
+  CheckReport r = check_mesh(out);
+  timed(r, [&] { return check_insertion(out, target, tool); });
+  return r;
+}
+
+std::string summary_text(const CheckReport& r) {
+  std::string s;
+  for (const Verdict& v : r.verdicts) {
+    s += fmt::format("{:<11} {}  {} violation(s)", v.oracle + ":", v.passed() ? "PASS" : "FAIL", v.violations);
+    for (const auto& [k, n] : v.counts) s += fmt::format(", {} {}", k, n);
+    for (const auto& [k, x] : v.measures) s += fmt::format("; {} {:.6g}", k, x);
+    const auto t = r.seconds.find(v.oracle);
+    if (t != r.seconds.end()) s += fmt::format("  ({:.2f} s)", t->second);
+    s += "\n";
+    for (const auto& n : v.notes) s += fmt::format("  note: {}\n", n);
+    for (std::size_t i = 0; i < v.offenders.size() && i < 5; ++i) s += fmt::format("  {}\n", v.offenders[i].detail);
+  }
+  s += r.passed() ? "check: PASS\n" : "check: FAIL\n";
+  return s;
+}
+
+nlohmann::json to_json(const CheckReport& r) {
+  nlohmann::json j;
+  j["schema"] = "nhmd-check";
+  j["schema_version"] = check_schema_version;
+  j["passed"] = r.passed();
+  j["oracles"] = nlohmann::json::array();
+  for (const Verdict& v : r.verdicts) {
+    nlohmann::json o;
+    o["oracle"] = v.oracle;
+    o["passed"] = v.passed();
+    o["violations"] = v.violations;
+    o["counts"] = v.counts;
+    o["measures"] = v.measures;
+    o["notes"] = v.notes;
+    const auto t = r.seconds.find(v.oracle);
+    o["seconds"] = t == r.seconds.end() ? 0.0 : t->second;
+    o["offenders"] = nlohmann::json::array();
+    for (const Offender& f : v.offenders)
+      o["offenders"].push_back({{"kind", f.kind}, {"cells", f.cells}, {"nodes", f.nodes}, {"face", f.face},
+                                {"points", f.points}, {"detail", f.detail}});
+    j["oracles"].push_back(o);
+  }
+  return j;
+}
+
+MeshArrays violations_mesh(const MeshArrays& m, const CheckReport& r) {
+  MeshArrays out;
+  out.points = m.points;
+  auto& oracle = out.cell_data["oracle"];
+  auto& offender = out.cell_data["offender"];
+  auto& role = out.cell_data["role"];
+  auto tag = [&](std::size_t vi, std::size_t oi, int ro) {
+    oracle.push_back(static_cast<std::int64_t>(vi));
+    offender.push_back(static_cast<std::int64_t>(oi));
+    role.push_back(ro);
+  };
+  for (std::size_t vi = 0; vi < r.verdicts.size(); ++vi) {
+    const auto& offs = r.verdicts[vi].offenders;
+    for (std::size_t oi = 0; oi < offs.size(); ++oi) {
+      const Offender& f = offs[oi];
+      for (index_t c : f.cells) {
+        if (c >= m.num_cells()) continue;
+        out.add_cell(m.cell_types[c], m.cell(c));
+        tag(vi, oi, 0);
+      }
+      if (f.face.size() >= 2 && f.face.size() <= 4) {
+        const CellType t = f.face.size() == 2 ? CellType::line
+                           : f.face.size() == 3 ? CellType::triangle
+                                                : CellType::quadrilateral;
+        out.add_cell(t, f.face);
+        tag(vi, oi, 1);
+      }
+      for (index_t n : f.nodes) {
+        out.add_cell(CellType::line, {n, n});
+        tag(vi, oi, 2);
+      }
+      if (f.nodes.empty() && f.cells.empty())
+        for (const auto& p : f.points) {
+          out.points.push_back(p);
+          const index_t n = static_cast<index_t>(out.points.size() - 1);
+          out.add_cell(CellType::line, {n, n});
+          tag(vi, oi, 2);
+        }
+    }
+  }
+  return out;
+}
+
+}  // namespace nhmd::ref

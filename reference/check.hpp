@@ -1,0 +1,44 @@
+// The checker other implementations link (nhmd::reference) and `nhmd check` runs: all oracles
+// on an output mesh (validity, conformity, overlap; insertion too when target and tool are
+// given), with a one-line-per-oracle summary, a JSON report and a violations mesh.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh_arrays.hpp"
+#include "reference/verdict.hpp"
+
+namespace nhmd::ref {
+
+inline constexpr int check_schema_version = 1;
+
+struct CheckReport {
+  std::vector<Verdict> verdicts;   // validity, conformity, overlap[, insertion]
+  std::map<std::string, double> seconds;  // time per oracle
+  [[nodiscard]] bool passed() const {
+    for (const Verdict& v : verdicts)
+      if (!v.passed()) return false;
+    return true;
+  }
+};
+
+/// Validity, conformity and overlap of one mesh.
+[[nodiscard]] CheckReport check_mesh(const MeshArrays& mesh);
+/// The same plus the insertion oracle for output = insert(target, tool).
+[[nodiscard]] CheckReport check_insertion_output(const MeshArrays& output, const MeshArrays& target,
+                                                 const MeshArrays& tool);
+
+/// One line per oracle: PASS/FAIL, violations by kind, and its measures (min quality per type).
+[[nodiscard]] std::string summary_text(const CheckReport& r);
+/// {"schema": "nhmd-check", "schema_version": 1, "passed", "oracles": [{"oracle", "passed",
+///  "violations", "counts", "measures", "notes", "seconds", "offenders": [{"kind", "cells",
+///  "nodes", "face", "points", "detail"}]}]}; offenders are the first ones of each oracle.
+[[nodiscard]] nlohmann::json to_json(const CheckReport& r);
+/// The offenders as a mesh for ParaView: the offending cells (copied), faces (as 2D cells or
+/// lines) and nodes (as zero-length lines), with cell data "oracle" (index in r.verdicts),
+/// "offender" (index in that oracle's offenders) and "role" (0 cell, 1 face, 2 node/point).
+[[nodiscard]] MeshArrays violations_mesh(const MeshArrays& checked, const CheckReport& r);
+
+}  // namespace nhmd::ref

@@ -1,0 +1,16 @@
+// Conformity oracle: faces of 3D cells matched by sorted node ids (at most two cells, opposite
+// orientation, a quad never met by triangles); hanging nodes and coincident unmerged nodes
+// (exact CGAL predicates, box_intersection_d); for surfaces, edge sharing and non-manifold edges.
+#pragma once
+#include "mesh/mesh_arrays.hpp"
+#include "reference/verdict.hpp"
+
+namespace nhmd::ref {
+
+/// Violation kinds: face_shared_by_more_than_two, face_same_orientation, quad_met_by_triangles,
+/// hanging_node, coincident_nodes. Measures (information, not violations): boundary_faces,
+/// interior_faces, surface_boundary_edges, surface_manifold_edges, surface_non_manifold_edges,
+/// surface_inconsistent_edges (2D cells sharing an edge with the same orientation).
+[[nodiscard]] Verdict check_conformity(const MeshArrays& mesh);
+
+}  // namespace nhmd::ref

@@ -1,0 +1,271 @@
+// Insertion oracle (see insertion.hpp): plain C++ over the inside oracle (CGAL) and TetGen.
+#include "reference/insertion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fmt/format.h>
+#include <map>
+#include <unordered_map>
+
+#include "reference/faces.hpp"
+#include "reference/inside.hpp"
+#include "reference/origin.hpp"
+#include "reference/tetgen_wrap.hpp"
+
+namespace nhmd::ref {
+namespace {
+using P = std::array<double, 3>;
+
+struct PointHash {
+  std::size_t operator()(const P& p) const noexcept {
+    std::uint64_t h = 0x9E3779B97F4A7C15ull;
+    for (double x : p) {
+      std::uint64_t b;
+      std::memcpy(&b, &x, 8);
+      h = (h ^ b) * 0x100000001B3ull;
+      h ^= h >> 29;
+    }
+    return h;
+  }
+};
+
+double tet6(const P& a, const P& b, const P& c, const P& d) {
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+}
+
+/// Volume enclosed by outward triangles (divergence theorem, reference point = first vertex).
+double enclosed_volume(const std::vector<P>& pts, const std::vector<std::array<index_t, 3>>& tris) {
+  if (tris.empty()) return 0;
+  const P o = pts[tris[0][0]];
+  double v = 0;
+  for (const auto& t : tris) v += tet6(o, pts[t[0]], pts[t[1]], pts[t[2]]);
+  return v / 6;
+}
+
+std::vector<P> sorted_coords(const MeshArrays& m, const std::array<index_t, 4>& f) {
+  std::vector<P> k;
+  for (index_t n : f)
+    if (n != invalid_index) k.push_back(m.points[n]);
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+Offender face_offender(const char* kind, const std::vector<P>& pts, std::string detail) {
+  Offender o;
+  o.kind = kind;
+  o.points = pts;
+  o.detail = std::move(detail);
+  return o;
+}
+
+MeshArrays only_cells(const MeshArrays& m, const std::vector<std::size_t>& cells) {
+  MeshArrays s;
+  s.points = m.points;
+  for (std::size_t c : cells) s.add_cell(m.cell_types[c], m.cell(c));
+  return s;
+}
+
+void check_tool_kept(const MeshArrays& out, const MeshArrays& tool, Verdict& v,
+                     const std::unordered_map<P, index_t, PointHash>& out_node) {
+  std::map<std::pair<int, std::vector<index_t>>, std::vector<std::size_t>> by_nodes;
+  for (std::size_t c = 0; c < out.num_cells(); ++c) {
+    std::vector<index_t> k(out.cell(c).begin(), out.cell(c).end());
+    std::sort(k.begin(), k.end());
+    by_nodes[{static_cast<int>(out.cell_types[c]), k}].push_back(c);
+  }
+  for (std::size_t c = 0; c < tool.num_cells(); ++c) {
+    std::vector<index_t> mapped;
+    bool all = true;
+    for (index_t n : tool.cell(c)) {
+      const auto it = out_node.find(tool.points[n]);
+      if (it == out_node.end()) {
+        all = false;
+        break;
+      }
+      mapped.push_back(it->second);
+    }
+    bool found = false;
+    if (all) {
+      std::vector<index_t> k = mapped;
+      std::sort(k.begin(), k.end());
+      const auto it = by_nodes.find({static_cast<int>(tool.cell_types[c]), k});
+      if (it != by_nodes.end())
+        for (std::size_t oc : it->second) found = found || std::equal(mapped.begin(), mapped.end(), out.cell(oc).begin());
+    }
+    if (found) continue;
+    Offender o;
+    o.kind = "tool_cell_missing";
+    for (index_t n : tool.cell(c)) o.points.push_back(tool.points[n]);
+    o.detail = fmt::format("tool {} {} has no output cell with the same node coordinates in the same order{}",
+                           name(tool.cell_types[c]), c, all ? "" : " (a node's coordinates are not in the output)");
+    v.add(std::move(o));
+  }
+}
+
+void check_gap(const MeshArrays& out, Verdict& v) {
+  const auto it = out.cell_data.find(origin::cell_data_name);
+  if (it == out.cell_data.end()) {
+    v.notes.push_back("no \"origin\" cell data: the filled gap was not checked");
+    return;
+  }
+  std::vector<std::size_t> filler;
+  for (std::size_t c = 0; c < out.num_cells(); ++c)
+    if (it->second[c] == origin::filler && dimension(out.cell_types[c]) == 3) filler.push_back(c);
+  v.measures["filler_cells"] = static_cast<double>(filler.size());
+  if (filler.empty()) {
+    v.notes.push_back("no 3D filler cells: the filled gap was not checked");
+    return;
+  }
+  const MeshArrays gap = only_cells(out, filler);
+  const auto tris = triangulate(boundary_faces(gap));
+  // Closed: every directed edge is matched by its reverse, once.
+  std::map<std::pair<index_t, index_t>, int> edges;
+  for (const auto& t : tris)
+    for (int k = 0; k < 3; ++k) {
+      const index_t a = t[k], b = t[(k + 1) % 3];
+      edges[{std::min(a, b), std::max(a, b)}] += a < b ? 1 : -1;
+    }
+  std::size_t open = 0;
+  for (const auto& [e, n] : edges)
+    if (n != 0) {
+      ++open;
+      v.add(face_offender("gap_boundary_open", {out.points[e.first], out.points[e.second]},
+                          fmt::format("edge {}-{} of the filled gap's boundary is not closed", e.first, e.second)));
+    }
+  const double filler_volume = volume_of_3d_cells(gap);
+  v.measures["filler_volume"] = filler_volume;
+  if (open > 0) return;
+  tetgen::Plc plc;
+  std::vector<index_t> remap(out.num_points(), invalid_index);
+  for (const auto& t : tris) {
+    std::array<index_t, 3> r;
+    for (int k = 0; k < 3; ++k) {
+      if (remap[t[k]] == invalid_index) {
+        remap[t[k]] = static_cast<index_t>(plc.points.size());
+        plc.points.push_back(out.points[t[k]]);
+      }
+      r[k] = remap[t[k]];
+    }
+    plc.triangles.push_back(r);
+  }
+  const auto rep = tetgen::detect_self_intersections(plc);
+  v.measures["gap_intersecting_pairs"] = static_cast<double>(rep.intersecting_pairs);
+  if (rep.intersecting_pairs > 0) {
+    v.add(face_offender("gap_boundary_self_intersecting", {},
+                        fmt::format("TetGen -d: {} pairs of faces of the filled gap's boundary intersect",
+                                    rep.intersecting_pairs)));
+    return;
+  }
+  std::vector<std::array<double, 4>> seeds;
+  for (std::size_t c : filler) {
+    if (seeds.size() >= 2000) break;
+    std::array<double, 4> s{0, 0, 0, 1};
+    const auto n = out.cell(c);
+    for (index_t i : n)
+      for (int k = 0; k < 3; ++k) s[k] += out.points[i][k] / static_cast<double>(n.size());
+    seeds.push_back(s);
+  }
+  try {
+    const auto tm = tetgen::tetrahedralize(plc, "pQAYM", seeds);
+    double tv = 0;
+    for (std::size_t t = 0; t < tm.tets.size(); ++t)
+      if (!tm.attributes.empty() && tm.attributes[t] == 1)
+        tv += std::abs(tet6(tm.points[tm.tets[t][0]], tm.points[tm.tets[t][1]], tm.points[tm.tets[t][2]],
+                            tm.points[tm.tets[t][3]])) / 6;
+    v.measures["gap_tetgen_volume"] = tv;
+    if (std::abs(tv - filler_volume) > 1e-9 * std::max(std::abs(filler_volume), 1e-300))
+      v.add(face_offender("gap_volume_mismatch", {},
+                          fmt::format("TetGen's gap volume {} differs from the filler cells' volume {}", tv,
+                                      filler_volume)));
+  } catch (const std::exception& e) {
+    v.add(face_offender("gap_tetgen_failed", {}, e.what()));
+  }
+}
+}  // namespace
+
+double volume_of_3d_cells(const MeshArrays& m) {
+  double v = 0;
+  for (std::size_t c = 0; c < m.num_cells(); ++c) {
+    const RefCell rc = ref_cell(m.cell_types[c]);
+    if (rc.dim != 3) continue;
+    const auto n = m.cell(c);
+    const P& o = m.points[n[0]];
+    for (const RefFace& f : rc.faces) {
+      if (f.size == 3) {
+        v += tet6(o, m.points[n[f.n[0]]], m.points[n[f.n[1]]], m.points[n[f.n[2]]]);
+        continue;
+      }
+      const std::array<index_t, 4> ids{n[f.n[0]], n[f.n[1]], n[f.n[2]], n[f.n[3]]};
+      for (const auto& t : quad_split(ids)) v += tet6(o, m.points[ids[t[0]]], m.points[ids[t[1]]], m.points[ids[t[2]]]);
+    }
+  }
+  return v / 6;
+}
+
+Verdict check_insertion(const MeshArrays& out, const MeshArrays& target, const MeshArrays& tool) {
+  Verdict v;
+  v.oracle = "insertion";
+  std::unordered_map<P, index_t, PointHash> out_node;
+  for (std::size_t i = 0; i < out.num_points(); ++i) out_node.emplace(out.points[i], static_cast<index_t>(i));
+  check_tool_kept(out, tool, v, out_node);
+
+  // Nodes strictly inside the tool.
+  const Surface surface = tool_surface(tool);
+  const CgalInside inside(surface);
+  std::unordered_map<P, char, PointHash> tool_pts;
+  for (const auto& p : tool.points) tool_pts.emplace(p, 1);
+  std::vector<char> used(out.num_points(), 0);
+  for (index_t n : out.connectivity) used[n] = 1;
+  for (std::size_t i = 0; i < out.num_points(); ++i) {
+    if (!used[i] || tool_pts.count(out.points[i])) continue;
+    if (inside.side(out.points[i]) != Side::inside) continue;
+    Offender o;
+    o.kind = "node_inside_tool";
+    o.nodes = {static_cast<index_t>(i)};
+    o.points = {out.points[i]};
+    o.detail = fmt::format("output node {} is not a tool node and lies strictly inside the tool", i);
+    v.add(std::move(o));
+  }
+
+  // Boundary: O's = T's (+ the tool shell when the tool is a surface in a volume target).
+  const bool tool_is_volume = tool.dimension() == 3;
+  if (target.dimension() == 3) {
+    std::map<std::vector<P>, int> balance;
+    for (const auto& f : boundary_faces(out)) ++balance[sorted_coords(out, f)];
+    for (const auto& f : boundary_faces(target)) --balance[sorted_coords(target, f)];
+    if (!tool_is_volume)
+      for (std::size_t c = 0; c < tool.num_cells(); ++c)
+        if (dimension(tool.cell_types[c]) == 2) {
+          const auto n = tool.cell(c);
+          --balance[sorted_coords(tool, {n[0], n[1], n[2], n.size() == 4 ? n[3] : invalid_index})];
+        }
+    for (const auto& [k, n] : balance) {
+      if (n > 0)
+        v.add(face_offender("unexpected_boundary_face", k,
+                            "a boundary face of the output is neither on the target's boundary nor a tool face"));
+      else if (n < 0)
+        v.add(face_offender("missing_boundary_face", k,
+                            "a boundary face of the target (or a tool shell face) is not on the output's boundary"));
+    }
+    // Volume balance.
+    const double vo = volume_of_3d_cells(out), vt = volume_of_3d_cells(target);
+    const double vs = tool_is_volume ? 0.0 : std::abs(enclosed_volume(surface.points, surface.triangles));
+    v.measures["volume_output"] = vo;
+    v.measures["volume_target"] = vt;
+    v.measures["volume_expected"] = vt - vs;
+    if (std::abs(vo - (vt - vs)) > 1e-9 * std::max(std::abs(vt), 1e-300))
+      v.add(face_offender("volume_mismatch", {},
+                          fmt::format("output volume {} but target volume {} minus enclosed tool volume {} = {}", vo,
+                                      vt, vs, vt - vs)));
+  } else {
+    v.notes.push_back("target is not a volume mesh: boundary and volume balance not checked");
+  }
+  check_gap(out, v);
+  return v;
+}
+
+}  // namespace nhmd::ref

@@ -1,0 +1,105 @@
+// Validity oracle (see validity.hpp). The only CGAL used here is the filtered exact
+// orientation/collinearity predicates of Epick.
+#include "reference/validity.hpp"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+
+#include "reference/cell_tables.hpp"
+
+namespace nhmd::ref {
+namespace {
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P3 = K::Point_3;
+
+P3 pt(const std::array<double, 3>& p) { return {p[0], p[1], p[2]}; }
+
+/// det of the three unit edge vectors at a corner (1 for an orthonormal corner, <= 0 if bad).
+double scaled_corner(const std::array<double, 3>& c, const std::array<double, 3>& a,
+                     const std::array<double, 3>& b, const std::array<double, 3>& d) {
+  std::array<std::array<double, 3>, 3> e;
+  const std::array<double, 3>* q[3] = {&a, &b, &d};
+  for (int i = 0; i < 3; ++i) {
+    double n = 0;
+    for (int k = 0; k < 3; ++k) {
+      e[i][k] = (*q[i])[k] - c[k];
+      n += e[i][k] * e[i][k];
+    }
+    n = std::sqrt(n);
+    if (n == 0) return 0;
+    for (int k = 0; k < 3; ++k) e[i][k] /= n;
+  }
+  return e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) - e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+         e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+}
+}  // namespace
+
+int cgal_orientation(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c,
+                     const std::array<double, 3>& d) {
+  return static_cast<int>(CGAL::orientation(pt(a), pt(b), pt(c), pt(d)));
+}
+
+Verdict check_validity(const MeshArrays& m) {
+  Verdict v;
+  v.oracle = "validity";
+  std::array<double, 7> min_q;
+  min_q.fill(std::numeric_limits<double>::infinity());
+  std::array<std::size_t, 7> n_type{};
+  for (std::size_t c = 0; c < m.num_cells(); ++c) {
+    const CellType t = m.cell_types[c];
+    const RefCell rc = ref_cell(t);
+    const auto nodes = m.cell(c);
+    const auto P = [&](int local) -> const std::array<double, 3>& { return m.points[nodes[local]]; };
+    ++n_type[static_cast<int>(t)];
+    if (rc.dim == 3) {
+      double q = std::numeric_limits<double>::infinity();
+      for (const CornerTet& ct : rc.corners) {
+        const int s = cgal_orientation(P(ct[0]), P(ct[1]), P(ct[2]), P(ct[3]));
+        if (s <= 0) {
+          Offender o;
+          o.kind = s == 0 ? "degenerate_corner" : "negative_corner";
+          o.cells = {static_cast<index_t>(c)};
+          for (int k = 0; k < 4; ++k) {
+            o.nodes.push_back(nodes[ct[k]]);
+            o.points.push_back(P(ct[k]));
+          }
+          o.detail = fmt::format("{} {}: corner tet at local node {} is {}", name(t), c, ct[0],
+                                 s == 0 ? "flat" : "inverted");
+          v.add(std::move(o));
+        }
+        q = std::min(q, rc.jacobian_scale * scaled_corner(P(ct[0]), P(ct[1]), P(ct[2]), P(ct[3])));
+      }
+      min_q[static_cast<int>(t)] = std::min(min_q[static_cast<int>(t)], q);
+    } else {
+      // Lower-dimensional cells have no orientation in 3D; they are invalid only if degenerate.
+      bool degenerate = false;
+      if (t == CellType::line) {
+        degenerate = P(0) == P(1);
+      } else {
+        const int k = rc.nodes;
+        for (int i = 0; i < k && !degenerate; ++i)
+          degenerate = CGAL::collinear(pt(P((i + k - 1) % k)), pt(P(i)), pt(P((i + 1) % k)));
+      }
+      if (degenerate) {
+        Offender o;
+        o.kind = "degenerate_cell";
+        o.cells = {static_cast<index_t>(c)};
+        for (index_t n : nodes) {
+          o.nodes.push_back(n);
+          o.points.push_back(m.points[n]);
+        }
+        o.detail = fmt::format("{} {} has collinear or coincident corners", name(t), c);
+        v.add(std::move(o));
+      }
+    }
+  }
+  for (CellType t : all_cell_types)
+    if (dimension(t) == 3 && n_type[static_cast<int>(t)] > 0)
+      v.measures[fmt::format("min_scaled_jacobian.{}", name(t))] = min_q[static_cast<int>(t)];
+  return v;
+}
+
+}  // namespace nhmd::ref

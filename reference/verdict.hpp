@@ -1,0 +1,41 @@
+// What an oracle returns: pass/fail, violation counts by kind, measurements, and the first
+// offenders with their evidence (cell ids, node ids, face nodes, coordinates).
+#pragma once
+#include <array>
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mesh/index.hpp"
+
+namespace nhmd::ref {
+
+struct Offender {
+  std::string kind;                          // e.g. "negative_corner", "hanging_node"
+  std::vector<index_t> cells;                // cell ids of the checked mesh (file order)
+  std::vector<index_t> nodes;                // node ids
+  std::vector<index_t> face;                 // nodes of an offending face, if any
+  std::vector<std::array<double, 3>> points; // coordinates: of the nodes, or witness points
+  std::string detail;
+};
+
+struct Verdict {
+  std::string oracle;                        // validity, conformity, overlap, insertion, inside
+  std::size_t violations = 0;
+  std::map<std::string, std::size_t> counts; // violations by kind
+  std::map<std::string, double> measures;    // informative numbers (min quality, volumes, ...)
+  std::vector<Offender> offenders;           // the first max_offenders violations
+  std::vector<std::string> notes;            // what was skipped and why
+  std::size_t max_offenders = 100;
+
+  [[nodiscard]] bool passed() const { return violations == 0; }
+  /// Records one violation (counted always, kept as evidence while fewer than max_offenders).
+  void add(Offender o) {
+    ++violations;
+    ++counts[o.kind];
+    if (offenders.size() < max_offenders) offenders.push_back(std::move(o));
+  }
+};
+
+}  // namespace nhmd::ref

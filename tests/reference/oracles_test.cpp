@@ -1,0 +1,172 @@
+// Each oracle flags the mesh that breaks its property, and only that one (the others raise no
+// false alarm); valid meshes pass every oracle.
+#include <gtest/gtest.h>
+
+#include "generators/box.hpp"
+#include "mesh_cases.hpp"
+#include "reference/check.hpp"
+#include "reference/conformity.hpp"
+#include "reference/overlap.hpp"
+#include "reference/validity.hpp"
+
+namespace nhmd::test {
+namespace {
+using ref::Verdict;
+
+struct Outcome {
+  Verdict validity, conformity, overlap;
+};
+Outcome run(const MeshArrays& m) { return {ref::check_validity(m), ref::check_conformity(m), ref::check_overlap(m)}; }
+
+std::size_t count(const Verdict& v, const std::string& kind) {
+  const auto it = v.counts.find(kind);
+  return it == v.counts.end() ? 0 : it->second;
+}
+
+std::string why(const Verdict& v) {
+  std::string s = v.oracle + ":";
+  for (const auto& o : v.offenders) s += " [" + o.detail + "]";
+  return s;
+}
+
+TEST(Oracles, ValidMeshesPassEverything) {
+  for (const MeshArrays& m : {unit_hex(), gen::hex_box({{0, 0, 0}, {1, 2, 3}, {3, 4, 5}}), hybrid_box()}) {
+    const Outcome o = run(m);
+    EXPECT_TRUE(o.validity.passed()) << why(o.validity);
+    EXPECT_TRUE(o.conformity.passed()) << why(o.conformity);
+    EXPECT_TRUE(o.overlap.passed()) << why(o.overlap);
+  }
+  const Outcome o = run(hybrid_box());
+  EXPECT_DOUBLE_EQ(o.validity.measures.at("min_scaled_jacobian.hexahedron"), 1.0);
+  EXPECT_GT(o.validity.measures.at("min_scaled_jacobian.wedge"), 0.0);
+  EXPECT_GT(o.validity.measures.at("min_scaled_jacobian.pyramid"), 0.0);
+  EXPECT_GT(o.validity.measures.at("min_scaled_jacobian.tetra"), 0.0);
+  EXPECT_EQ(o.conformity.measures.at("boundary_faces"), 5 + 3 + 3 + 2 + 4);  // hex, prisms, tets, pyramids
+}
+
+TEST(Oracles, InvertedHexIsInvalidOnly) {
+  Builder b;  // top and bottom swapped: every corner tet is negative
+  b.cell(CellType::hexahedron, {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
+  const Outcome o = run(b.m);
+  EXPECT_EQ(count(o.validity, "negative_corner"), 8u);
+  EXPECT_TRUE(o.conformity.passed()) << why(o.conformity);
+  EXPECT_TRUE(o.overlap.passed()) << why(o.overlap);
+}
+
+TEST(Oracles, SingleFoldedCornerIsInvalidOnly) {
+  MeshArrays m = unit_hex();
+  m.points[m.cell(0)[0]] = {0.6, 0.6, 0.6};  // beyond the plane of its three neighbours
+  const Outcome o = run(m);
+  ASSERT_EQ(o.validity.violations, 1u) << why(o.validity);
+  EXPECT_EQ(o.validity.offenders[0].nodes[0], m.cell(0)[0]);
+  EXPECT_LT(o.validity.measures.at("min_scaled_jacobian.hexahedron"), 0.0);
+  EXPECT_TRUE(o.conformity.passed()) << why(o.conformity);
+  EXPECT_TRUE(o.overlap.passed()) << why(o.overlap);
+}
+
+TEST(Oracles, QuadFaceMetByTwoTrianglesIsNonConformingOnly) {
+  Builder b;
+  b.hex({0, 0, 0}, {1, 1, 1});
+  const std::array<double, 3> apex{2, 0.5, 0.5};
+  b.cell(CellType::tetrahedron, {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, apex});
+  b.cell(CellType::tetrahedron, {{1, 0, 0}, {1, 1, 1}, {1, 0, 1}, apex});
+  const Outcome o = run(b.m);
+  EXPECT_TRUE(o.validity.passed()) << why(o.validity);
+  EXPECT_EQ(o.conformity.violations, 1u) << why(o.conformity);
+  EXPECT_EQ(count(o.conformity, "quad_met_by_triangles"), 1u);
+  EXPECT_EQ(o.conformity.offenders.at(0).cells.size(), 3u);
+  EXPECT_TRUE(o.overlap.passed()) << why(o.overlap);
+}
+
+TEST(Oracles, HangingNodesFromARefinedCell) {
+  Builder b;  // [0,1]^3 refined 2x2x2 beside an unrefined [1,2]x[0,1]^2
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i) b.hex({i * 0.5, j * 0.5, k * 0.5}, {i * 0.5 + 0.5, j * 0.5 + 0.5, k * 0.5 + 0.5});
+  b.hex({1, 0, 0}, {2, 1, 1});
+  const Outcome o = run(b.m);
+  EXPECT_TRUE(o.validity.passed()) << why(o.validity);
+  EXPECT_EQ(count(o.conformity, "hanging_node"), 5u) << why(o.conformity);  // 4 on edges, 1 on the face
+  EXPECT_EQ(o.conformity.violations, 5u);
+  EXPECT_TRUE(o.overlap.passed()) << why(o.overlap);
+}
+
+TEST(Oracles, SmallTetFloatingInsideAHexOverlapsOnly) {
+  Builder b;
+  b.hex({0, 0, 0}, {1, 1, 1});
+  b.cell(CellType::tetrahedron, {{0.4, 0.4, 0.4}, {0.6, 0.4, 0.4}, {0.4, 0.6, 0.4}, {0.4, 0.4, 0.6}});
+  const Outcome o = run(b.m);
+  EXPECT_TRUE(o.validity.passed()) << why(o.validity);
+  EXPECT_TRUE(o.conformity.passed()) << why(o.conformity);
+  ASSERT_EQ(o.overlap.violations, 1u);
+  EXPECT_EQ(o.overlap.offenders[0].cells, (std::vector<index_t>{0, 1}));
+}
+
+TEST(Oracles, DuplicatedCellBreaksConformityAndOverlap) {
+  MeshArrays m = gen::hex_box({{0, 0, 0}, {2, 1, 1}, {2, 1, 1}});
+  m.add_cell(CellType::hexahedron, m.cell(0));
+  const Outcome o = run(m);
+  EXPECT_TRUE(o.validity.passed()) << why(o.validity);
+  EXPECT_EQ(count(o.conformity, "face_same_orientation"), 5u) << why(o.conformity);
+  EXPECT_EQ(count(o.conformity, "face_shared_by_more_than_two"), 1u);
+  ASSERT_EQ(o.overlap.violations, 1u);
+  EXPECT_EQ(o.overlap.offenders[0].cells, (std::vector<index_t>{0, 2}));
+}
+
+TEST(Oracles, PrismsInVtkOrderAreInvalidOnly) {
+  MeshArrays m = hybrid_box();
+  for (std::size_t c = 0; c < m.num_cells(); ++c)
+    if (m.cell_types[c] == CellType::prism) {
+      auto* n = m.connectivity.data() + m.offsets[c];
+      std::swap(n[1], n[2]);  // internal -> VTK wedge order, read as if it were internal
+      std::swap(n[4], n[5]);
+    }
+  const Outcome o = run(m);
+  EXPECT_EQ(count(o.validity, "negative_corner"), 12u) << why(o.validity);
+  EXPECT_EQ(o.validity.violations, 12u);
+  EXPECT_LT(o.validity.measures.at("min_scaled_jacobian.wedge"), 0.0);
+  EXPECT_GT(o.validity.measures.at("min_scaled_jacobian.hexahedron"), 0.0);
+  // The swapped prisms face their neighbours the wrong way: the faces they share with the hex
+  // and the pyramid keep the same orientation as those cells' faces.
+  EXPECT_EQ(count(o.conformity, "face_same_orientation"), 2u) << why(o.conformity);
+  EXPECT_TRUE(o.overlap.passed()) << why(o.overlap);
+}
+
+TEST(Oracles, CoincidentUnmergedNodesAreACrack) {
+  Builder b;
+  b.hex({0, 0, 0}, {1, 1, 1});
+  b.ids.clear();  // the second hex gets its own nodes, four of them equal to the first's
+  b.hex({1, 0, 0}, {2, 1, 1});
+  const Outcome o = run(b.m);
+  EXPECT_TRUE(o.validity.passed()) << why(o.validity);
+  EXPECT_EQ(count(o.conformity, "coincident_nodes"), 4u) << why(o.conformity);
+  EXPECT_EQ(o.conformity.violations, 4u);
+  EXPECT_TRUE(o.overlap.passed()) << why(o.overlap);
+}
+
+TEST(Oracles, OrientationSignConventionIsPinned) {
+  // The unit tet (0, e1, e2, e3) is positive: det(b-a, c-a, d-a) = +1.
+  EXPECT_EQ(ref::cgal_orientation({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}), 1);
+  EXPECT_EQ(ref::cgal_orientation({0, 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, 0, 1}), -1);
+  EXPECT_EQ(ref::cgal_orientation({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}), 0);
+}
+
+TEST(Oracles, CheckReportJsonAndViolationsMesh) {
+  Builder b;
+  b.hex({0, 0, 0}, {1, 1, 1});
+  b.cell(CellType::tetrahedron, {{0.4, 0.4, 0.4}, {0.6, 0.4, 0.4}, {0.4, 0.6, 0.4}, {0.4, 0.4, 0.6}});
+  const ref::CheckReport r = ref::check_mesh(b.m);
+  EXPECT_FALSE(r.passed());
+  const auto j = ref::to_json(r);
+  EXPECT_EQ(j["schema_version"], ref::check_schema_version);
+  EXPECT_EQ(j["oracles"][2]["oracle"], "overlap");
+  EXPECT_EQ(j["oracles"][2]["violations"], 1);
+  EXPECT_EQ(j["oracles"][2]["offenders"][0]["cells"][1], 1);
+  const MeshArrays v = ref::violations_mesh(b.m, r);
+  EXPECT_EQ(v.num_cells(), 2u);
+  validate_arrays(v, "violations");
+  EXPECT_NE(ref::summary_text(r).find("overlap:    FAIL"), std::string::npos) << ref::summary_text(r);
+}
+
+}  // namespace
+}  // namespace nhmd::test
