@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <bit>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -61,6 +62,34 @@ MeshArrays one_cell_of_each_type() {
     m.add_cell(cells[c].first, nodes);
   }
   return m;
+}
+
+::testing::AssertionResult same_mesh(const MeshArrays& a, const MeshArrays& b) {
+  if (a.points.size() != b.points.size())
+    return ::testing::AssertionFailure() << "point counts differ: " << a.points.size() << " vs " << b.points.size();
+  for (std::size_t i = 0; i < a.points.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      if (std::bit_cast<std::uint64_t>(a.points[i][k]) != std::bit_cast<std::uint64_t>(b.points[i][k]))
+        return ::testing::AssertionFailure() << fmt::format("point {} coordinate {} differs: {} vs {}", i, k,
+                                                            a.points[i][k], b.points[i][k]);
+  if (a.cell_types != b.cell_types) return ::testing::AssertionFailure() << "cell types differ";
+  if (a.offsets != b.offsets) return ::testing::AssertionFailure() << "cell offsets differ";
+  for (std::size_t i = 0; i < a.connectivity.size(); ++i)
+    if (a.connectivity[i] != b.connectivity[i])
+      return ::testing::AssertionFailure() << fmt::format("connectivity entry {} differs: {} vs {}", i, a.connectivity[i],
+                                                          b.connectivity[i]);
+  if (a.cell_data.size() != b.cell_data.size()) {
+    std::string ka, kb;
+    for (const auto& [k, v] : a.cell_data) ka += " '" + k + "'";
+    for (const auto& [k, v] : b.cell_data) kb += " '" + k + "'";
+    return ::testing::AssertionFailure() << "cell data names differ:" << ka << " vs" << kb;
+  }
+  for (const auto& [k, v] : a.cell_data) {
+    auto it = b.cell_data.find(k);
+    if (it == b.cell_data.end()) return ::testing::AssertionFailure() << "cell data '" << k << "' missing";
+    if (it->second != v) return ::testing::AssertionFailure() << "cell data '" << k << "' differs";
+  }
+  return ::testing::AssertionSuccess();
 }
 
 double signed_volume(const MeshArrays& m, std::size_t c) {

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "mesh/mesh_arrays.hpp"
 
 namespace nhmd::test {
@@ -19,6 +21,10 @@ namespace nhmd::test {
 /// coordinates are not integers and most are not exactly representable in decimal (0.1 etc.):
 /// good for bit-exact round trips. 32 nodes in all. No cell data.
 [[nodiscard]] MeshArrays one_cell_of_each_type();
+
+/// Success iff `a` and `b` hold the same points (compared bit for bit), cell types, offsets,
+/// connectivity and cell data; otherwise says where they first differ.
+[[nodiscard]] ::testing::AssertionResult same_mesh(const MeshArrays& a, const MeshArrays& b);
 
 /// Signed volume of 3D cell `c` in internal order (sum of tets from the cell centroid over the
 /// descriptor's outward faces, fanned from each face's first node); 0 for 2D and 1D cells.

@@ -1,0 +1,42 @@
+// VTK cell types and node orders, shared by the legacy .vtk and the XML .vtu readers/writers.
+// VTK orders nodes as Gmsh (our internal order) except the wedge: {0,2,1,3,5,4} either way.
+// Read policy: the 7 linear types; pixel (8) and voxel (11) become quad and hexahedron;
+// VTK_VERTEX (1) cells are dropped (Gmsh and meshio write them for physical points, and nhmd has
+// no point cells); every other type id is rejected with InputError.
+#pragma once
+#include <array>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "mesh/mesh_arrays.hpp"
+
+namespace nhmd::io {
+
+inline constexpr int vtk_vertex_id = 1;
+
+/// Human name of a VTK cell type id for messages ("quadratic triangle", "unknown").
+[[nodiscard]] std::string_view vtk_cell_type_name(std::int64_t id);
+
+/// Number of nodes a VTK cell of type `id` must have if nhmd reads it (vertex: 1), or -1 if
+/// nhmd does not read that type.
+[[nodiscard]] int vtk_cell_node_count(std::int64_t id);
+
+/// Throws InputError("<where>VTK cell type N (name) is not supported ...") unless nhmd reads
+/// VTK type `id`.
+void check_vtk_cell_type(std::int64_t id, const std::string& where);
+
+/// Appends a cell given in VTK order to `m` in internal order. Returns false (and appends
+/// nothing) for a VTK_VERTEX. Throws InputError prefixed by `where` for an unsupported type or
+/// a wrong node count. Node indices are not checked here.
+bool append_vtk_cell(MeshArrays& m, std::int64_t vtk_type, std::span<const index_t> vtk_nodes, const std::string& where);
+
+/// Nodes of cell `c` in VTK order; returns the node count.
+int vtk_cell_nodes(const MeshArrays& m, std::size_t c, std::array<index_t, 8>& out);
+
+/// Cell-data and array names are one token in legacy VTK: percent-encode blanks, '%' and
+/// control characters on write (as VTK 9 does), decode on read.
+[[nodiscard]] std::string vtk_encode_name(std::string_view name);
+[[nodiscard]] std::string vtk_decode_name(std::string_view token);
+
+}  // namespace nhmd::io
