@@ -25,7 +25,7 @@ foreach(area IN LISTS _areas)
     target_link_libraries(${exe} PRIVATE nhmd::reference)
     target_compile_definitions(${exe} PRIVATE NHMD_HAVE_REFERENCE=1)
   endif()
-  if(area STREQUAL "io" OR area STREQUAL "reference")
+  if(area STREQUAL "io" OR area STREQUAL "reference" OR area STREQUAL "mesh")
     target_link_libraries(${exe} PRIVATE OpenMeshCore)
   endif()
   target_compile_definitions(${exe} PRIVATE
