@@ -16,5 +16,9 @@ Command add_convert(CLI::App& root);
 Command add_demo(CLI::App& root);
 Command add_insert(CLI::App& root);
 Command add_generate(CLI::App& root);
+#ifdef NHMD_HAVE_REFERENCE
+Command add_check(CLI::App& root);  // cmd_check.cpp: the oracles of reference/
+#endif
+Command add_inside(CLI::App& root);
 
 }  // namespace nhmd::cli

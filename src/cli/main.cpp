@@ -21,6 +21,10 @@ int main(int argc, char** argv) {
   commands.push_back(cli::add_demo(root));
   commands.push_back(cli::add_insert(root));
   commands.push_back(cli::add_generate(root));
+#ifdef NHMD_HAVE_REFERENCE
+  commands.push_back(cli::add_check(root));
+#endif
+  commands.push_back(cli::add_inside(root));
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
