@@ -1,0 +1,49 @@
+// nhmd check OUTPUT [--target T --tool S] [--json FILE] [--violations FILE]: runs the
+// independent oracles of reference/ (validity, conformity, overlap; insertion with T and S).
+// Built only with the reference library (NHMD_HAVE_REFERENCE).
+#ifdef NHMD_HAVE_REFERENCE
+#include <iostream>
+#include <memory>
+
+#include "cli/command.hpp"
+#include "io/file_util.hpp"
+#include "io/mesh_io.hpp"
+#include "mesh/error.hpp"
+#include "reference/check.hpp"
+
+namespace nhmd::cli {
+
+Command add_check(CLI::App& root) {
+  auto* app = root.add_subcommand(
+      "check", "Check a mesh with the independent oracles (CGAL, TetGen): validity, conformity, overlap; "
+               "with --target and --tool also the guarantees of an insertion. Exit 0 pass, 1 violations");
+  struct Args {
+    std::string output, target, tool, json, violations;
+  };
+  auto a = std::make_shared<Args>();
+  app->add_option("OUTPUT", a->output, "Mesh to check (any format nhmd reads)")->required();
+  app->add_option("--target", a->target, "Target mesh the OUTPUT was inserted into (needs --tool)");
+  app->add_option("--tool", a->tool, "Tool mesh inserted into the target (needs --target)");
+  app->add_option("--json", a->json, "Write the full report as JSON to this file");
+  app->add_option("--violations", a->violations, "Write the offending cells/faces/nodes to this mesh (.vtu, .vtk)");
+  return {app, [a]() {
+            if (a->target.empty() != a->tool.empty()) throw UsageError("check: --target and --tool go together");
+            const MeshArrays out = io::read_mesh(a->output);
+            ref::CheckReport r;
+            if (a->target.empty()) {
+              r = ref::check_mesh(out);
+            } else {
+              const MeshArrays target = io::read_mesh(a->target);
+              const MeshArrays tool = io::read_mesh(a->tool);
+              r = ref::check_insertion_output(out, target, tool);
+            }
+            std::cout << "check " << a->output << "\n" << ref::summary_text(r);
+            if (!a->json.empty())
+              io::write_file_atomically(a->json, [&](std::ostream& o) { o << ref::to_json(r).dump(2) << "\n"; });
+            if (!a->violations.empty()) io::write_mesh(a->violations, ref::violations_mesh(out, r));
+            return r.passed() ? 0 : static_cast<int>(ExitCode::check_failed);
+          }};
+}
+
+}  // namespace nhmd::cli
+#endif  // NHMD_HAVE_REFERENCE
