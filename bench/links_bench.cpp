@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -235,6 +236,9 @@ void vtk_edge_cells(benchmark::State& state, int n, bool shuffled) {
 }
 #endif
 
+// On a shared machine the fastest repetition is the one least disturbed by other processes.
+double min_of(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end()); }
+
 void register_all() {
   for (int n : {100, 215}) {
     for (bool shuffled : {false, true}) {
@@ -244,27 +248,27 @@ void register_all() {
       for (AllocMode mode : {AllocMode::fresh, AllocMode::warm}) {
         const std::string b = fmt::format("build/{}/{}", base, mode == AllocMode::fresh ? "fresh" : "warm");
         benchmark::RegisterBenchmark((b + "/nhmd").c_str(), nhmd_build, n, shuffled, mode)
-            ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(reps);
+            ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(reps)->ComputeStatistics("min", min_of);
 #if defined(NHMD_BENCH_HAVE_VTK)
         benchmark::RegisterBenchmark((b + "/vtk").c_str(), vtk_build, n, shuffled, mode, true)
-            ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(reps);
+            ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(reps)->ComputeStatistics("min", min_of);
         benchmark::RegisterBenchmark((b + "/vtk_serial").c_str(), vtk_build, n, shuffled, mode, false)
-            ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(reps);
+            ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(reps)->ComputeStatistics("min", min_of);
 #endif
       }
       benchmark::RegisterBenchmark(("node_cells/" + base + "/nhmd").c_str(), nhmd_node_cells, n, shuffled)
-          ->Unit(benchmark::kMicrosecond)->Repetitions(reps);
+          ->Unit(benchmark::kMicrosecond)->Repetitions(reps)->ComputeStatistics("min", min_of);
       benchmark::RegisterBenchmark(("node_cells_raw/" + base + "/nhmd").c_str(), nhmd_raw_node_cells, n, shuffled)
-          ->Unit(benchmark::kMicrosecond)->Repetitions(reps);
+          ->Unit(benchmark::kMicrosecond)->Repetitions(reps)->ComputeStatistics("min", min_of);
 #if defined(NHMD_BENCH_HAVE_VTK)
       benchmark::RegisterBenchmark(("node_cells/" + base + "/vtk").c_str(), vtk_node_cells, n, shuffled)
-          ->Unit(benchmark::kMicrosecond)->Repetitions(reps);
+          ->Unit(benchmark::kMicrosecond)->Repetitions(reps)->ComputeStatistics("min", min_of);
 #endif
       benchmark::RegisterBenchmark(("edge_cells/" + base + "/nhmd").c_str(), nhmd_edge_cells, n, shuffled)
-          ->Unit(benchmark::kMicrosecond)->Repetitions(reps);
+          ->Unit(benchmark::kMicrosecond)->Repetitions(reps)->ComputeStatistics("min", min_of);
 #if defined(NHMD_BENCH_HAVE_VTK)
       benchmark::RegisterBenchmark(("edge_cells/" + base + "/vtk").c_str(), vtk_edge_cells, n, shuffled)
-          ->Unit(benchmark::kMicrosecond)->Repetitions(reps);
+          ->Unit(benchmark::kMicrosecond)->Repetitions(reps)->ComputeStatistics("min", min_of);
 #endif
     }
   }

@@ -1,8 +1,12 @@
 // Construction of the NHMD arrays (Num_Elements, CI, CJ, CK, coordinates) from MeshArrays:
 // a stable counting sort of the cells by type, then a stable counting sort of CI by node.
+// Written for speed on large meshes (bench/links_bench.cpp): every array but CJ and CK is
+// filled by appending to reserved storage, so no page is zero-filled and then overwritten,
+// and runs of input cells that stay consecutive are copied into CI in one piece.
 #include <fmt/format.h>
 
-#include <utility>
+#include <algorithm>
+#include <ranges>
 
 #include "mesh/error.hpp"
 #include "mesh/nhmd.hpp"
@@ -15,46 +19,62 @@ Nhmd::Nhmd(const MeshArrays& mesh) {
       mesh.points.size() >= static_cast<std::size_t>(invalid_index))
     throw InputError("mesh: too large for 32-bit indices: rebuild with -DNHMD_INDEX64=ON");
   const std::size_t n_cells = mesh.num_cells();
+  const std::size_t n_nodes = mesh.points.size();
+  const std::size_t nnz = mesh.connectivity.size();
   for (CellType t : mesh.cell_types) ++num_elements_[static_cast<int>(t)];
   for (int t = 0; t < 7; ++t) {
     nodes_per_type_[t] = static_cast<index_t>(descriptor(static_cast<CellType>(t)).num_nodes);
     cell_begin_[t + 1] = cell_begin_[t] + num_elements_[t];
     entry_begin_[t + 1] = entry_begin_[t] + num_elements_[t] * nodes_per_type_[t];
   }
-  // Stable sort of the cells by type: a counting sort over the 7 types.
-  to_input_.resize(n_cells);
-  from_input_.resize(n_cells);
+
+  // Stable sort of the cells by type (a counting sort over the 7 types): from_input_ in input
+  // order, to_input_ block by block with one pass over the types per type present.
+  from_input_.reserve(n_cells);
   {
     std::array<index_t, 8> next = cell_begin_;
-    for (std::size_t c = 0; c < n_cells; ++c) {
-      const index_t id = next[static_cast<int>(mesh.cell_types[c])]++;
-      to_input_[id] = static_cast<index_t>(c);
-      from_input_[c] = id;
+    for (CellType t : mesh.cell_types) from_input_.push_back(next[static_cast<int>(t)]++);
+  }
+  to_input_.reserve(n_cells);
+  for (int t = 0; t < 7; ++t) {
+    if (num_elements_[t] == 0) continue;
+    if (num_elements_[t] == n_cells) {  // one type only: the identity
+      for (std::size_t c = 0; c < n_cells; ++c) to_input_.push_back(static_cast<index_t>(c));
+      break;
     }
+    for (std::size_t c = 0; c < n_cells; ++c)
+      if (static_cast<int>(mesh.cell_types[c]) == t) to_input_.push_back(static_cast<index_t>(c));
   }
-  ci_.resize(mesh.connectivity.size());
-  for (std::size_t id = 0; id < n_cells; ++id) {
-    auto src = mesh.cell(to_input_[id]);
-    std::copy(src.begin(), src.end(), ci_.begin() + first_entry(CellId(static_cast<index_t>(id))));
+
+  // CI: the cells' nodes in NHMD order. Input cells whose ids stay consecutive are contiguous
+  // in mesh.connectivity too, so each such run is one copy (one in all for sorted input).
+  ci_.reserve(nnz);
+  for (std::size_t id = 0; id < n_cells;) {
+    const index_t first = to_input_[id];
+    std::size_t run = 1;
+    while (id + run < n_cells && to_input_[id + run] == first + run) ++run;
+    ci_.insert(ci_.end(), mesh.connectivity.begin() + mesh.offsets[first],
+               mesh.connectivity.begin() + mesh.offsets[first + run]);
+    id += run;
   }
-  // CJ: positions of CI sorted by node, stable (a counting sort); CK: first position per node.
-  const std::size_t n_nodes = mesh.points.size();
+
+  // CJ: positions of CI sorted by node, stable; CK: first position per node. Counts, then an
+  // inclusive scan gives each node's end; filling from the last entry backwards decrements
+  // each end to the node's start, so CK needs no second array and CJ comes out ascending.
   ck_.assign(n_nodes, 0);
   for (index_t v : ci_) ++ck_[v];
   index_t run = 0;
-  for (std::size_t i = 0; i < n_nodes; ++i) run += std::exchange(ck_[i], run);
-  cj_.resize(ci_.size());
-  {
-    std::vector<index_t> fill(ck_);
-    for (std::size_t k = 0; k < ci_.size(); ++k) cj_[fill[ci_[k]]++] = static_cast<index_t>(k);
-  }
-  x_.resize(n_nodes);
-  y_.resize(n_nodes);
-  z_.resize(n_nodes);
-  for (std::size_t i = 0; i < n_nodes; ++i) {
-    x_[i] = mesh.points[i][0];
-    y_[i] = mesh.points[i][1];
-    z_[i] = mesh.points[i][2];
+  for (index_t& c : ck_) c = run += c;
+  cj_.resize(nnz);
+  for (std::size_t k = nnz; k-- > 0;) cj_[--ck_[ci_[k]]] = static_cast<index_t>(k);
+
+  // Coordinates: one sized copy per axis (assign from a random-access view: no zero fill).
+  auto axis = [&](int a) {
+    return mesh.points | std::views::transform([a](const std::array<double, 3>& p) { return p[a]; });
+  };
+  for (int a = 0; a < 3; ++a) {
+    auto v = axis(a);
+    (a == 0 ? x_ : a == 1 ? y_ : z_).assign(v.begin(), v.end());
   }
 }
 
