@@ -53,6 +53,7 @@ nlohmann::json report_json(const InsertArgs& a, const insert::InsertReport& r, d
                    {"non_manifold_nodes", r.non_manifold_nodes}};
   j["connection"] = {{"strip_triangles", r.strip_triangles},
                      {"path_triangles", r.path_triangles},
+                     {"strip_apex_not_closest_node", r.apex_not_closest},
                      {"lines_not_to_closest_node", r.lines_not_to_closest}};
   nlohmann::json t = nlohmann::json::array();
   t.push_back({{"phase", "read"}, {"seconds", read_s}});

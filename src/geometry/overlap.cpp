@@ -30,7 +30,7 @@ int shared_ids(const IdSimplex& s, const IdSimplex& t, std::array<int, 3>& where
 
 // Triangles sharing exactly one vertex meet beyond it iff the edge of one opposite the shared
 // vertex meets the other: their intersection is convex, so it has an extreme point other than
-// the shared vertex, which lies on such an edge (tests/geometry/overlap_test.cpp pins this).
+// the shared vertex, which lies on such an edge (tests/insert/overlap_test.cpp checks it).
 bool triangles_beyond_vertex(const IdSimplex& s, int si, const IdSimplex& t, int ti) {
   const Point3& b = s.p[(si + 1) % 3];
   const Point3& c = s.p[(si + 2) % 3];

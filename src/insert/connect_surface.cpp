@@ -53,6 +53,56 @@ class Evidence {
   std::size_t count_ = 0;
 };
 
+// How many next-closest tool nodes are tried as a strip triangle's apex.
+constexpr std::size_t kApexCandidates = 24;
+
+// Local validity of a strip triangle (b, a, t) on terminal edge (a, b): not degenerate, no
+// fold or crossing with the kept cells on that edge, no improper contact with the tool.
+class StripValidity {
+ public:
+  StripValidity(const Work& w, const Detection& det) : w_(w) {
+    std::set<std::pair<index_t, index_t>> wanted;
+    for (const TerminalEdge& e : det.terminal_edges) wanted.insert(std::minmax(e.a, e.b));
+    const MeshArrays& m = w.target;
+    for (index_t c = 0; c < m.num_cells(); ++c) {
+      if (det.removed(c) || dimension(m.cell_types[c]) != 2) continue;
+      const auto n = m.cell(c);
+      std::vector<std::array<index_t, 3>> pieces;
+      if (n.size() == 3) pieces.push_back({n[0], n[1], n[2]});
+      else pieces = {{n[0], n[1], n[2]}, {n[0], n[2], n[3]}};
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        const auto key = std::minmax(n[i], n[(i + 1) % n.size()]);
+        if (!wanted.count(key)) continue;
+        for (const auto& piece : pieces) kept_[key].push_back(simplex({w.tool_n + piece[0], w.tool_n + piece[1], w.tool_n + piece[2]}));
+      }
+    }
+    std::vector<geo::Box3> boxes;
+    for (const auto& t : w.surface.triangles) boxes.push_back(geo::bounding_box(w.point(t[0]), w.point(t[1]), w.point(t[2])));
+    tool_tree_ = geo::BoxTree(boxes);
+  }
+  [[nodiscard]] bool valid(const TerminalEdge& e, index_t t) const {
+    const geo::IdSimplex f = simplex({w_.tool_n + e.b, w_.tool_n + e.a, t});
+    if (geo::collinear(f.p[0], f.p[1], f.p[2])) return false;
+    auto it = kept_.find(std::minmax(e.a, e.b));
+    if (it != kept_.end())
+      for (const auto& k : it->second)
+        if (!geo::collinear(k.p[0], k.p[1], k.p[2]) && geo::improper_intersection(f, k)) return false;
+    bool ok = true;
+    tool_tree_.for_each_overlap(geo::bounding_box(f.p[0], f.p[1], f.p[2]), [&](index_t i) {
+      if (ok) ok = !geo::improper_intersection(f, simplex(w_.surface.triangles[i]));
+    });
+    return ok;
+  }
+
+ private:
+  [[nodiscard]] geo::IdSimplex simplex(const std::array<index_t, 3>& ids) const {
+    return {3, ids, {w_.point(ids[0]), w_.point(ids[1]), w_.point(ids[2])}};
+  }
+  const Work& w_;
+  std::map<std::pair<index_t, index_t>, std::vector<geo::IdSimplex>> kept_;
+  geo::BoxTree tool_tree_;
+};
+
 // Step 1 and 2 of the paper: strip triangles, then the fans along shortest tool paths.
 void build_strip(const Work& w, const Detection& det, const ToolGraph& graph, SurfaceConnection& out,
                  Evidence& ev) {
@@ -65,18 +115,49 @@ void build_strip(const Work& w, const Detection& det, const ToolGraph& graph, Su
   auto non_manifold = [&](index_t v) { return at[v].size() > 2; };
   for (const auto& [v, list] : at) out.non_manifold_nodes += list.size() > 2;
 
-  std::vector<index_t> tool_of(edges.size());
-  std::vector<Tri> tris;
+  // The apex of each strip triangle: the paper's closest tool node, unless the triangle it
+  // makes is degenerate, folds over a kept cell on its edge or cuts into the tool (a tool node
+  // "behind" the edge); then the next closest node that makes a valid triangle.
+  const StripValidity validity(w, det);
+  std::vector<index_t> tool_of(edges.size(), invalid_index);
+  std::map<index_t, std::vector<std::size_t>> anchored;  // non-manifold node -> edges anchored there
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const TerminalEdge& e = edges[i];
     const bool na = non_manifold(e.a), nb = non_manifold(e.b);
-    const geo::Point3 anchor = na && nb ? w.target.points[std::min(e.a, e.b)]
-                               : na     ? w.target.points[e.a]
-                               : nb     ? w.target.points[e.b]
-                                        : geo::midpoint(w.target.points[e.a], w.target.points[e.b]);
-    tool_of[i] = graph.closest_node(anchor);
-    tris.push_back({w.tool_n + e.b, w.tool_n + e.a, tool_of[i]});
+    if (na || nb) {
+      anchored[na && nb ? std::min(e.a, e.b) : na ? e.a : e.b].push_back(i);
+      continue;
+    }
+    const geo::Point3 centre = geo::midpoint(w.target.points[e.a], w.target.points[e.b]);
+    const index_t first = graph.closest_node(centre);
+    tool_of[i] = first;
+    if (validity.valid(e, first)) continue;
+    for (index_t t : graph.closest_nodes(centre, kApexCandidates))
+      if (validity.valid(e, t)) {
+        tool_of[i] = t;
+        ++out.apex_not_closest;
+        break;
+      }
   }
+  for (const auto& [v, list] : anchored) {
+    const geo::Point3& p = w.target.points[v];
+    const index_t first = graph.closest_node(p);
+    index_t apex = first;
+    auto valid_for_all = [&](index_t t) {
+      return std::all_of(list.begin(), list.end(), [&](std::size_t i) { return validity.valid(edges[i], t); });
+    };
+    if (!valid_for_all(first))
+      for (index_t t : graph.closest_nodes(p, kApexCandidates))
+        if (valid_for_all(t)) {
+          apex = t;
+          out.apex_not_closest += list.size();
+          break;
+        }
+    for (std::size_t i : list) tool_of[i] = apex;
+  }
+  std::vector<Tri> tris;
+  for (std::size_t i = 0; i < edges.size(); ++i)
+    tris.push_back({w.tool_n + edges[i].b, w.tool_n + edges[i].a, tool_of[i]});
   out.strip_triangles = tris.size();
 
   auto fan = [&](index_t v, index_t from, index_t to) {

@@ -3,6 +3,9 @@
 // for an edge with one non-manifold node, the edge centre's otherwise); then at each terminal
 // node N_i whose two neighbouring strip triangles reach tool nodes N_j != N_k, the shortest
 // path N_j..N_k along tool edges and one triangle (N_i, path edge) per path edge.
+// Where the closest node makes a strip triangle that is degenerate, folds over the kept cell
+// on its edge or cuts into the tool (a tool node "behind" the edge, e.g. in the target's
+// plane), the next closest node that makes a valid one is used (counted in apex_not_closest).
 // The result is self-checked before it is returned (see SurfaceConnection::failures).
 #pragma once
 #include <array>
@@ -21,6 +24,7 @@ struct SurfaceConnection {
   std::vector<std::array<index_t, 3>> triangles;
   std::size_t strip_triangles = 0;  // one per terminal edge
   std::size_t path_triangles = 0;   // along the shortest paths
+  std::size_t apex_not_closest = 0;   // strip triangles whose closest node made an invalid triangle
   std::size_t duplicates_merged = 0;  // the same triangle from two paths at a non-manifold node
   std::size_t non_manifold_nodes = 0;
   /// Evidence of every violated property (empty on success): a degenerate triangle, an open

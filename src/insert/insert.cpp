@@ -153,6 +153,7 @@ InsertResult insert_mesh(const MeshArrays& target, const MeshArrays& tool, const
   const SurfaceConnection strip = connect_surface(target, det, surface, graph);
   r.strip_triangles = strip.strip_triangles;
   r.path_triangles = strip.path_triangles;
+  r.apex_not_closest = strip.apex_not_closest;
   r.non_manifold_nodes = strip.non_manifold_nodes;
   for (const auto& f : strip.failures) r.failures.push_back("connect surface: " + f);
   r.added[static_cast<int>(CellType::line)] = lines.lines.size();

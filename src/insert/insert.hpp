@@ -31,7 +31,7 @@ struct InsertReport {
   std::size_t removed_node_inside = 0, removed_touching = 0, removed_extra = 0;
   std::size_t target_nodes_inside = 0, target_nodes_boundary = 0;
   std::size_t terminal_nodes = 0, terminal_edges = 0, terminal_faces = 0, non_manifold_nodes = 0;
-  std::size_t strip_triangles = 0, path_triangles = 0, lines_not_to_closest = 0;
+  std::size_t strip_triangles = 0, path_triangles = 0, apex_not_closest = 0, lines_not_to_closest = 0;
   std::size_t output_nodes = 0, output_cells = 0;
   std::vector<PhaseTime> timings;
   /// Evidence of every violated guarantee; non-empty means the insertion failed and `mesh`

@@ -1,0 +1,272 @@
+#include "insert_cases.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <fmt/format.h>
+#include <map>
+#include <numbers>
+#include <set>
+
+#include "generators/box.hpp"
+#include "geometry/intersect.hpp"
+#include "insert/inside.hpp"
+#include "insert/tool_surface.hpp"
+
+namespace nhmd::test {
+
+MeshArrays plane_grid(int n, double lo, double hi, double z0, bool triangles) {
+  MeshArrays m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.points.push_back({lo + (hi - lo) * i / n, lo + (hi - lo) * j / n, z0});
+  auto id = [&](int i, int j) { return static_cast<index_t>(i + (n + 1) * j); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const index_t a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+      if (!triangles) {
+        m.add_cell(CellType::quadrilateral, {a, b, c, d});
+      } else if ((i + j) % 2 == 0) {
+        m.add_cell(CellType::triangle, {a, b, c});
+        m.add_cell(CellType::triangle, {a, c, d});
+      } else {
+        m.add_cell(CellType::triangle, {a, b, d});
+        m.add_cell(CellType::triangle, {b, c, d});
+      }
+    }
+  return m;
+}
+
+MeshArrays crossing_planes(int n) {
+  MeshArrays m;
+  std::map<std::array<double, 3>, index_t> ids;
+  auto node = [&](std::array<double, 3> p) {
+    auto [it, fresh] = ids.try_emplace(p, static_cast<index_t>(m.points.size()));
+    if (fresh) m.points.push_back(p);
+    return it->second;
+  };
+  auto c = [&](int i) { return static_cast<double>(i) / n; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      m.add_cell(CellType::quadrilateral, {node({c(i), c(j), 0.5}), node({c(i + 1), c(j), 0.5}),
+                                           node({c(i + 1), c(j + 1), 0.5}), node({c(i), c(j + 1), 0.5})});
+      m.add_cell(CellType::quadrilateral, {node({c(i), 0.5, c(j)}), node({c(i), 0.5, c(j + 1)}),
+                                           node({c(i + 1), 0.5, c(j + 1)}), node({c(i + 1), 0.5, c(j)})});
+    }
+  return m;
+}
+
+MeshArrays line_grid(int n, int spacing) {
+  MeshArrays m;
+  auto id = [&](int i, int j, int k) { return static_cast<index_t>(i + (n + 1) * (j + (n + 1) * k)); };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i)
+        m.points.push_back({static_cast<double>(i) / n, static_cast<double>(j) / n, static_cast<double>(k) / n});
+  for (int a = 0; a <= n; a += spacing)
+    for (int b = 0; b <= n; b += spacing)
+      for (int t = 0; t < n; ++t) {
+        m.add_cell(CellType::line, {id(t, a, b), id(t + 1, a, b)});
+        m.add_cell(CellType::line, {id(a, t, b), id(a, t + 1, b)});
+        m.add_cell(CellType::line, {id(a, b, t), id(a, b, t + 1)});
+      }
+  // Keep only the nodes the lines use, renumbered in order.
+  std::vector<index_t> map(m.points.size(), invalid_index);
+  MeshArrays out;
+  for (index_t& v : m.connectivity) {
+    if (map[v] == invalid_index) {
+      map[v] = static_cast<index_t>(out.points.size());
+      out.points.push_back(m.points[v]);
+    }
+    v = map[v];
+  }
+  out.cell_types = m.cell_types;
+  out.offsets = m.offsets;
+  out.connectivity = m.connectivity;
+  return out;
+}
+
+MeshArrays uv_sphere(const std::array<double, 3>& c, double r, int stacks, int slices) {
+  MeshArrays m;
+  const double pi = std::numbers::pi;
+  m.points.push_back({c[0], c[1], c[2] - r});
+  for (int s = 1; s < stacks; ++s) {
+    const double phi = -pi / 2 + pi * s / stacks;
+    for (int k = 0; k < slices; ++k) {
+      const double th = 2 * pi * k / slices;
+      m.points.push_back({c[0] + r * std::cos(phi) * std::cos(th), c[1] + r * std::cos(phi) * std::sin(th),
+                          c[2] + r * std::sin(phi)});
+    }
+  }
+  m.points.push_back({c[0], c[1], c[2] + r});
+  const index_t top = static_cast<index_t>(m.points.size() - 1);
+  auto ring = [&](int s, int k) { return static_cast<index_t>(1 + (s - 1) * slices + (k % slices)); };
+  for (int k = 0; k < slices; ++k) m.add_cell(CellType::triangle, {0, ring(1, k + 1), ring(1, k)});
+  for (int s = 1; s + 1 < stacks; ++s)
+    for (int k = 0; k < slices; ++k) {
+      m.add_cell(CellType::triangle, {ring(s, k), ring(s, k + 1), ring(s + 1, k + 1)});
+      m.add_cell(CellType::triangle, {ring(s, k), ring(s + 1, k + 1), ring(s + 1, k)});
+    }
+  for (int k = 0; k < slices; ++k) m.add_cell(CellType::triangle, {ring(stacks - 1, k), ring(stacks - 1, k + 1), top});
+  return m;
+}
+
+MeshArrays hex_tool(const std::array<double, 3>& lo, const std::array<double, 3>& hi,
+                    const std::array<int, 3>& cells) {
+  gen::BoxSpec s;
+  s.lo = lo;
+  s.hi = hi;
+  s.cells = cells;
+  return gen::hex_box(s);
+}
+
+namespace {
+using P = std::array<double, 3>;
+std::array<P, 3> shrink(P a, P b, P c) {
+  // Towards the centroid by 2^-16 of the size: contact at shared nodes and edges disappears,
+  // a true crossing stays (for cases whose features are much larger than that).
+  const P g{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
+  auto s = [&](const P& p) {
+    P q;
+    for (int k = 0; k < 3; ++k) q[k] = g[k] + (p[k] - g[k]) * (1 - 0x1p-16);
+    return q;
+  };
+  return {s(a), s(b), s(c)};
+}
+std::string pstr(const P& p) { return fmt::format("({}, {}, {})", p[0], p[1], p[2]); }
+}  // namespace
+
+std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArrays& tool, const MeshArrays& out) {
+  std::vector<std::string> bad;
+  const std::size_t ns = tool.num_points(), ncs = tool.num_cells();
+  // 1. tool nodes and cells, bit for bit.
+  if (out.num_points() < ns || out.num_cells() < ncs) return {"output smaller than the tool"};
+  if (std::memcmp(out.points.data(), tool.points.data(), ns * sizeof(P)) != 0) bad.push_back("tool points changed");
+  for (std::size_t c = 0; c < ncs; ++c)
+    if (out.cell_types[c] != tool.cell_types[c] ||
+        !std::equal(out.cell(c).begin(), out.cell(c).end(), tool.cell(c).begin(), tool.cell(c).end()))
+      bad.push_back(fmt::format("tool cell {} changed", c));
+  const auto& origin = out.cell_data.at("origin");
+  for (std::size_t c = 0; c < out.num_cells(); ++c)
+    if ((c < ncs) != (origin[c] == 2)) bad.push_back(fmt::format("cell {}: origin {}", c, origin[c]));
+
+  // 2a. No non-tool node strictly inside (or on) the tool surface.
+  const insert::ToolSurface surface = insert::build_tool_surface(tool, "tool");
+  const insert::InsideTest inside(surface);
+  for (std::size_t v = ns; v < out.num_points(); ++v)
+    if (inside.classify(out.points[v]) != insert::Side::outside)
+      bad.push_back(fmt::format("output node {} {} is {} the tool", v, pstr(out.points[v]),
+                                insert::to_string(inside.classify(out.points[v]))));
+
+  // 2b. No filler or kept target cell overlaps a tool triangle; no filler overlaps a filler or
+  // kept target cell (shrunk triangles, exact tests).
+  std::vector<std::array<P, 3>> tool_tris;
+  for (const auto& t : surface.triangles) tool_tris.push_back({surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]});
+  std::vector<std::array<P, 3>> filler, kept;
+  std::vector<std::array<index_t, 3>> filler_ids;
+  for (std::size_t c = ncs; c < out.num_cells(); ++c) {
+    const auto n = out.cell(c);
+    auto p = [&](int i) { return out.points[n[i]]; };
+    auto& dst = origin[c] == 3 ? filler : kept;
+    if (out.cell_types[c] == CellType::triangle) {
+      dst.push_back(shrink(p(0), p(1), p(2)));
+      if (origin[c] == 3) filler_ids.push_back({n[0], n[1], n[2]});
+    }
+    if (out.cell_types[c] == CellType::quadrilateral) {
+      dst.push_back(shrink(p(0), p(1), p(2)));
+      dst.push_back(shrink(p(0), p(2), p(3)));
+    }
+    if (out.cell_types[c] == CellType::line) {
+      const P a = p(0), b = p(1);
+      const P q{a[0] + (b[0] - a[0]) * 0x1p-16, a[1] + (b[1] - a[1]) * 0x1p-16, a[2] + (b[2] - a[2]) * 0x1p-16};
+      const P r{b[0] + (a[0] - b[0]) * 0x1p-16, b[1] + (a[1] - b[1]) * 0x1p-16, b[2] + (a[2] - b[2]) * 0x1p-16};
+      for (const auto& t : tool_tris)
+        if (geo::segment_intersects_triangle(q, r, t[0], t[1], t[2]))
+          bad.push_back(fmt::format("line cell {} {}-{} crosses the tool", c, pstr(a), pstr(b)));
+    }
+  }
+  for (std::size_t i = 0; i < filler.size(); ++i) {
+    const auto& f = filler[i];
+    if (geo::collinear(out.points[filler_ids[i][0]], out.points[filler_ids[i][1]], out.points[filler_ids[i][2]]))
+      bad.push_back(fmt::format("degenerate filler triangle {}", i));
+    auto hits = [&](const std::array<P, 3>& t) { return geo::triangles_intersect(f[0], f[1], f[2], t[0], t[1], t[2]); };
+    for (const auto& t : tool_tris)
+      if (hits(t)) bad.push_back(fmt::format("filler triangle {} overlaps the tool", i));
+    for (const auto& t : kept)
+      if (hits(t)) bad.push_back(fmt::format("filler triangle {} overlaps a kept target cell", i));
+    for (std::size_t j = i + 1; j < filler.size(); ++j)
+      if (hits(filler[j])) bad.push_back(fmt::format("filler triangles {} and {} overlap", i, j));
+  }
+  for (const auto& k : kept)
+    for (const auto& t : tool_tris)
+      if (geo::triangles_intersect(k[0], k[1], k[2], t[0], t[1], t[2])) {
+        bad.push_back("a kept target cell overlaps the tool");
+        break;
+      }
+
+  // 3. Conformity: every edge of a 2D cell of O that is not a tool cell is shared by two such
+  // cells, or is an edge of a tool face, or lies on the target's own boundary (an edge of T's
+  // boundary, or the side edge from a node on it to a tool node).
+  std::map<P, index_t> target_id;
+  for (index_t v = 0; v < target.num_points(); ++v) target_id[target.points[v]] = v;
+  std::map<std::pair<index_t, index_t>, int> t_uses;  // target's 2D edges
+  std::map<index_t, int> t_line_uses;
+  for (index_t c = 0; c < target.num_cells(); ++c) {
+    const auto n = target.cell(c);
+    if (target.cell_types[c] == CellType::line) {
+      ++t_line_uses[n[0]];
+      ++t_line_uses[n[1]];
+    } else {
+      for (std::size_t i = 0; i < n.size(); ++i) ++t_uses[std::minmax(n[i], n[(i + 1) % n.size()])];
+    }
+  }
+  std::set<index_t> t_boundary;
+  for (const auto& [e, k] : t_uses)
+    if (k == 1) t_boundary.insert({e.first, e.second});
+  std::set<std::pair<index_t, index_t>> tool_edges;
+  for (std::size_t t = 0; t < surface.triangles.size(); ++t) {
+    const auto& d = descriptor(tool.cell_types[surface.source_cell[t]]);
+    const auto& lf = d.faces[surface.source_face[t]];
+    const auto n = tool.cell(surface.source_cell[t]);
+    for (int i = 0; i < lf.size; ++i) tool_edges.insert(std::minmax(n[lf.nodes[i]], n[lf.nodes[(i + 1) % lf.size]]));
+  }
+  auto to_target = [&](index_t v) -> index_t {
+    auto it = target_id.find(out.points[v]);
+    return v < ns || it == target_id.end() ? invalid_index : it->second;
+  };
+  std::map<std::pair<index_t, index_t>, int> o_uses;
+  std::map<index_t, int> o_line_uses;
+  for (std::size_t c = ncs; c < out.num_cells(); ++c) {
+    const auto n = out.cell(c);
+    if (out.cell_types[c] == CellType::line) {
+      ++o_line_uses[n[0]];
+      ++o_line_uses[n[1]];
+      continue;
+    }
+    for (std::size_t i = 0; i < n.size(); ++i) ++o_uses[std::minmax(n[i], n[(i + 1) % n.size()])];
+  }
+  for (const auto& [e, k] : o_uses) {
+    if (k >= 2) continue;
+    const auto [a, b] = e;
+    if (tool_edges.count(e)) continue;
+    const index_t ta = to_target(a), tb = to_target(b);
+    if (ta != invalid_index && tb != invalid_index && t_uses.count(std::minmax(ta, tb)) &&
+        t_uses.at(std::minmax(ta, tb)) == 1)
+      continue;  // a boundary edge of T
+    if (a < ns && tb != invalid_index && t_boundary.count(tb)) continue;  // side edge
+    bad.push_back(fmt::format("open edge {} {} - {} {}", a, pstr(out.points[a]), b, pstr(out.points[b])));
+  }
+  for (const auto& [v, k] : o_line_uses) {
+    if (k != 1 || v < ns) continue;
+    const index_t tv = to_target(v);
+    if (tv != invalid_index && t_line_uses[tv] == 1) continue;
+    if (tv != invalid_index && o_uses.empty() == false) {
+      bool on_surface = false;
+      for (const auto& [e, kk] : o_uses) on_surface |= e.first == v || e.second == v;
+      if (on_surface) continue;
+    }
+    bad.push_back(fmt::format("loose line end {} {} is neither an end of the target nor a tool node", v,
+                              pstr(out.points[v])));
+  }
+  return bad;
+}
+
+}  // namespace nhmd::test

@@ -1,0 +1,32 @@
+// Small targets and tools built by the insertion tests themselves (quad and triangle planes,
+// two crossing quad planes, line networks, closed triangle shells), and an independent check
+// of the guarantees of the architecture guide for line and surface insertions.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh_arrays.hpp"
+
+namespace nhmd::test {
+
+/// The plane z = z0 over [lo, hi]^2 with n x n quads (triangles if `triangles`: each quad split
+/// on alternating diagonals). Nodes (i, j) at index i + (n+1) j.
+MeshArrays plane_grid(int n, double lo, double hi, double z0, bool triangles = false);
+/// The planes z = 0.5 and y = 0.5 over [0, 1] (n even), sharing the nodes of y = z = 0.5.
+MeshArrays crossing_planes(int n);
+/// Lines along x, y and z through the grid nodes of [0,1]^3 with n cells per axis, every
+/// `spacing`-th grid line, split at each node, sharing nodes where they cross.
+MeshArrays line_grid(int n, int spacing);
+/// A closed, outward triangle shell: a UV sphere (stacks >= 2, slices >= 3) around c.
+MeshArrays uv_sphere(const std::array<double, 3>& c, double r, int stacks, int slices);
+/// A hex box tool (generators/box.hpp).
+MeshArrays hex_tool(const std::array<double, 3>& lo, const std::array<double, 3>& hi,
+                    const std::array<int, 3>& cells);
+
+/// Checks guarantees 1-3 of the architecture guide (plus no degenerate filler triangle) on
+/// output `out` of inserting `tool` into `target`, independently of src/insert: returns one
+/// line per violation. The output layout is nhmd insert's: tool nodes and cells first.
+std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArrays& tool, const MeshArrays& out);
+
+}  // namespace nhmd::test

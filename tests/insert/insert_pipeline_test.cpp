@@ -1,0 +1,248 @@
+// The insertion pipeline for line and surface targets (paper 3.1-3.2) on cases built here:
+// removal counts checked against an independent box computation, and every output checked
+// with check_insertion (the guide's guarantees, computed without src/insert's own checks).
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <fmt/format.h>
+#include <map>
+
+#include "insert/insert.hpp"
+#include "insert_cases.hpp"
+#include "mesh/error.hpp"
+
+namespace nhmd::test {
+namespace {
+
+using insert::InsertOptions;
+using insert::insert_mesh;
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size() && i < 10; ++i) s += v[i] + "\n";
+  return s;
+}
+
+// Quads of plane_grid(n, 0, 1, .) whose closed square meets the closed [lo, hi] footprint,
+// grown by `layers` rings (node-adjacent cells).
+std::size_t quads_touching(int n, std::array<double, 2> lo, std::array<double, 2> hi, int layers) {
+  std::size_t count = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      bool hit = false;
+      for (int dj = -layers; dj <= layers && !hit; ++dj)
+        for (int di = -layers; di <= layers && !hit; ++di) {
+          const int a = i + di, b = j + dj;
+          if (a < 0 || b < 0 || a >= n || b >= n) continue;
+          hit = double(a) / n <= hi[0] && lo[0] <= double(a + 1) / n && double(b) / n <= hi[1] &&
+                lo[1] <= double(b + 1) / n;
+        }
+      count += hit;
+    }
+  return count;
+}
+
+TEST(InsertSurface, QuadPlaneWithHexBox) {
+  const MeshArrays target = plane_grid(20, 0, 1, 0.5);
+  const MeshArrays tool = hex_tool({0.33, 0.31, 0.2}, {0.71, 0.68, 0.8}, {4, 4, 3});
+  for (int layers : {0, 1, 2}) {
+    InsertOptions o;
+    o.extra_layers = layers;
+    const auto r = insert_mesh(target, tool, o);
+    ASSERT_TRUE(r.report.ok()) << joined(r.report.failures);
+    EXPECT_EQ(r.report.removed[4], quads_touching(20, {0.33, 0.31}, {0.71, 0.68}, layers)) << layers;
+    EXPECT_EQ(r.report.removed_extra, quads_touching(20, {0.33, 0.31}, {0.71, 0.68}, layers) -
+                                          quads_touching(20, {0.33, 0.31}, {0.71, 0.68}, 0));
+    EXPECT_EQ(r.report.terminal_edges, r.report.strip_triangles);
+    EXPECT_GT(r.report.path_triangles, 0u);
+    const auto bad = check_insertion(target, tool, r.mesh);
+    EXPECT_TRUE(bad.empty()) << joined(bad);
+  }
+}
+
+TEST(InsertSurface, TrianglePlaneWithSphereShell) {
+  const MeshArrays target = plane_grid(24, -1, 1, 0.05, true);
+  const MeshArrays tool = uv_sphere({0.02, -0.03, 0}, 0.55, 10, 16);
+  const auto r = insert_mesh(target, tool, {});
+  ASSERT_TRUE(r.report.ok()) << joined(r.report.failures);
+  EXPECT_GT(r.report.removed[5], 0u);
+  const auto bad = check_insertion(target, tool, r.mesh);
+  EXPECT_TRUE(bad.empty()) << joined(bad);
+}
+
+TEST(InsertSurface, CrossingPlanesKeepTheirNonManifoldLine) {
+  const MeshArrays target = crossing_planes(16);
+  const MeshArrays tool = hex_tool({0.3, 0.28, 0.29}, {0.72, 0.7, 0.68}, {3, 3, 3});
+  const auto r = insert_mesh(target, tool, {});
+  ASSERT_TRUE(r.report.ok()) << joined(r.report.failures);
+  EXPECT_EQ(r.report.non_manifold_nodes, 2u);  // where the crossing line meets the hole
+  const auto bad = check_insertion(target, tool, r.mesh);
+  EXPECT_TRUE(bad.empty()) << joined(bad);
+  // The crossing line goes on to the tool: an edge (target node, tool node) with four fillers.
+  std::map<std::pair<index_t, index_t>, int> uses;
+  const auto& origin = r.mesh.cell_data.at("origin");
+  for (std::size_t c = 0; c < r.mesh.num_cells(); ++c) {
+    if (origin[c] != 3) continue;
+    const auto n = r.mesh.cell(c);
+    for (int i = 0; i < 3; ++i) ++uses[std::minmax(n[i], n[(i + 1) % 3])];
+  }
+  int four = 0;
+  for (const auto& [e, k] : uses) {
+    EXPECT_LE(k, 4);
+    four += k == 4 && (e.first < tool.num_points()) != (e.second < tool.num_points());
+  }
+  EXPECT_EQ(four, 2);
+}
+
+TEST(InsertSurface, ToolSmallerThanACellRemovesThatCell) {
+  const MeshArrays target = plane_grid(4, 0, 1, 0.5);
+  const MeshArrays tool = hex_tool({0.3, 0.3, 0.45}, {0.4, 0.4, 0.55}, {1, 1, 1});  // inside quad (1, 1)
+  const auto r = insert_mesh(target, tool, {});
+  ASSERT_TRUE(r.report.ok()) << joined(r.report.failures);
+  EXPECT_EQ(r.report.target_nodes_inside, 0u);
+  EXPECT_EQ(r.report.removed_touching, 1u);
+  EXPECT_EQ(r.report.terminal_edges, 4u);
+  const auto bad = check_insertion(target, tool, r.mesh);
+  EXPECT_TRUE(bad.empty()) << joined(bad);
+}
+
+TEST(InsertSurface, CornerPokingThroughACellRemovesIt) {
+  const MeshArrays target = plane_grid(4, 0, 1, 0.5, true);
+  // A box below the plane, tilted so that only one corner pokes through, inside one triangle.
+  MeshArrays tool = hex_tool({-0.1, -0.1, -0.1}, {0.1, 0.1, 0.1}, {1, 1, 1});
+  for (auto& p : tool.points) {
+    // Rotate so that the corner (1,1,1) points up (+z), then move it to (0.42, 0.3, 0.55).
+    const double x = p[0], y = p[1], z = p[2];
+    const double u = (x - y) / std::sqrt(2.0), v = (x + y - 2 * z) / std::sqrt(6.0), w = (x + y + z) / std::sqrt(3.0);
+    const double top = 0.1 * std::sqrt(3.0);
+    p = {0.42 + u, 0.3 + v, 0.55 - top + w};
+  }
+  const auto r = insert_mesh(target, tool, {});
+  ASSERT_TRUE(r.report.ok()) << joined(r.report.failures);
+  EXPECT_EQ(r.report.target_nodes_inside, 0u);
+  EXPECT_GE(r.report.removed_touching, 1u);
+  const auto bad = check_insertion(target, tool, r.mesh);
+  EXPECT_TRUE(bad.empty()) << joined(bad);
+}
+
+TEST(InsertLines, LineNetworkWithHexBox) {
+  const MeshArrays target = line_grid(10, 2);
+  const MeshArrays tool = hex_tool({0.33, 0.35, 0.31}, {0.75, 0.69, 0.72}, {3, 3, 3});
+  const auto r = insert_mesh(target, tool, {});
+  ASSERT_TRUE(r.report.ok()) << joined(r.report.failures);
+  EXPECT_GT(r.report.removed[6], 0u);
+  EXPECT_EQ(r.report.added[6], r.report.terminal_nodes);
+  const auto bad = check_insertion(target, tool, r.mesh);
+  EXPECT_TRUE(bad.empty()) << joined(bad);
+}
+
+TEST(Insert, VolumeTargetIsRefused) {
+  const MeshArrays target = hex_tool({0, 0, 0}, {1, 1, 1}, {2, 2, 2});
+  const MeshArrays tool = uv_sphere({0.5, 0.5, 0.5}, 0.2, 4, 6);
+  EXPECT_THROW((void)insert_mesh(target, tool, {}), UsageError);
+}
+
+TEST(Insert, OpenToolIsRejected) {
+  const MeshArrays target = plane_grid(4, 0, 1, 0.5);
+  MeshArrays tool = uv_sphere({0.5, 0.5, 0.5}, 0.3, 4, 6);
+  tool.cell_types.pop_back();
+  tool.offsets.pop_back();
+  tool.connectivity.resize(tool.offsets.back());
+  EXPECT_THROW((void)insert_mesh(target, tool, {}), InputError);
+}
+
+TEST(Insert, SameInputsSameOutput) {
+  const MeshArrays target = crossing_planes(12);
+  const MeshArrays tool = uv_sphere({0.51, 0.49, 0.5}, 0.3, 8, 12);
+  InsertOptions one, two;
+  two.threads = 2;
+  const auto a = insert_mesh(target, tool, one), b = insert_mesh(target, tool, two);
+  ASSERT_TRUE(a.report.ok()) << joined(a.report.failures);
+  EXPECT_EQ(a.mesh.points, b.mesh.points);
+  EXPECT_EQ(a.mesh.cell_types, b.mesh.cell_types);
+  EXPECT_EQ(a.mesh.connectivity, b.mesh.connectivity);
+  EXPECT_EQ(a.mesh.cell_data, b.mesh.cell_data);
+}
+
+// --- random cases ------------------------------------------------------------------------------
+
+struct RandomCase {
+  MeshArrays target, tool;
+  std::string what;
+};
+
+rc::Gen<RandomCase> random_surface_case() {
+  return rc::gen::exec([] {
+    const int kind = *rc::gen::inRange(0, 3);  // quad plane, triangle plane, crossing planes
+    const int n = 2 * *rc::gen::inRange(3, 9);
+    RandomCase c;
+    const double z0 = 0.5;
+    if (kind == 2) c.target = crossing_planes(n);
+    else c.target = plane_grid(n, 0, 1, z0, kind == 1);
+    // A box tool around the plane (crossing it), in 1/64 steps so that faces may coincide
+    // with target grid lines and nodes (degenerate contact) as often as not.
+    auto coord = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 64.0; };
+    const std::array<double, 3> lo{coord(8, 28), coord(8, 28), coord(8, 30)};
+    const std::array<double, 3> hi{coord(36, 56), coord(36, 56), coord(34, 56)};
+    const std::array<int, 3> cells{*rc::gen::inRange(1, 5), *rc::gen::inRange(1, 5), *rc::gen::inRange(1, 5)};
+    const bool sphere = *rc::gen::inRange(0, 3) == 0;
+    if (sphere) {
+      c.tool = uv_sphere({(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2},
+                         std::min({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) / 2, *rc::gen::inRange(3, 9),
+                         *rc::gen::inRange(4, 13));
+    } else {
+      c.tool = hex_tool(lo, hi, cells);
+    }
+    c.what = fmt::format("target kind {} n {}; tool {} lo ({}, {}, {}) hi ({}, {}, {}) cells {} {} {}", kind, n,
+                         sphere ? "sphere" : "hex box", lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], cells[0], cells[1],
+                         cells[2]);
+    return c;
+  });
+}
+
+// Either the insertion succeeds and its output meets the guarantees, or it reports a failure
+// whose mesh really breaks one (no false alarm): the paper's recipe does fail on some of these
+// cases (a shortest path whose fan crosses the other plane, ...), and that must be caught.
+RC_GTEST_PROP(InsertProperty, RandomSurfaceCasesMeetTheGuaranteesOrFailVisibly, ()) {
+  const RandomCase c = *random_surface_case();
+  const auto r = insert_mesh(c.target, c.tool, {});
+  const auto bad = check_insertion(c.target, c.tool, r.mesh);
+  RC_CLASSIFY(r.report.ok(), "inserted");
+  RC_CLASSIFY(!r.report.ok(), "failure reported");
+  if (r.report.ok() && !bad.empty()) RC_FAIL(c.what + "\n" + joined(bad));
+  if (!r.report.ok() && bad.empty()) RC_FAIL("false alarm: " + c.what + "\n" + joined(r.report.failures));
+}
+
+// A single plane through a box tool, the paper's first example: must always succeed.
+RC_GTEST_PROP(InsertProperty, PlaneThroughHexBoxAlwaysSucceeds, ()) {
+  const int n = *rc::gen::inRange(4, 24);
+  const bool triangles = *rc::gen::inRange(0, 2) == 1;
+  auto coord = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 64.0; };
+  const std::array<double, 3> lo{coord(8, 28), coord(8, 28), coord(8, 30)};
+  const std::array<double, 3> hi{coord(36, 56), coord(36, 56), coord(34, 56)};
+  const std::array<int, 3> cells{*rc::gen::inRange(1, 6), *rc::gen::inRange(1, 6), *rc::gen::inRange(1, 6)};
+  const MeshArrays target = plane_grid(n, 0, 1, 0.5, triangles);
+  const MeshArrays tool = hex_tool(lo, hi, cells);
+  const auto r = insert_mesh(target, tool, {});
+  const std::string what = fmt::format("n {} triangles {} lo ({}, {}, {}) hi ({}, {}, {}) cells {} {} {}", n, triangles,
+                                       lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], cells[0], cells[1], cells[2]);
+  if (!r.report.ok()) RC_FAIL(what + "\n" + joined(r.report.failures));
+  const auto bad = check_insertion(target, tool, r.mesh);
+  if (!bad.empty()) RC_FAIL(what + "\n" + joined(bad));
+}
+
+RC_GTEST_PROP(InsertProperty, RandomLineCasesMeetTheGuarantees, ()) {
+  const int n = *rc::gen::inRange(4, 11);
+  const int spacing = *rc::gen::inRange(1, 3);
+  const MeshArrays target = line_grid(n, spacing);
+  auto coord = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 64.0; };
+  const MeshArrays tool = hex_tool({coord(8, 28), coord(8, 28), coord(8, 28)}, {coord(36, 56), coord(36, 56), coord(36, 56)},
+                                   {*rc::gen::inRange(1, 4), *rc::gen::inRange(1, 4), *rc::gen::inRange(1, 4)});
+  const auto r = insert_mesh(target, tool, {});
+  if (!r.report.ok()) RC_FAIL(joined(r.report.failures));
+  const auto bad = check_insertion(target, tool, r.mesh);
+  if (!bad.empty()) RC_FAIL(joined(bad));
+}
+
+}  // namespace
+}  // namespace nhmd::test
