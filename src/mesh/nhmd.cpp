@@ -67,7 +67,14 @@ void Nhmd::edge_occurrences(NodeId a, NodeId b, std::vector<EdgeId>& out) const 
     const CellId c = cell_of_entry(cj_[k]);
     if (c == last) continue;
     last = c;
-    if (int le = local_edge(c, a, b); le >= 0) out.push_back({c, static_cast<std::uint8_t>(le)});
+    // Every local edge on {a, b}: a degenerate cell (repeated node) may hold the edge twice.
+    const auto& d = descriptor(type(c));
+    const index_t f = first_entry(c);
+    for (int i = 0; i < d.num_edges; ++i) {
+      const index_t p = ci_[f + d.edges[i][0]], q = ci_[f + d.edges[i][1]];
+      if ((p == a.value && q == b.value) || (p == b.value && q == a.value))
+        out.push_back({c, static_cast<std::uint8_t>(i)});
+    }
   }
 }
 
@@ -76,7 +83,8 @@ std::vector<CellId> Nhmd::cells_around_edge(EdgeId e) const {
   std::vector<EdgeId> occ;
   edge_occurrences(a, b, occ);
   std::vector<CellId> out;
-  for (auto& o : occ) out.push_back(o.cell);
+  for (auto& o : occ)
+    if (out.empty() || out.back() != o.cell) out.push_back(o.cell);
   return out;
 }
 
@@ -89,6 +97,9 @@ std::vector<FaceId> Nhmd::faces_around_edge(EdgeId e) const {
     const auto& d = descriptor(type(o.cell));
     for (int i = 0; i < d.faces_per_edge; ++i) out.push_back({o.cell, d.edge_faces[o.local][i]});
   }
+  // A degenerate cell holding the edge twice would list a face twice.
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 
@@ -278,6 +289,7 @@ std::vector<NodeId> Nhmd::non_manifold_nodes() const {
           auto fn = face_nodes(f);
           if (std::find(fn.nodes.begin(), fn.nodes.begin() + fn.size, n) == fn.nodes.begin() + fn.size) continue;
           faces_across(f, across);
+          if (across.size() >= 2) bad = true;  // on a face shared by three or more volumes
           for (FaceId g : across) {
             auto it = std::lower_bound(top.begin(), top.end(), g.cell);
             if (it != top.end() && *it == g.cell) parent[find(static_cast<int>(i))] = find(static_cast<int>(it - top.begin()));

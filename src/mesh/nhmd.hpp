@@ -95,10 +95,13 @@ class Nhmd {
   [[nodiscard]] std::array<NodeId, 2> edge_nodes(EdgeId e) const;
   /// Local index of edge {a, b} in cell c, or -1 if it is not one of c's edges.
   [[nodiscard]] int local_edge(CellId c, NodeId a, NodeId b) const;
-  /// All (cell, local edge) pairs whose edge is {a, b}: the cells around the edge, ascending.
+  /// All (cell, local edge) pairs whose edge is {a, b}, ascending (a degenerate cell that
+  /// repeats a node may contribute two). Their cells are the cells around the edge.
   void edge_occurrences(NodeId a, NodeId b, std::vector<EdgeId>& out) const;
+  /// The distinct cells that have e's node pair as an edge, ascending.
   [[nodiscard]] std::vector<CellId> cells_around_edge(EdgeId e) const;
-  /// Faces (of 2D and 3D cells) that contain edge e, as (cell, local face), ascending by cell.
+  /// Faces (of 2D and 3D cells) that have e's node pair as a side, each (cell, local face)
+  /// once, ascending.
   [[nodiscard]] std::vector<FaceId> faces_around_edge(EdgeId e) const;
   /// True if e is the canonical representative of its edge (lowest cell id, then lowest local).
   [[nodiscard]] bool is_canonical(EdgeId e) const;
@@ -121,15 +124,17 @@ class Nhmd {
   [[nodiscard]] std::vector<FaceId> unique_faces() const;
 
   // --- surface (2D cells) topology ------------------------------------------------------------
-  /// Edges of 2D cells used by exactly one 2D cell (canonical representatives).
+  // Counts below are of occurrences, i.e. (2D cell, local edge) or (3D cell, local face)
+  // pairs; each result is the first such occurrence (lowest cell id, then local index).
+  /// Edges that occur exactly once among the 2D cells (lines and 3D cells are ignored).
   [[nodiscard]] std::vector<EdgeId> boundary_edges() const;
-  /// Edges of 2D cells used by three or more 2D cells, or 3D faces shared by more than two
-  /// 3D cells are reported by non_manifold_faces().
+  /// Edges that occur three or more times among the 2D cells.
   [[nodiscard]] std::vector<EdgeId> non_manifold_edges() const;
+  /// Faces (node sets) that occur three or more times among the faces of 3D cells.
   [[nodiscard]] std::vector<FaceId> non_manifold_faces() const;
-  /// Nodes whose top-dimensional cells do not form one connected fan around them (connected
-  /// through shared edges for 2D cells, shared faces for 3D cells), or that lie on a
-  /// non-manifold edge.
+  /// Nodes, ascending, whose cells of the highest dimension D >= 2 around them do not form one
+  /// connected fan (joined through the shared edges {n, m} for D = 2, the shared faces that
+  /// contain n for D = 3), or that lie on a non-manifold edge (D = 2) or face (D = 3).
   [[nodiscard]] std::vector<NodeId> non_manifold_nodes() const;
 
  private:
