@@ -1,6 +1,6 @@
 // Reading and writing meshes, format chosen by file extension:
 //   .vtk (legacy 4.2 written; 4.2 and 5.1 read), .vtu, .msh (2.2 and 4.1; 4.1 written),
-//   .mesh (MEDIT; versions 1-4 read, 2 written), .off .obj .stl .ply (surfaces, via OpenMesh).
+//   .mesh (MEDIT; versions 1-4 read, 2 written), .off .obj .stl .ply (surfaces; see read_surface below).
 // Readers return cells in file order with the internal node order (mesh/cell_type.hpp) and
 // keep physical/elementary tags and MEDIT references as cell data. Bad input throws
 // InputError naming the file and the line or byte offset. Writers write atomically.
@@ -32,8 +32,14 @@ void format_vtu(std::ostream& out, const MeshArrays& mesh, bool binary);
 void format_msh(std::ostream& out, const MeshArrays& mesh, const std::string& version, bool binary);
 [[nodiscard]] MeshArrays parse_medit(std::string_view data, const std::string& name);
 void format_medit(std::ostream& out, const MeshArrays& mesh);
-/// Surfaces through OpenMesh (OFF, OBJ, STL, PLY). Polygons with more than four sides are
-/// split into triangles (the rule is documented in openmesh_surface.cpp).
+/// Surfaces (OFF, OBJ, STL ASCII/binary, PLY ASCII/binary), parsed and written by nhmd in
+/// openmesh_surface.cpp (OpenMesh 9 rounds every coordinate to float, so it is only the
+/// tests' independent reader). Triangles and quads are kept; a polygon with more than four
+/// sides is fanned from its first vertex if strictly convex in its plane, else ear-clipped,
+/// and rejected (InputError) if degenerate or self-intersecting. Non-manifold and repeated-
+/// vertex faces are kept as in the file; STL vertices are merged by exact coordinates.
+/// Writing: bit-exact coordinates except binary STL (float by definition); STL splits quads
+/// into (0 1 2), (0 2 3); 3D cells are refused (UsageError), lines only go to OBJ.
 [[nodiscard]] MeshArrays read_surface(const std::string& path);
 void write_surface(const std::string& path, const MeshArrays& mesh, bool binary);
 
