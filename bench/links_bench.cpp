@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bench_alloc.hpp"
+#include "generators/box.hpp"
 #include "hex_case.hpp"
 #include "mesh/nhmd.hpp"
 #if defined(NHMD_BENCH_HAVE_VTK)
@@ -79,6 +80,27 @@ void nhmd_build(benchmark::State& state, int n, bool shuffled, AllocMode mode) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(c.mesh.num_cells()));
   m.reset();
   set_alloc_mode(AllocMode::fresh);
+}
+
+// The paper's figure (section 2): 10M nodes, mesh generation + structure, 45 s at 2.0 GHz.
+// Here: hex_box(n^3) into MeshArrays, then the NHMD construction, fresh pages, nothing cached.
+void generate_and_build(benchmark::State& state, int n) {
+  g_live = Live{};
+  set_alloc_mode(AllocMode::fresh);
+  std::size_t nodes = 0;
+  for (auto _ : state) {
+    MeshArrays mesh = gen::hex_box({.lo = {0, 0, 0}, .hi = {1, 1, 1}, .cells = {n, n, n}});
+    Nhmd m(mesh);
+    nodes = m.num_nodes();
+    benchmark::DoNotOptimize(m.cj().data());
+    state.PauseTiming();  // freeing is not part of the figure
+    {
+      [[maybe_unused]] MeshArrays gone = std::move(mesh);
+      [[maybe_unused]] Nhmd gone_too = std::move(m);
+    }
+    state.ResumeTiming();
+  }
+  state.counters["nodes"] = static_cast<double>(nodes);
 }
 
 #if defined(NHMD_BENCH_HAVE_VTK)
@@ -240,6 +262,9 @@ void vtk_edge_cells(benchmark::State& state, int n, bool shuffled) {
 double min_of(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end()); }
 
 void register_all() {
+  benchmark::RegisterBenchmark("paper/n:215/generate_and_build/nhmd", generate_and_build, 215)
+      ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(2)
+      ->ComputeStatistics("min", min_of);
   for (int n : {100, 215}) {
     for (bool shuffled : {false, true}) {
       const std::string base = fmt::format("n:{}/{}", n, shuffled ? "shuffled" : "ordered");

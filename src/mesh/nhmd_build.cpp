@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <ranges>
 
 #include "mesh/error.hpp"
 #include "mesh/nhmd.hpp"
@@ -68,13 +67,15 @@ Nhmd::Nhmd(const MeshArrays& mesh) {
   cj_.resize(nnz);
   for (std::size_t k = nnz; k-- > 0;) cj_[--ck_[ci_[k]]] = static_cast<index_t>(k);
 
-  // Coordinates: one sized copy per axis (assign from a random-access view: no zero fill).
-  auto axis = [&](int a) {
-    return mesh.points | std::views::transform([a](const std::array<double, 3>& p) { return p[a]; });
-  };
-  for (int a = 0; a < 3; ++a) {
-    auto v = axis(a);
-    (a == 0 ? x_ : a == 1 ? y_ : z_).assign(v.begin(), v.end());
+  // Coordinates: appended (a transform view would be an input range to vector::assign, which
+  // then grows geometrically and copies).
+  x_.reserve(n_nodes);
+  y_.reserve(n_nodes);
+  z_.reserve(n_nodes);
+  for (const auto& p : mesh.points) {
+    x_.push_back(p[0]);
+    y_.push_back(p[1]);
+    z_.push_back(p[2]);
   }
 }
 
