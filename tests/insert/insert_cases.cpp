@@ -187,7 +187,11 @@ std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArr
     const auto& f = filler[i];
     if (geo::collinear(out.points[filler_ids[i][0]], out.points[filler_ids[i][1]], out.points[filler_ids[i][2]]))
       bad.push_back(fmt::format("degenerate filler triangle {}", i));
-    auto hits = [&](const std::array<P, 3>& t) { return geo::triangles_intersect(f[0], f[1], f[2], t[0], t[1], t[2]); };
+    const geo::Box3 fb = geo::bounding_box(f[0], f[1], f[2]);
+    auto hits = [&](const std::array<P, 3>& t) {
+      return fb.overlaps(geo::bounding_box(t[0], t[1], t[2])) &&
+             geo::triangles_intersect(f[0], f[1], f[2], t[0], t[1], t[2]);
+    };
     for (const auto& t : tool_tris)
       if (hits(t)) bad.push_back(fmt::format("filler triangle {} overlaps the tool", i));
     for (const auto& t : kept)
@@ -197,7 +201,8 @@ std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArr
   }
   for (const auto& k : kept)
     for (const auto& t : tool_tris)
-      if (geo::triangles_intersect(k[0], k[1], k[2], t[0], t[1], t[2])) {
+      if (geo::bounding_box(k[0], k[1], k[2]).overlaps(geo::bounding_box(t[0], t[1], t[2])) &&
+          geo::triangles_intersect(k[0], k[1], k[2], t[0], t[1], t[2])) {
         bad.push_back("a kept target cell overlaps the tool");
         break;
       }
