@@ -118,20 +118,30 @@ ArrayRef VtuReader::array_ref(const XmlTag& t) {
   if (a.format == ArrayRef::Format::appended) a.offset = parse_count(sc_, t, "offset", true);
   a.text_begin = a.text_end = t.end;
   if (!t.self_closing) {
-    // Text after the last child element (VTK 9 puts <InformationKey> children first).
+    // The data is the element's text before its first child (VTK 9 writes <InformationKey>
+    // children after the data); if that is blank, the text after the last child.
     XmlTag c;
     int depth = 0;
+    std::size_t first_child = std::string_view::npos, last_child_end = t.end;
     for (;;) {
-      const std::size_t before = sc_.position();
       if (!sc_.next(c)) sc_.fail(t.begin, fmt::format("DataArray '{}' is not closed", a.name));
       if (depth == 0 && c.closing) {
         if (c.name != "DataArray") sc_.fail(c.begin, fmt::format("expected </DataArray>, found </{}>", c.name));
-        a.text_begin = before;
-        a.text_end = c.begin;
+        const auto blank = [&](std::size_t b, std::size_t e) {
+          return data_.substr(b, e - b).find_first_not_of(" \t\r\n") == std::string_view::npos;
+        };
+        if (first_child == std::string_view::npos || !blank(t.end, first_child)) {
+          a.text_end = first_child == std::string_view::npos ? c.begin : first_child;
+        } else {
+          a.text_begin = last_child_end;
+          a.text_end = c.begin;
+        }
         break;
       }
+      if (depth == 0 && first_child == std::string_view::npos) first_child = c.begin;
       if (c.closing) --depth;
       else if (!c.self_closing) ++depth;
+      if (depth == 0) last_child_end = c.end;
     }
   }
   return a;

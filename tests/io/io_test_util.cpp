@@ -172,9 +172,36 @@ double MeshioReport::min_measure(const std::string& type) const {
   return m;
 }
 
+namespace {
+
+// Parses one report's lines into `rep` (unknown lines are kept in rep.output only).
+void parse_report_line(const std::string& line, MeshioReport& rep) {
+  std::istringstream in(line);
+  std::string key;
+  in >> key;
+  if (key == "points") {
+    in >> rep.points;
+  } else if (key == "block") {
+    MeshioBlock b;
+    std::string measure;
+    in >> b.type >> b.count >> measure;
+    b.min_measure = std::strtod(measure.c_str(), nullptr);
+    rep.blocks.push_back(b);
+  } else if (key == "cell_data") {
+    std::string name;
+    in >> name;
+    auto& values = rep.cell_data[name];
+    std::int64_t v = 0;
+    while (in >> v) values.push_back(v);
+  }
+}
+
+std::string script_path() { return std::string(NHMD_SOURCE_DIR) + "/tests/io/meshio_volumes.py"; }
+
+}  // namespace
+
 MeshioReport meshio_report(const std::string& file, const std::string& meshio_format) {
-  const std::string script = std::string(NHMD_SOURCE_DIR) + "/tests/io/meshio_volumes.py";
-  std::string cmd = fmt::format("{} {} {}", meshio_python, shell_quote(script), shell_quote(file));
+  std::string cmd = fmt::format("{} {} {}", meshio_python, shell_quote(script_path()), shell_quote(file));
   if (!meshio_format.empty()) cmd += " " + shell_quote(meshio_format);
   const CommandResult run = run_command(cmd + " 2>&1");
   MeshioReport rep;
@@ -182,27 +209,34 @@ MeshioReport meshio_report(const std::string& file, const std::string& meshio_fo
   rep.output = run.output;
   std::istringstream lines(run.output);
   std::string line;
-  while (std::getline(lines, line)) {
-    std::istringstream in(line);
-    std::string key;
-    in >> key;
-    if (key == "points") {
-      in >> rep.points;
-    } else if (key == "block") {
-      MeshioBlock b;
-      std::string measure;
-      in >> b.type >> b.count >> measure;
-      b.min_measure = std::strtod(measure.c_str(), nullptr);
-      rep.blocks.push_back(b);
-    } else if (key == "cell_data") {
-      std::string name;
-      in >> name;
-      auto& values = rep.cell_data[name];
-      std::int64_t v = 0;
-      while (in >> v) values.push_back(v);
-    }
-  }
+  while (std::getline(lines, line)) parse_report_line(line, rep);
   return rep;
+}
+
+std::vector<MeshioReport> meshio_reports(const std::vector<std::string>& files) {
+  std::string cmd = fmt::format("{} {} --many", meshio_python, shell_quote(script_path()));
+  for (const auto& f : files) cmd += " " + shell_quote(f);
+  const CommandResult run = run_command(cmd + " 2>&1");
+  std::vector<MeshioReport> reps(files.size());
+  std::size_t i = files.size();  // index of the report being read
+  std::istringstream lines(run.output);
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.rfind("file ", 0) == 0) {
+      i = (i == files.size()) ? 0 : i + 1;
+      continue;
+    }
+    if (i >= files.size()) continue;
+    if (line.rfind("status ", 0) == 0) {
+      reps[i].exit_code = std::atoi(line.c_str() + 7);
+      continue;
+    }
+    reps[i].output += line + "\n";
+    parse_report_line(line, reps[i]);
+  }
+  for (auto& r : reps)
+    if (r.exit_code == -1) r.output += "(no report: the python run printed)\n" + run.output;
+  return reps;
 }
 
 }  // namespace nhmd::test

@@ -85,5 +85,8 @@ struct MeshioReport {
 /// Runs meshio_volumes.py on `file` (meshio picks the format from the extension; pass
 /// `meshio_format` to force one, e.g. "gmsh"). exit_code != 0 means meshio could not read it.
 [[nodiscard]] MeshioReport meshio_report(const std::string& file, const std::string& meshio_format = "");
+/// The same for several files in one python run (python + meshio take ~1 s to start); the
+/// format comes from each file's extension. One report per file, in order.
+[[nodiscard]] std::vector<MeshioReport> meshio_reports(const std::vector<std::string>& files);
 
 }  // namespace nhmd::test

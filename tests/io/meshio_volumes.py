@@ -7,26 +7,53 @@
 
 MIN is, for 3D cells, the minimum signed volume over the block's cells, each cell decomposed
 into tets (cell centroid + each outward face fanned from its first node) in meshio's own node
-order, which is VTK's (so a wedge whose (0,1,2) face points into the cell comes out negative);
-for 2D cells the minimum area (the norm of the fanned vector area, > 0 unless degenerate: a
-signed area of a projection would mean nothing for a surface in 3D); for lines the minimum
-length; 0 for vertices. Run with /usr/bin/python3 (the python that has meshio).
+order. That is VTK's for every type except the wedge: meshio 5 keeps wedges in Gmsh's order
+(its VTK/VTU readers and writers apply {0,2,1,3,5,4}; see meshio/_vtk_common.py), so the wedge
+faces below are translated with meshio's own vtk_to_meshio_order when it has one. A cell whose
+file order is mirrored comes out negative. For 2D cells MIN is the minimum area (the norm of the
+fanned vector area, > 0 unless degenerate: a signed area of a projection would mean nothing for
+a surface in 3D); for lines the minimum length; 0 for vertices. Run with /usr/bin/python3 (the
+python that has meshio).
 
 Usage: meshio_volumes.py FILE [MESHIO_FORMAT]
-Exit code 0 on success; meshio's error and exit code 1 if it cannot read the file.
+       meshio_volumes.py --many FILE...   (one python start for many files: each report is
+                                           preceded by "file FILE" and followed by "status 0|1")
+Exit code 0 on success; meshio's error and exit code 1 if it cannot read the file (--many: 0
+unless the usage is wrong; read each file's status line).
 """
 import sys
 
 import meshio
 import numpy as np
 
-# Outward faces of a positive cell, in VTK (= meshio) node order.
-FACES = {
+# Outward faces of a positive cell, in VTK node order.
+FACES_VTK = {
     "tetra": [(0, 2, 1), (0, 1, 3), (1, 2, 3), (2, 0, 3)],
     "pyramid": [(0, 3, 2, 1), (0, 1, 4), (1, 2, 4), (2, 3, 4), (3, 0, 4)],
     "wedge": [(0, 1, 2), (3, 5, 4), (0, 2, 5, 3), (2, 1, 4, 5), (1, 0, 3, 4)],
     "hexahedron": [(0, 3, 2, 1), (4, 5, 6, 7), (0, 1, 5, 4), (1, 2, 6, 5), (2, 3, 7, 6), (3, 0, 4, 7)],
 }
+VTK_IDS = {"tetra": 10, "pyramid": 14, "wedge": 13, "hexahedron": 12}
+
+
+def meshio_faces():
+    """FACES_VTK re-indexed into meshio's node order (meshio cell[i] = VTK cell[order[i]])."""
+    try:
+        from meshio._vtk_common import vtk_to_meshio_order
+    except ImportError:  # older meshio: VTK order throughout
+        return FACES_VTK
+    faces = {}
+    for kind, fl in FACES_VTK.items():
+        order = vtk_to_meshio_order(VTK_IDS[kind])
+        if order is None:
+            faces[kind] = fl
+            continue
+        inverse = {int(v): i for i, v in enumerate(order)}  # VTK index -> meshio index
+        faces[kind] = [tuple(inverse[v] for v in f) for f in fl]
+    return faces
+
+
+FACES = meshio_faces()
 SURFACE = {"triangle", "quad", "polygon"}
 
 
@@ -51,14 +78,11 @@ def areas(points, cells):
     return np.linalg.norm(area, axis=1)
 
 
-def main():
-    if len(sys.argv) not in (2, 3):
-        print(__doc__, file=sys.stderr)
-        return 3
+def report(path, file_format=None):
     try:
-        mesh = meshio.read(sys.argv[1], file_format=sys.argv[2] if len(sys.argv) == 3 else None)
+        mesh = meshio.read(path, file_format=file_format)
     except Exception as e:  # noqa: BLE001 - any failure to read is the answer
-        print(f"meshio could not read {sys.argv[1]}: {type(e).__name__}: {e}")
+        print(f"meshio could not read {path}: {type(e).__name__}: {e}")
         return 1
     points = np.asarray(mesh.points, dtype=float)
     if points.ndim == 2 and points.shape[1] == 2:
@@ -86,6 +110,19 @@ def main():
             continue  # not integer data: nhmd keeps integer cell data only
         print("cell_data " + name + "".join(f" {int(v)}" for v in values))
     return 0
+
+
+def main():
+    if len(sys.argv) >= 2 and sys.argv[1] == "--many":
+        for path in sys.argv[2:]:
+            print(f"file {path}")
+            sys.stdout.flush()
+            print(f"status {report(path)}")
+        return 0
+    if len(sys.argv) not in (2, 3):
+        print(__doc__, file=sys.stderr)
+        return 3
+    return report(sys.argv[1], sys.argv[2] if len(sys.argv) == 3 else None)
 
 
 if __name__ == "__main__":

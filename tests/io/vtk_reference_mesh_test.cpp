@@ -28,8 +28,9 @@ TEST(ReferenceMesh, OneCellOfEachTypeIsPositive) {
   EXPECT_TRUE(non_integer);
 }
 
-// meshio writes the file itself from our arrays; with the wedge permuted to VTK order every
-// volume is positive, without it the wedge comes out negative (so the script can fail).
+// meshio writes the file itself from our arrays. meshio 5 keeps wedges in Gmsh order (ours)
+// and permutes them for VTK itself, so our arrays as they are give positive volumes; with the
+// wedge permuted first, the file holds a mirrored wedge and the script must say so.
 std::string python_vtu(const MeshArrays& m, bool permute_wedge, const std::string& out) {
   std::string pts, cells;
   for (const auto& p : m.points) pts += fmt::format("[{},{},{}],", p[0], p[1], p[2]);
@@ -40,23 +41,25 @@ std::string python_vtu(const MeshArrays& m, bool permute_wedge, const std::strin
       for (int i = 0; i < 6; ++i) v[i] = nodes[prism_vtk_permutation[i]];
     cells += fmt::format("('{}', [[{}]]),", name(m.cell_types[c]), fmt::join(v, ","));
   }
-  return fmt::format("import meshio, numpy\nmeshio.write_points_cells('{}', numpy.array([{}]), [{}])\n", out, pts, cells);
+  return fmt::format("meshio.write_points_cells('{}', numpy.array([{}]), [{}])\n", out, pts, cells);
 }
 
 TEST(MeshioVolumes, TellsAPositiveWedgeFromAMirroredOne) {
   TempDir tmp;
   const MeshArrays m = one_cell_of_each_type();
-  for (bool permute : {true, false}) {
-    const std::string vtu = tmp.file(permute ? "good.vtu" : "mirrored.vtu");
-    write_text_file(tmp.file("make.py"), python_vtu(m, permute, vtu));
-    ASSERT_EQ(run_command(fmt::format("{} {}", meshio_python, shell_quote(tmp.file("make.py")))).exit_code, 0);
-    const MeshioReport rep = meshio_report(vtu);
+  const std::vector<std::string> files = {tmp.file("good.vtu"), tmp.file("mirrored.vtu")};
+  write_text_file(tmp.file("make.py"),
+                  "import meshio, numpy\n" + python_vtu(m, false, files[0]) + python_vtu(m, true, files[1]));
+  ASSERT_EQ(run_command(fmt::format("{} {}", meshio_python, shell_quote(tmp.file("make.py")))).exit_code, 0);
+  const auto reps = meshio_reports(files);
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    const MeshioReport& rep = reps[f];
     ASSERT_EQ(rep.exit_code, 0) << rep.output;
     EXPECT_EQ(rep.points, 32u);
     ASSERT_EQ(rep.blocks.size(), 7u) << rep.output;
     for (const auto& b : rep.blocks) {
       EXPECT_EQ(b.count, 1u);
-      if (b.type == "wedge" && !permute) EXPECT_LT(b.min_measure, 0) << rep.output;
+      if (b.type == "wedge" && f == 1) EXPECT_LT(b.min_measure, 0) << rep.output;
       else EXPECT_GT(b.min_measure, 0.1) << b.type << "\n" << rep.output;
     }
   }
