@@ -1,0 +1,147 @@
+// `nhmd insert` end to end: output written with origin data, byte-identical reruns, the JSON
+// report, --quiet, and the documented exit codes (3 volume target, 2 open tool, 1 failed check).
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+
+#include "insert_cases.hpp"
+#include "io/mesh_io.hpp"
+
+namespace nhmd::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Dir {
+  fs::path path;
+  Dir() {
+    std::random_device rd;
+    path = fs::temp_directory_path() / ("nhmd_insert_cli_" + std::to_string(rd()) + std::to_string(rd()));
+    fs::create_directories(path);
+  }
+  ~Dir() { fs::remove_all(path); }
+  [[nodiscard]] std::string operator/(const std::string& f) const { return (path / f).string(); }
+};
+
+struct CliRun {
+  int code = -1;
+  std::string err;
+};
+CliRun run(const std::string& args, const Dir& d) {
+  const std::string err = d / "stderr.txt";
+  const int rc = std::system((std::string(NHMD_CLI) + " " + args + " 2> " + err).c_str());
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
+}
+std::string slurp(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(InsertCli, WritesOutputReportAndSameBytesTwice) {
+  const Dir d;
+  io::write_mesh(d / "plane.vtk", plane_grid(12, 0, 1, 0.5));
+  io::write_mesh(d / "box.vtk", hex_tool({0.3, 0.35, 0.2}, {0.7, 0.66, 0.8}, {3, 3, 3}));
+  for (const char* out : {"a.vtk", "b.vtk", "c.msh", "d.msh"}) {
+    const CliRun r = run(fmt::format("insert {} {} -o {} --report {} --quiet", d / "plane.vtk", d / "box.vtk", d / out,
+                                  d / "report.json"),
+                      d);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err, "");  // --quiet, and no warning
+  }
+  EXPECT_EQ(slurp(d / "a.vtk"), slurp(d / "b.vtk"));
+  EXPECT_EQ(slurp(d / "c.msh"), slurp(d / "d.msh"));
+  const MeshArrays out = io::read_mesh(d / "a.vtk");
+  const MeshArrays target = io::read_mesh(d / "plane.vtk"), tool = io::read_mesh(d / "box.vtk");
+  const auto bad = check_insertion(target, tool, out);
+  EXPECT_TRUE(bad.empty()) << (bad.empty() ? "" : bad.front());
+  const auto j = nlohmann::json::parse(slurp(d / "report.json"));
+  EXPECT_TRUE(j.at("ok").get<bool>());
+  EXPECT_GT(j.at("cells").at("removed").at("quad").get<int>(), 0);
+  EXPECT_GT(j.at("cells").at("added").at("triangle").get<int>(), 0);
+  EXPECT_EQ(j.at("cells").at("output").get<std::size_t>(), out.num_cells());
+  EXPECT_GE(j.at("timings").size(), 5u);
+  EXPECT_TRUE(j.at("failures").empty());
+}
+
+TEST(InsertCli, VolumeTargetIsAUsageError) {
+  const Dir d;
+  io::write_mesh(d / "vol.vtk", hex_tool({0, 0, 0}, {1, 1, 1}, {2, 2, 2}));
+  io::write_mesh(d / "ball.vtk", uv_sphere({0.5, 0.5, 0.5}, 0.2, 4, 6));
+  const CliRun r = run(fmt::format("insert {} {} -o {}", d / "vol.vtk", d / "ball.vtk", d / "o.vtk"), d);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("volume targets"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "o.vtk"));
+}
+
+TEST(InsertCli, OpenToolIsBadInput) {
+  const Dir d;
+  io::write_mesh(d / "plane.vtk", plane_grid(4, 0, 1, 0.5));
+  const std::string camel = std::string(NHMD_SHARED_DIR) + "/data/surfaces/camelhead.off";
+  const CliRun r = run(fmt::format("insert {} {} -o {}", d / "plane.vtk", camel, d / "o.vtk"), d);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("camelhead.off"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("open"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "o.vtk"));
+}
+
+// A case where the paper's recipe fails (found by the random property): a coarse sphere off
+// the crossing line of two planes, where a shortest-path fan crosses the other plane. The
+// failure is reported with its evidence, exit 1, and no output is written.
+TEST(InsertCli, FailedSelfCheckWritesNothingAndExits1) {
+  const Dir d;
+  io::write_mesh(d / "cross.vtk", crossing_planes(6));
+  io::write_mesh(d / "ball.vtk", uv_sphere({24 / 64.0, 0.34, 0.33}, 0.2, 3, 4));
+  const CliRun r = run(fmt::format("insert {} {} -o {} --report {}", d / "cross.vtk", d / "ball.vtk", d / "o.vtk",
+                                   d / "r.json"),
+                       d);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("intersects"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "o.vtk"));
+  const auto j = nlohmann::json::parse(slurp(d / "r.json"));
+  EXPECT_FALSE(j.at("ok").get<bool>());
+  EXPECT_FALSE(j.at("failures").empty());
+}
+
+#ifdef NHMD_HAVE_REFERENCE
+// The independent oracles of reference/ (nhmd check --target --tool) on generated cases.
+TEST(InsertCli, OutputsPassTheReferenceCheck) {
+  const Dir d;
+  struct Case {
+    std::string name;
+    MeshArrays target, tool;
+  };
+  const std::vector<Case> cases = {
+      {"quad_plane_box", plane_grid(16, 0, 1, 0.5), hex_tool({0.3, 0.35, 0.2}, {0.7, 0.66, 0.8}, {3, 3, 3})},
+      {"tri_plane_sphere", plane_grid(16, -1, 1, 0.05, true), uv_sphere({0.02, -0.03, 0}, 0.55, 10, 16)},
+      {"crossing_planes_box", crossing_planes(12), hex_tool({0.3, 0.28, 0.29}, {0.72, 0.7, 0.68}, {3, 3, 3})},
+      {"lines_box", line_grid(8, 2), hex_tool({0.33, 0.35, 0.31}, {0.75, 0.69, 0.72}, {3, 3, 3})}};
+  for (const Case& c : cases) {
+    io::write_mesh(d / (c.name + "_t.vtk"), c.target);
+    io::write_mesh(d / (c.name + "_s.vtk"), c.tool);
+    const CliRun r = run(fmt::format("insert {} {} -o {} --quiet", d / (c.name + "_t.vtk"), d / (c.name + "_s.vtk"),
+                                     d / (c.name + "_o.vtk")),
+                         d);
+    ASSERT_EQ(r.code, 0) << c.name << ": " << r.err;
+    const CliRun k = run(fmt::format("check {} --target {} --tool {} > {}", d / (c.name + "_o.vtk"),
+                                     d / (c.name + "_t.vtk"), d / (c.name + "_s.vtk"), d / "check.txt"),
+                         d);
+    EXPECT_EQ(k.code, 0) << c.name << ": " << slurp(d / "check.txt") << k.err;
+  }
+}
+#endif
+
+}  // namespace
+}  // namespace nhmd::test
