@@ -1,11 +1,11 @@
 // Conformity oracle (see conformity.hpp). One CGAL translation unit: exact Epick predicates
-// and box_intersection_d for the hanging-node search.
+// and a uniform node grid for the hanging-node search.
 #include "reference/conformity.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 #include <map>
 #include <unordered_map>
@@ -16,7 +16,6 @@ namespace nhmd::ref {
 namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using P3 = K::Point_3;
-using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint64_t>;
 
 P3 pt(const std::array<double, 3>& p) { return {p[0], p[1], p[2]}; }
 
@@ -154,6 +153,68 @@ void check_coincident(const MeshArrays& m, const std::vector<index_t>& used, Ver
                        fmt::format("nodes {} and {} have the same coordinates but different ids", s[i - 1], s[i])));
 }
 
+/// Uniform grid over the used nodes (about one node per cell) to find the nodes in a box.
+class NodeGrid {
+ public:
+  NodeGrid(const MeshArrays& m, const std::vector<index_t>& nodes) {
+    if (nodes.empty()) return;
+    lo_ = hi_ = m.points[nodes[0]];
+    for (index_t n : nodes)
+      for (int k = 0; k < 3; ++k) lo_[k] = std::min(lo_[k], m.points[n][k]), hi_[k] = std::max(hi_[k], m.points[n][k]);
+    double ext[3], vol = 1;
+    int flat = 0;
+    for (int k = 0; k < 3; ++k) {
+      ext[k] = hi_[k] - lo_[k];
+      if (ext[k] > 0) vol *= ext[k];
+      else ++flat;
+    }
+    const double per = std::pow(static_cast<double>(nodes.size()) / std::max(vol, 1e-300), 1.0 / std::max(1, 3 - flat));
+    for (int k = 0; k < 3; ++k)
+      n_[k] = ext[k] > 0 ? static_cast<int>(std::clamp(ext[k] * per, 1.0, 1024.0)) : 1;
+    start_.assign(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2] + 1, 0);
+    for (index_t n : nodes) ++start_[cell_of(m.points[n]) + 1];
+    for (std::size_t i = 1; i < start_.size(); ++i) start_[i] += start_[i - 1];
+    items_.resize(nodes.size());
+    std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
+    for (index_t n : nodes) items_[fill[cell_of(m.points[n])]++] = n;
+  }
+  /// Calls f(node) for every grid node inside the closed box of the given nodes' points.
+  template <class F>
+  void for_each_in_box(const MeshArrays& m, std::span<const index_t> ids, F&& f) const {
+    if (items_.empty()) return;
+    std::array<double, 3> a = m.points[ids[0]], b = a;
+    for (index_t i : ids)
+      for (int k = 0; k < 3; ++k) a[k] = std::min(a[k], m.points[i][k]), b[k] = std::max(b[k], m.points[i][k]);
+    int ia[3], ib[3];
+    for (int k = 0; k < 3; ++k) ia[k] = index(k, a[k]), ib[k] = index(k, b[k]);
+    for (int z = ia[2]; z <= ib[2]; ++z)
+      for (int y = ia[1]; y <= ib[1]; ++y)
+        for (int x = ia[0]; x <= ib[0]; ++x) {
+          const std::size_t c = (static_cast<std::size_t>(z) * n_[1] + y) * n_[0] + x;
+          for (std::size_t j = start_[c]; j < start_[c + 1]; ++j) {
+            const auto& p = m.points[items_[j]];
+            if (p[0] >= a[0] && p[0] <= b[0] && p[1] >= a[1] && p[1] <= b[1] && p[2] >= a[2] && p[2] <= b[2])
+              f(items_[j]);
+          }
+        }
+  }
+
+ private:
+  // Monotone in x, so a point inside a box falls in a cell of the box's cell range.
+  int index(int k, double x) const {
+    if (n_[k] == 1) return 0;
+    const double t = std::floor((x - lo_[k]) / (hi_[k] - lo_[k]) * n_[k]);
+    return static_cast<int>(std::clamp(t, 0.0, static_cast<double>(n_[k] - 1)));
+  }
+  std::size_t cell_of(const std::array<double, 3>& p) const {
+    return (static_cast<std::size_t>(index(2, p[2])) * n_[1] + index(1, p[1])) * n_[0] + index(0, p[0]);
+  }
+  std::array<double, 3> lo_{}, hi_{};
+  int n_[3] = {1, 1, 1};
+  std::vector<std::size_t> start_;
+  std::vector<index_t> items_;
+};
+
 void check_hanging(const MeshArrays& m, const FaceGroups& g, const std::vector<index_t>& used, Verdict& v) {
   const auto edges = unique_edges(m);
   // Faces to test: one per 3D face group, and every 2D cell.
@@ -165,20 +226,7 @@ void check_hanging(const MeshArrays& m, const FaceGroups& g, const std::vector<i
       faces.push_back({n[0], n[1], n[2], n.size() == 4 ? n[3] : invalid_index});
     }
   constexpr std::uint64_t face_bit = 1ull << 63;
-  auto bbox_of = [&](std::span<const index_t> ids) {
-    CGAL::Bbox_3 b;
-    for (index_t i : ids)
-      if (i != invalid_index) b += CGAL::Bbox_3(m.points[i][0], m.points[i][1], m.points[i][2], m.points[i][0],
-                                                 m.points[i][1], m.points[i][2]);
-    return b;
-  };
-  std::vector<Box> point_boxes, elem_boxes;
-  point_boxes.reserve(used.size());
-  for (index_t n : used) point_boxes.emplace_back(bbox_of(std::span<const index_t>(&n, 1)), n);
-  elem_boxes.reserve(edges.size() + faces.size());
-  for (std::size_t i = 0; i < edges.size(); ++i) elem_boxes.emplace_back(bbox_of(edges[i]), i);
-  for (std::size_t i = 0; i < faces.size(); ++i) elem_boxes.emplace_back(bbox_of(faces[i]), i | face_bit);
-
+  const NodeGrid grid(m, used);
   std::vector<std::pair<index_t, std::uint64_t>> hits;  // (node, witness) of hanging nodes
   auto same_xyz = [&](index_t a, index_t b) { return m.points[a] == m.points[b]; };
   auto on_triangle = [&](index_t p, index_t a, index_t b, index_t c) {
@@ -188,27 +236,27 @@ void check_hanging(const MeshArrays& m, const FaceGroups& g, const std::vector<i
            CGAL::coplanar_orientation(B, C, A, X) != CGAL::NEGATIVE &&
            CGAL::coplanar_orientation(C, A, B, X) != CGAL::NEGATIVE;
   };
-  auto callback = [&](const Box& pb, const Box& eb) {
-    const index_t p = static_cast<index_t>(pb.info());
-    const std::uint64_t w = eb.info();
-    if (w & face_bit) {
-      const auto& f = faces[w & ~face_bit];
-      const int k = f[3] == invalid_index ? 3 : 4;
-      for (int i = 0; i < k; ++i)
-        if (f[i] == p || same_xyz(f[i], p)) return;
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const auto& e = edges[i];
+    grid.for_each_in_box(m, e, [&](index_t p) {
+      if (e[0] == p || e[1] == p || same_xyz(e[0], p) || same_xyz(e[1], p)) return;
+      const P3 A = pt(m.points[e[0]]), B = pt(m.points[e[1]]), X = pt(m.points[p]);
+      if (CGAL::collinear(A, X, B) && CGAL::collinear_are_strictly_ordered_along_line(A, X, B)) hits.push_back({p, i});
+    });
+  }
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const auto& f = faces[i];
+    const int k = f[3] == invalid_index ? 3 : 4;
+    grid.for_each_in_box(m, std::span<const index_t>(f.data(), k), [&](index_t p) {
+      for (int j = 0; j < k; ++j)
+        if (f[j] == p || same_xyz(f[j], p)) return;
       bool on = false;
       if (k == 3) on = on_triangle(p, f[0], f[1], f[2]);
       else  // both splits: a non-planar quad has no single surface, so either one counts
         for (int s = 0; s < 4 && !on; ++s) on = on_triangle(p, f[s], f[(s + 1) % 4], f[(s + 2) % 4]);
-      if (on) hits.push_back({p, w});
-    } else {
-      const auto& e = edges[w];
-      if (e[0] == p || e[1] == p || same_xyz(e[0], p) || same_xyz(e[1], p)) return;
-      const P3 A = pt(m.points[e[0]]), B = pt(m.points[e[1]]), X = pt(m.points[p]);
-      if (CGAL::collinear(A, X, B) && CGAL::collinear_are_strictly_ordered_along_line(A, X, B)) hits.push_back({p, w});
-    }
-  };
-  CGAL::box_intersection_d(point_boxes.begin(), point_boxes.end(), elem_boxes.begin(), elem_boxes.end(), callback);
+      if (on) hits.push_back({p, i | face_bit});
+    });
+  }
   std::sort(hits.begin(), hits.end());
   for (std::size_t i = 0; i < hits.size(); ++i) {
     if (i > 0 && hits[i].first == hits[i - 1].first) continue;

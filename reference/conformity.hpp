@@ -1,6 +1,6 @@
 // Conformity oracle: faces of 3D cells matched by sorted node ids (at most two cells, opposite
 // orientation, a quad never met by triangles); hanging nodes and coincident unmerged nodes
-// (exact CGAL predicates, box_intersection_d); for surfaces, edge sharing and non-manifold edges.
+// (exact CGAL predicates, uniform node grid); for surfaces, edge sharing and non-manifold edges.
 #pragma once
 #include "mesh/mesh_arrays.hpp"
 #include "reference/verdict.hpp"

@@ -68,18 +68,35 @@ std::vector<std::array<index_t, 3>> triangulate(const std::vector<std::array<ind
 }
 
 std::vector<std::array<index_t, 2>> unique_edges(const MeshArrays& m) {
-  std::vector<std::array<index_t, 2>> e;
+  // Sorted as one 128-bit-free integer key per edge when ids are 32-bit (the default build).
+  std::vector<std::array<index_t, 2>> out;
+  if constexpr (sizeof(index_t) == 4) {
+    std::vector<std::uint64_t> e;
+    e.reserve(m.connectivity.size() * 2);
+    for (std::size_t c = 0; c < m.num_cells(); ++c) {
+      const auto n = m.cell(c);
+      for (const auto& le : ref_cell(m.cell_types[c]).edges) {
+        const std::uint64_t a = n[le[0]], b = n[le[1]];
+        e.push_back(a < b ? (a << 32) | b : (b << 32) | a);
+      }
+    }
+    std::sort(e.begin(), e.end());
+    e.erase(std::unique(e.begin(), e.end()), e.end());
+    out.reserve(e.size());
+    for (std::uint64_t k : e) out.push_back({static_cast<index_t>(k >> 32), static_cast<index_t>(k & 0xFFFFFFFFu)});
+    return out;
+  }
   for (std::size_t c = 0; c < m.num_cells(); ++c) {
     const auto n = m.cell(c);
     for (const auto& le : ref_cell(m.cell_types[c]).edges) {
       index_t a = n[le[0]], b = n[le[1]];
       if (a > b) std::swap(a, b);
-      e.push_back({a, b});
+      out.push_back({a, b});
     }
   }
-  std::sort(e.begin(), e.end());
-  e.erase(std::unique(e.begin(), e.end()), e.end());
-  return e;
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 }  // namespace nhmd::ref

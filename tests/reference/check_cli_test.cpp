@@ -1,0 +1,59 @@
+// `nhmd check` end to end: exit codes 0 (pass), 1 (violations), 2 (bad input), 3 (usage); the
+// JSON report and the violations mesh.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "io/mesh_io.hpp"
+#include "mesh_cases.hpp"
+
+namespace nhmd::test {
+namespace {
+namespace fs = std::filesystem;
+
+struct CliDir {
+  fs::path dir = fs::temp_directory_path() / ("nhmd_ref_cli_" + std::to_string(::getpid()));
+  CliDir() { fs::create_directories(dir); }
+  ~CliDir() { fs::remove_all(dir); }
+  std::string path(const std::string& f) const { return (dir / f).string(); }
+  int run(const std::string& args) const {
+    const std::string cmd = std::string(NHMD_CLI) + " check " + args + " > '" + path("out.txt") + "' 2>&1";
+    const int rc = std::system(cmd.c_str());
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  }
+};
+
+TEST(CheckCli, ExitCodesJsonAndViolations) {
+  CliDir d;
+  io::write_mesh(d.path("good.vtk"), hybrid_box());
+  EXPECT_EQ(d.run(d.path("good.vtk") + " --json " + d.path("good.json")), 0);
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(d.path("good.json")));
+  EXPECT_EQ(j["schema"], "nhmd-check");
+  EXPECT_EQ(j["schema_version"], 1);
+  EXPECT_TRUE(j["passed"].get<bool>());
+  EXPECT_EQ(j["oracles"].size(), 3u);
+
+  Builder b;
+  b.hex({0, 0, 0}, {1, 1, 1});
+  b.cell(CellType::tetrahedron, {{0.4, 0.4, 0.4}, {0.6, 0.4, 0.4}, {0.4, 0.6, 0.4}, {0.4, 0.4, 0.6}});
+  io::write_mesh(d.path("bad.vtk"), b.m);
+  EXPECT_EQ(d.run(d.path("bad.vtk") + " --json " + d.path("bad.json") + " --violations " + d.path("bad_v.vtk")), 1);
+  j = nlohmann::json::parse(std::ifstream(d.path("bad.json")));
+  EXPECT_FALSE(j["passed"].get<bool>());
+  EXPECT_EQ(j["oracles"][2]["offenders"][0]["kind"], "cells_overlap");
+  const MeshArrays v = io::read_mesh(d.path("bad_v.vtk"));
+  EXPECT_EQ(v.num_cells(), 2u);
+  EXPECT_EQ(v.cell_data.at("oracle"), (std::vector<std::int64_t>{2, 2}));
+
+  std::ofstream(d.path("broken.vtk")) << "# vtk DataFile Version 4.2\nbroken\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 9";
+  EXPECT_EQ(d.run(d.path("broken.vtk")), 2);
+  EXPECT_EQ(d.run(d.path("good.vtk") + " --target " + d.path("good.vtk")), 3);  // --tool missing
+  EXPECT_EQ(d.run("--no-such-option"), 3);
+}
+
+}  // namespace
+}  // namespace nhmd::test
