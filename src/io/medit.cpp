@@ -5,8 +5,8 @@
 // Prisms, Hexahedra (also spelt Hexaedra), End (required: a file without it is taken as
 // truncated). Keywords are matched without regard to case; a '#' starts a comment that runs to
 // the end of the line. Element indices are 1-based with a reference after each element, kept as
-// cell data "medit:ref". Cells come in section order (types grouped as the file has them), with
-// prisms turned from MEDIT's order into the internal one (medit_common.hpp). Other keywords
+// cell data "medit:ref". Cells come in section order (types grouped as the file has them), in
+// MEDIT's node order, which is the internal one (medit_common.hpp). Other keywords
 // (Corners, Ridges, RequiredVertices, Normals, ...) are skipped with their items.
 #include <fmt/format.h>
 
@@ -105,8 +105,7 @@ void MeditReader::read_elements(CellType type, std::string_view kw) {
   if (dim_ == 0) tc_.fail(fmt::format("{} before Dimension", shown(kw)));
   const int nn = num_nodes(type);
   const std::uint64_t n = count(static_cast<std::uint64_t>(nn) + 1, "elements");
-  const auto order = medit::node_order(type);
-  std::array<index_t, 8> file{}, nodes{};
+  std::array<index_t, 8> nodes{};
   for (std::uint64_t e = 0; e < n; ++e) {
     for (int j = 0; j < nn; ++j) {
       const std::int64_t v = tc_.integer();
@@ -117,9 +116,8 @@ void MeditReader::read_elements(CellType type, std::string_view kw) {
         max_index_ = static_cast<std::uint64_t>(v);
         max_index_line_ = tc_.line();
       }
-      file[j] = static_cast<index_t>(v - 1);
+      nodes[j] = static_cast<index_t>(v - 1);
     }
-    for (int j = 0; j < nn; ++j) nodes[j] = file[order[j]];
     refs_.push_back(tc_.integer());
     if (mesh_.connectivity.size() + nn >= invalid_index)
       tc_.fail("too many cell nodes for 32-bit indices (build with NHMD_INDEX64)");

@@ -1,12 +1,11 @@
 // Internal to the MEDIT .mesh reader and writer (medit.cpp, medit_write.cpp): the element
-// keywords and MEDIT's node order. MEDIT's prism has its first triangle (0,1,2) facing away from
-// (3,4,5) (Mmg's MMG5_idir_pr lists face {0,1,2} as outward; meshio maps MEDIT prisms to VTK
-// wedges unchanged), i.e. it is VTK's wedge order: {0,2,1,3,5,4} of ours, its own inverse.
-// Hexahedra, pyramids, tetrahedra and the 2D/1D cells use the internal (Gmsh) order unchanged
-// (Gmsh's MEDIT writer writes its hexahedra and tetrahedra as they are).
+// keywords, in the order the writer emits them. MEDIT's node order is the internal (Gmsh) one
+// for every type, the prism included: Mmg reads MSH prisms (type 6) into the same structure as
+// MEDIT Prisms without reordering, meshio 5.0 maps MEDIT Prisms to its wedge unchanged (and
+// its wedge is Gmsh's prism, see meshio/_vtk_common.py), and Gmsh's MEDIT writer copies its
+// tetrahedra and hexahedra as they are. The tests check positive volumes through meshio.
 #pragma once
 #include <array>
-#include <cstdint>
 #include <string_view>
 
 #include "mesh/cell_type.hpp"
@@ -18,7 +17,6 @@ struct ElementKeyword {
   CellType type;
 };
 
-/// The element sections, in the order the writer emits them.
 inline constexpr std::array<ElementKeyword, 7> element_keywords = {{
     {"Edges", CellType::line},
     {"Triangles", CellType::triangle},
@@ -28,12 +26,5 @@ inline constexpr std::array<ElementKeyword, 7> element_keywords = {{
     {"Prisms", CellType::prism},
     {"Hexahedra", CellType::hexahedron},
 }};
-
-/// File node i of a cell is internal node node_order(type)[i] (and, being an involution for
-/// every type, the other way round).
-[[nodiscard]] constexpr std::array<std::uint8_t, 8> node_order(CellType t) {
-  if (t == CellType::prism) return {0, 2, 1, 3, 5, 4, 6, 7};
-  return {0, 1, 2, 3, 4, 5, 6, 7};
-}
 
 }  // namespace nhmd::io::medit

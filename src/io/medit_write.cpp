@@ -1,7 +1,7 @@
 // MEDIT .mesh writer: MeshVersionFormatted 2, Dimension 3, ASCII. Vertices get reference 0.
 // Cells are written grouped by type (MEDIT has one section per type, in the order of
-// medit::element_keywords), in their order within each type, with MEDIT's node order
-// (medit_common.hpp). The reference after each element is cell data "medit:ref", else
+// medit::element_keywords), in their order within each type, in MEDIT's node order (the
+// internal one, see medit_common.hpp). The reference after each element is cell data "medit:ref", else
 // "gmsh:physical", else 0. Coordinates are shortest round-trip decimals (bit-exact).
 #include <fmt/format.h>
 
@@ -40,12 +40,10 @@ void format_medit(std::ostream& out, const MeshArrays& mesh) {
     const std::size_t n = counts[static_cast<int>(section.type)];
     if (n == 0) continue;
     fmt::format_to(o, "\n{}\n{}\n", section.keyword, n);
-    const auto order = medit::node_order(section.type);
     for (std::size_t c = 0; c < mesh.num_cells(); ++c) {
       if (mesh.cell_types[c] != section.type) continue;
       const auto nodes = mesh.cell(c);
-      for (std::size_t j = 0; j < nodes.size(); ++j)
-        fmt::format_to(o, "{} ", static_cast<std::uint64_t>(nodes[order[j]]) + 1);
+      for (index_t v : nodes) fmt::format_to(o, "{} ", static_cast<std::uint64_t>(v) + 1);
       fmt::format_to(o, "{}\n", refs != nullptr ? (*refs)[c] : 0);
       flush(false);
     }

@@ -15,6 +15,7 @@
 #include "io/file_util.hpp"
 #include "io/mesh_io.hpp"
 #include "io_test_util.hpp"
+#include "msh_test_util.hpp"
 
 namespace nhmd::test {
 namespace {
@@ -26,24 +27,6 @@ struct Variant {
 constexpr Variant kVariants[] = {{"4.1", false}, {"4.1", true}, {"2.2", false}, {"2.2", true}};
 
 std::string variant_name(const Variant& v) { return fmt::format("{} {}", v.version, v.binary ? "binary" : "ascii"); }
-
-// The reference cells, plus isolated nodes whose coordinates are hard to print exactly, plus
-// tags: each cell its own elementary entity, physical groups shared by two cells.
-MeshArrays tagged_mesh() {
-  MeshArrays m = one_cell_of_each_type();
-  const double nasty[] = {0.1 + 0.2, -0.0, 5e-324, 2.2250738585072014e-308, 1.7976931348623157e308,
-                          -1e-300, 1.0 / 3.0, 123456789.123456789, -2.5e-17};
-  for (std::size_t i = 0; i + 2 < std::size(nasty); i += 3) m.points.push_back({nasty[i], nasty[i + 1], nasty[i + 2]});
-  m.points.push_back({std::nextafter(1.0, 2.0), std::nextafter(0.0, -1.0), 4503599627370497.0});
-  std::vector<std::int64_t> geo, phys;
-  for (std::size_t c = 0; c < m.num_cells(); ++c) {
-    geo.push_back(static_cast<std::int64_t>(c) + 11);
-    phys.push_back(static_cast<std::int64_t>(c / 2) + 1);
-  }
-  m.cell_data["gmsh:geometrical"] = geo;
-  m.cell_data["gmsh:physical"] = phys;
-  return m;
-}
 
 std::string to_msh(const MeshArrays& m, const Variant& v) {
   std::ostringstream os;
@@ -66,7 +49,7 @@ void expect_same_cells(const MeshArrays& a, const MeshArrays& b) {
 }
 
 TEST(MshRoundTrip, EveryTypeBitExactWithTags) {
-  const MeshArrays m = tagged_mesh();
+  const MeshArrays m = tagged_reference_mesh();
   for (const Variant& v : kVariants) {
     SCOPED_TRACE(variant_name(v));
     const MeshArrays r = io::parse_msh(to_msh(m, v), "roundtrip.msh");
@@ -79,7 +62,7 @@ TEST(MshRoundTrip, EveryTypeBitExactWithTags) {
 }
 
 TEST(MshRoundTrip, SecondPassIsByteIdentical) {
-  const MeshArrays m = tagged_mesh();
+  const MeshArrays m = tagged_reference_mesh();
   for (const Variant& v : kVariants) {
     SCOPED_TRACE(variant_name(v));
     const std::string once = to_msh(m, v);
@@ -129,7 +112,7 @@ TEST(MshRoundTrip, MeditReferencesBecomePhysicalTags) {
 
 TEST(MshRoundTrip, ThroughFilesWithWriteMeshAndReadMesh) {
   TempDir tmp;
-  const MeshArrays m = tagged_mesh();
+  const MeshArrays m = tagged_reference_mesh();
   for (const Variant& v : kVariants) {
     SCOPED_TRACE(variant_name(v));
     const std::string path = tmp.file(fmt::format("m{}{}.msh", v.version[0], v.binary ? "b" : "a"));
