@@ -5,6 +5,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
+#include <CGAL/Interval_nt.h>
 
 #include <fmt/format.h>
 #include <mutex>
@@ -26,14 +27,18 @@ P3 pt(const std::array<double, 3>& p) { return {p[0], p[1], p[2]}; }
 template <class Range>
 bool plane_separates(const P3& p, const P3& q, const P3& r, const Range& a, const Range& b) {
   if (CGAL::collinear(p, q, r)) return false;
+  // A point of the plane has sign 0: skip the predicate (its filter fails on exact zeros).
+  const auto side = [&](const P3& x) {
+    return x == p || x == q || x == r ? 0 : static_cast<int>(CGAL::orientation(p, q, r, x));
+  };
   int amin = 1, amax = -1, bmin = 1, bmax = -1;
   for (const P3& x : a) {
-    const int s = static_cast<int>(CGAL::orientation(p, q, r, x));
+    const int s = side(x);
     amin = std::min(amin, s);
     amax = std::max(amax, s);
   }
   for (const P3& x : b) {
-    const int s = static_cast<int>(CGAL::orientation(p, q, r, x));
+    const int s = side(x);
     bmin = std::min(bmin, s);
     bmax = std::max(bmax, s);
     if (bmin < 0 && bmax > 0) return false;
@@ -43,22 +48,46 @@ bool plane_separates(const P3& p, const P3& q, const P3& r, const Range& a, cons
 
 EK::Point_3 ept(const P3& p) { return {p.x(), p.y(), p.z()}; }
 
-/// Plane through edge e parallel to edge f (exact: Epeck); false if e and f are parallel.
-bool edge_plane_separates(const P3& e0, const P3& e1, const P3& f0, const P3& f1, const Tet& a, const Tet& b) {
-  const EK::Vector_3 n = CGAL::cross_product(ept(e1) - ept(e0), ept(f1) - ept(f0));
-  if (n == CGAL::NULL_VECTOR) return false;
+/// Signs of n . (x - o) for n = (e1 - e0) x (f1 - f0), o = e0 and the 8 points: interval
+/// arithmetic first, exact Epeck arithmetic when an interval contains 0. Returns false if
+/// e and f are parallel (no plane).
+bool edge_plane_signs(const P3& e0, const P3& e1, const P3& f0, const P3& f1, const Tet& a, const Tet& b,
+                      int (&sa)[4], int (&sb)[4]) {
+  using I = CGAL::Interval_nt<true>;
+  auto iv = [](const P3& p, int k) { return I(p[k]); };
+  const I u[3] = {iv(e1, 0) - iv(e0, 0), iv(e1, 1) - iv(e0, 1), iv(e1, 2) - iv(e0, 2)};
+  const I v[3] = {iv(f1, 0) - iv(f0, 0), iv(f1, 1) - iv(f0, 1), iv(f1, 2) - iv(f0, 2)};
+  const I n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  bool certain = !(CGAL::possibly(n[0] == 0) && CGAL::possibly(n[1] == 0) && CGAL::possibly(n[2] == 0));
+  auto isign = [&](const P3& x, int& out) {
+    if (x == e0 || x == e1) {  // on the plane by construction
+      out = 0;
+      return;
+    }
+    const I d = n[0] * (iv(x, 0) - iv(e0, 0)) + n[1] * (iv(x, 1) - iv(e0, 1)) + n[2] * (iv(x, 2) - iv(e0, 2));
+    if (d.inf() > 0) out = 1;
+    else if (d.sup() < 0) out = -1;
+    else if (d.inf() == 0 && d.sup() == 0) out = 0;
+    else certain = false;
+  };
+  for (int i = 0; i < 4 && certain; ++i) isign(a[i], sa[i]);
+  for (int i = 0; i < 4 && certain; ++i) isign(b[i], sb[i]);
+  if (certain) return true;
+  const EK::Vector_3 en = CGAL::cross_product(ept(e1) - ept(e0), ept(f1) - ept(f0));
+  if (en == CGAL::NULL_VECTOR) return false;
   const EK::Point_3 o = ept(e0);
+  for (int i = 0; i < 4; ++i) sa[i] = static_cast<int>(CGAL::sign(en * (ept(a[i]) - o)));
+  for (int i = 0; i < 4; ++i) sb[i] = static_cast<int>(CGAL::sign(en * (ept(b[i]) - o)));
+  return true;
+}
+
+/// Plane through edge e parallel to edge f; false if e and f are parallel.
+bool edge_plane_separates(const P3& e0, const P3& e1, const P3& f0, const P3& f1, const Tet& a, const Tet& b) {
+  int sa[4], sb[4];
+  if (!edge_plane_signs(e0, e1, f0, f1, a, b, sa, sb)) return false;
   int amin = 1, amax = -1, bmin = 1, bmax = -1;
-  for (const P3& x : a) {
-    const int s = static_cast<int>(CGAL::sign(n * (ept(x) - o)));
-    amin = std::min(amin, s);
-    amax = std::max(amax, s);
-  }
-  for (const P3& x : b) {
-    const int s = static_cast<int>(CGAL::sign(n * (ept(x) - o)));
-    bmin = std::min(bmin, s);
-    bmax = std::max(bmax, s);
-  }
+  for (int x : sa) amin = std::min(amin, x), amax = std::max(amax, x);
+  for (int x : sb) bmin = std::min(bmin, x), bmax = std::max(bmax, x);
   return (amax <= 0 && bmin >= 0) || (amin >= 0 && bmax <= 0);
 }
 
@@ -79,8 +108,23 @@ bool tets_disjoint(const Tet& a, const Tet& b) {
 struct Solid {
   std::vector<P3> vertices;                      // nodes + centroid
   std::vector<std::array<int, 3>> faces;         // triangles, indices into vertices (outward)
-  std::vector<Tet> tets;                         // non-degenerate tets of the cone
+  P3 apex;                                       // centroid (unused for a tet)
+  bool is_tet = false;
 };
+
+/// The non-degenerate tets of the cone (the tet itself for a tet), built only when needed.
+std::vector<Tet> cone_tets(const Solid& s) {
+  std::vector<Tet> tets;
+  if (s.is_tet) {
+    tets.push_back({s.vertices[0], s.vertices[1], s.vertices[2], s.vertices[3]});
+    return tets;
+  }
+  for (const auto& f : s.faces) {
+    Tet t{s.vertices[f[0]], s.vertices[f[1]], s.vertices[f[2]], s.apex};
+    if (!CGAL::coplanar(t[0], t[1], t[2], t[3])) tets.push_back(t);
+  }
+  return tets;
+}
 
 Solid make_solid(const MeshArrays& m, std::size_t c) {
   Solid s;
@@ -100,15 +144,10 @@ Solid make_solid(const MeshArrays& m, std::size_t c) {
       for (const auto& t : quad_split(ids)) s.faces.push_back({f.n[t[0]], f.n[t[1]], f.n[t[2]]});
     }
   }
-  if (m.cell_types[c] == CellType::tetrahedron) {
-    s.tets.push_back({s.vertices[0], s.vertices[1], s.vertices[2], s.vertices[3]});
-  } else {
-    const P3 apex = pt(g);
-    s.vertices.push_back(apex);
-    for (const auto& f : s.faces) {
-      Tet t{s.vertices[f[0]], s.vertices[f[1]], s.vertices[f[2]], apex};
-      if (!CGAL::coplanar(t[0], t[1], t[2], t[3])) s.tets.push_back(t);
-    }
+  s.is_tet = m.cell_types[c] == CellType::tetrahedron;
+  if (!s.is_tet) {
+    s.apex = pt(g);
+    s.vertices.push_back(s.apex);
   }
   return s;
 }
@@ -118,8 +157,9 @@ bool solids_overlap(const Solid& a, const Solid& b) {
     if (plane_separates(a.vertices[f[0]], a.vertices[f[1]], a.vertices[f[2]], a.vertices, b.vertices)) return false;
   for (const auto& f : b.faces)
     if (plane_separates(b.vertices[f[0]], b.vertices[f[1]], b.vertices[f[2]], b.vertices, a.vertices)) return false;
-  for (const Tet& s : a.tets)
-    for (const Tet& t : b.tets)
+  const std::vector<Tet> ta = cone_tets(a), tb = cone_tets(b);
+  for (const Tet& s : ta)
+    for (const Tet& t : tb)
       if (!tets_disjoint(s, t)) return true;
   return false;
 }
@@ -151,8 +191,11 @@ void check_volumes(const MeshArrays& m, Verdict& v) {
       [&](const Box& a, const Box& b) { pairs.push_back(std::minmax(a.info(), b.info())); }, std::ptrdiff_t(10),
       CGAL::Box_intersection_d::HALF_OPEN);
   std::sort(pairs.begin(), pairs.end());
+  std::size_t cached = static_cast<std::size_t>(-1);
+  Solid sa;
   for (const auto& [a, b] : pairs) {
-    if (!solids_overlap(make_solid(m, a), make_solid(m, b))) continue;
+    if (a != cached) sa = make_solid(m, a), cached = a;  // pairs are sorted by their first cell
+    if (!solids_overlap(sa, make_solid(m, b))) continue;
     Offender o;
     o.kind = "cells_overlap";
     o.cells = {static_cast<index_t>(a), static_cast<index_t>(b)};
