@@ -1,0 +1,51 @@
+// Every generator kind, over many seeds and the three transforms, passes the reference
+// oracles (reference/check.hpp: validity, conformity, overlap). Built only with the reference.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#if defined(NHMD_HAVE_REFERENCE)
+#include "generators/catalog.hpp"
+#include "reference/check.hpp"
+
+namespace nhmd::gen {
+namespace {
+
+void expect_oracles_pass(const MeshArrays& m, const std::string& where) {
+  const ref::CheckReport r = ref::check_mesh(m);
+  EXPECT_TRUE(r.passed()) << where << "\n" << ref::summary_text(r);
+}
+
+TEST(GeneratorOracles, EveryKindPassesOverSeeds) {
+  for (const Kind& kind : all_kinds()) {
+    // TetGen output does not depend on the seed, and the overlap oracle takes about a second
+    // on a tet ball: one run for the kinds that call TetGen, 6 seeds (2 per transform) else.
+    const bool tetgen = kind.name == "tet-ball" || kind.name == "paper-fig11" ||
+                        kind.name == "case-partly-outside" || kind.name == "case-finer-tool";
+    const int seeds = tetgen ? 1 : 6;
+    for (int seed = 1; seed <= seeds; ++seed)
+      for (const char* transform : {"none", "rotate", "translate"}) {
+        if ((seed > 2 || tetgen) && transform[0] != 'n') continue;
+        Params p;
+        p.seed = static_cast<std::uint64_t>(seed);
+        p.transform = transform;
+        const Generated g = generate(kind, p);
+        const std::string where = fmt::format("kind {} seed {} transform {}", kind.name, seed, transform);
+        expect_oracles_pass(g.mesh, where);
+        if (g.tool) expect_oracles_pass(*g.tool, where + " (tool)");
+      }
+  }
+}
+
+TEST(GeneratorOracles, JitteredTargetsPass) {
+  for (const char* name : {"hex-box", "tet-box", "prism-box", "hybrid-box"})
+    for (int seed = 1; seed <= 10; ++seed) {
+      Params p;
+      p.seed = static_cast<std::uint64_t>(seed);
+      p.jitter = 0.1;
+      expect_oracles_pass(generate(*find_kind(name), p).mesh, fmt::format("{} jitter 0.1 seed {}", name, seed));
+    }
+}
+
+}  // namespace
+}  // namespace nhmd::gen
+#endif
