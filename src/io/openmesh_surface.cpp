@@ -13,10 +13,11 @@
 //
 // Polygons with more than four sides are triangulated deterministically: projected on the
 // plane of their Newell normal, a strictly convex polygon is fanned from its first vertex;
-// otherwise it is ear-clipped (the first ear in vertex order each time). Orientation signs
-// use a floating-point filter; a sign the filter cannot certify counts as "not convex" /
-// "not an ear", so a degenerate or self-intersecting polygon is rejected (InputError naming
-// the file, line and polygon) rather than triangulated wrongly.
+// otherwise it is ear-clipped (the first ear in vertex order each time). A polygon whose
+// sides may touch (O(n^2) test) is rejected first. Orientation signs use a floating-point
+// filter; a sign the filter cannot certify counts as "touching" / "not convex" / "not an
+// ear", so a degenerate or self-intersecting polygon is rejected (InputError naming the file
+// and line or face) rather than triangulated wrongly. At most 1024 sides.
 //
 // Writing: text coordinates use the shortest decimal that reads back to the same double, so
 // OFF, OBJ, ASCII STL and PLY (ASCII, or binary with double properties) round-trip bit for
@@ -51,8 +52,7 @@ using Point = std::array<double, 3>;
 // ---- polygons ------------------------------------------------------------------------------
 
 // Sign of the 2D orientation of (a, b, c): +1, -1, or 0 when zero or too close to call.
-int orient2d_filtered(const std::array<double, 2>& a, const std::array<double, 2>& b,
-                      const std::array<double, 2>& c) {
+int orient2d_filtered(const std::array<double, 2>& a, const std::array<double, 2>& b, const std::array<double, 2>& c) {
   const double l = (b[0] - a[0]) * (c[1] - a[1]);
   const double r = (b[1] - a[1]) * (c[0] - a[0]);
   const double det = l - r;
@@ -62,6 +62,35 @@ int orient2d_filtered(const std::array<double, 2>& a, const std::array<double, 2
   if (-det > bound) return -1;
   return 0;
 }
+
+using P2 = std::array<double, 2>;
+
+// Whether segments ab and cd may share a point. Exact when it says false: either their
+// bounding boxes are apart (exact comparisons) or all four orientations are certain and
+// show no crossing; any uncertain sign answers true.
+bool may_intersect(const P2& a, const P2& b, const P2& c, const P2& d) {
+  for (int k = 0; k < 2; ++k)
+    if (std::max(a[k], b[k]) < std::min(c[k], d[k]) || std::max(c[k], d[k]) < std::min(a[k], b[k])) return false;
+  const int o1 = orient2d_filtered(a, b, c), o2 = orient2d_filtered(a, b, d);
+  const int o3 = orient2d_filtered(c, d, a), o4 = orient2d_filtered(c, d, b);
+  if (o1 == 0 || o2 == 0 || o3 == 0 || o4 == 0) return true;
+  return o1 != o2 && o3 != o4;
+}
+
+// True if no two non-adjacent sides of the closed polygon q may touch (O(n^2)).
+bool is_simple(const std::vector<P2>& q) {
+  const std::size_t n = q.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent through vertex 0
+      if (may_intersect(q[i], q[i + 1], q[j], q[(j + 1) % n])) return false;
+    }
+  return true;
+}
+
+// Polygons above this size are rejected: the simplicity test is quadratic and ear clipping
+// cubic in the worst case, and no real surface file needs more.
+constexpr std::size_t max_polygon_sides = 1024;
 
 // Splits polygon `poly` (node ids into pts) into triangles appended to `out`, or returns
 // false if it is degenerate or self-intersecting in its best-fit plane.
@@ -83,8 +112,9 @@ bool triangulate(const std::vector<Point>& pts, const std::vector<index_t>& poly
   if (nrm[axis] == 0.0) return false;
   int u = (axis + 1) % 3, v = (axis + 2) % 3;
   if (nrm[axis] < 0) std::swap(u, v);
-  std::vector<std::array<double, 2>> q(n);
+  std::vector<P2> q(n);
   for (std::size_t i = 0; i < n; ++i) q[i] = {pts[poly[i]][u], pts[poly[i]][v]};
+  if (!is_simple(q)) return false;
 
   bool convex = true;
   for (std::size_t i = 0; i < n && convex; ++i) convex = orient2d_filtered(q[i], q[(i + 1) % n], q[(i + 2) % n]) > 0;
@@ -153,6 +183,9 @@ struct SurfaceBuilder {
         case 3: mesh.add_cell(CellType::triangle, it.nodes); break;
         case 4: mesh.add_cell(CellType::quadrilateral, it.nodes); break;
         default:
+          if (it.nodes.size() > max_polygon_sides)
+            throw InputError(fmt::format("{}a polygon of {} sides: at most {} are supported", where(), it.nodes.size(),
+                                         max_polygon_sides));
           tris.clear();
           if (!triangulate(mesh.points, it.nodes, tris))
             throw InputError(fmt::format("{}the {}-sided polygon is degenerate or self-intersecting in its plane and "
