@@ -38,6 +38,10 @@ void diff(mpq_t r, double x, double y, mpq_t tmp) {
 }  // namespace
 
 int orient2d_exact(const Point2& a, const Point2& b, const Point2& c) {
+  // Exact zeros that are common in structured meshes and on degenerate rays (a repeated
+  // point, three points on one axis-parallel line) are decided without rationals.
+  if (a == b || b == c || c == a) return 0;
+  if ((a[0] == b[0] && b[0] == c[0]) || (a[1] == b[1] && b[1] == c[1])) return 0;
   g_exact2.fetch_add(1, std::memory_order_relaxed);
   Scratch& s = scratch();
   mpq_t *ux = &s.v[0], *uy = &s.v[1], *vx = &s.v[2], *vy = &s.v[3], *t = &s.v[4], *l = &s.v[5], *r = &s.v[6];
@@ -51,6 +55,10 @@ int orient2d_exact(const Point2& a, const Point2& b, const Point2& c) {
 }
 
 int orient3d_exact(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  // Exact zeros without rationals: a repeated point, or four points in one axis-parallel plane.
+  if (a == b || a == c || a == d || b == c || b == d || c == d) return 0;
+  for (int k = 0; k < 3; ++k)
+    if (a[k] == b[k] && b[k] == c[k] && c[k] == d[k]) return 0;
   g_exact3.fetch_add(1, std::memory_order_relaxed);
   Scratch& s = scratch();
   mpq_t* u = &s.v[0];  // b - a

@@ -30,10 +30,10 @@ inline constexpr double kUnderflowSlack = 0x1p-1000;
 inline constexpr int sign_of(double v) { return (v > 0) - (v < 0); }
 }  // namespace detail
 
-/// Exact sign of det(b - a, c - a), always by rational arithmetic (no filter). For tests and
-/// for the filter's fallback.
+/// Exact sign of det(b - a, c - a) without the floating-point filter (rational arithmetic,
+/// after shortcuts for obvious exact zeros). For tests and for the filter's fallback.
 [[nodiscard]] int orient2d_exact(const Point2& a, const Point2& b, const Point2& c);
-/// Exact sign of det(b - a, c - a, d - a), always by rational arithmetic (no filter).
+/// Exact sign of det(b - a, c - a, d - a) without the floating-point filter (as above).
 [[nodiscard]] int orient3d_exact(const Point3& a, const Point3& b, const Point3& c, const Point3& d);
 
 /// Exact sign of det(b - a, c - a): +1 counter-clockwise, -1 clockwise, 0 collinear.
@@ -82,7 +82,9 @@ inline constexpr int sign_of(double v) { return (v > 0) - (v < 0); }
   return detail::sign_of(b[0] - a[0]);
 }
 
-/// Counters of the exact fallbacks taken since program start (all threads), for benchmarks.
+/// Counters of the rational (GMP) evaluations since program start (all threads), for
+/// benchmarks; exact zeros recognised without rationals (repeated points, points on one
+/// axis-parallel line or plane) are not counted.
 struct PredicateStats {
   unsigned long long orient2d_exact = 0;
   unsigned long long orient3d_exact = 0;

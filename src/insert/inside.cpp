@@ -18,7 +18,7 @@ enum class Hit { none, crossing, on_surface };
 
 template <class Tri>
 Tri make_tri(const Point3& a, const Point3& b, const Point3& c) {
-  Tri t{{a, b, c}, 0, 0, 0, 0, 0, 0};
+  Tri t{0, 0, 0, 0, 0, 0, {a, b, c}};
   t.xmin = std::min({a[0], b[0], c[0]});
   t.xmax = std::max({a[0], b[0], c[0]});
   t.ymin = std::min({a[1], b[1], c[1]});
@@ -78,30 +78,32 @@ std::string_view to_string(Side s) {
   return "?";
 }
 
-InsideTest::InsideTest(std::span<const geo::Point3> points, std::span<const std::array<index_t, 3>> triangles) {
+InsideTest::InsideTest(std::span<const geo::Point3> points, std::span<const std::array<index_t, 3>> triangles,
+                       double cell_scale) {
   tris_.reserve(triangles.size());
+  double wy = 0, wz = 0;  // sums of the triangles' projected box sizes
   for (const auto& t : triangles) {
     tris_.push_back(make_tri<Tri>(points[t[0]], points[t[1]], points[t[2]]));
+    wy += tris_.back().ymax - tris_.back().ymin;
+    wz += tris_.back().zmax - tris_.back().zmin;
     for (int k = 0; k < 3; ++k) box_.extend(points[t[k]]);
   }
   if (tris_.empty()) {
     cell_begin_.assign(2, 0);
     return;
   }
-  // Grid over (y, z) with about one cell per triangle, shaped like the box; coarsened while
-  // large triangles would make the cell lists much longer than the triangle count.
-  const double ly = box_.hi[1] - box_.lo[1], lz = box_.hi[2] - box_.lo[2];
+  // Grid over (y, z) with cells about the size of the mean projected triangle box (times
+  // cell_scale), at most 4 cells per triangle; coarsened while large triangles would make
+  // the cell lists much longer than the triangle count.
   const double n = static_cast<double>(tris_.size());
-  double fy = 1, fz = 1;
-  if (ly > 0 && lz > 0) {
-    fy = std::sqrt(n * ly / lz);
-    fz = n / std::max(1.0, fy);
-  } else if (ly > 0) {
-    fy = n;
-  } else if (lz > 0) {
-    fz = n;
+  const double ly = box_.hi[1] - box_.lo[1], lz = box_.hi[2] - box_.lo[2];
+  const double sy = std::max(wy / n * cell_scale, ly / 8192), sz = std::max(wz / n * cell_scale, lz / 8192);
+  double fy = sy > 0 ? ly / sy : 1, fz = sz > 0 ? lz / sz : 1;
+  if (const double excess = fy * fz / (4 * n + 1024); excess > 1) {
+    fy /= std::sqrt(excess);
+    fz /= std::sqrt(excess);
   }
-  auto clamp_cells = [](double f) { return static_cast<std::size_t>(std::clamp(f, 1.0, 4096.0)); };
+  auto clamp_cells = [](double f) { return static_cast<std::size_t>(std::clamp(f, 1.0, 8192.0)); };
   ny_ = clamp_cells(fy);
   nz_ = clamp_cells(fz);
   for (;;) {
@@ -131,13 +133,15 @@ InsideTest::InsideTest(std::span<const geo::Point3> points, std::span<const std:
 
 // Monotone in y (subtraction, a positive scale and floor are monotone), so a point inside a
 // triangle's closed y-range maps into the range of cells the triangle was listed in.
+// A NaN (an overflowing difference times a zero scale) goes to cell 0 like every other value
+// of that axis, which keeps the map monotone.
 std::size_t InsideTest::cell_y(double y) const {
   const double f = std::floor((y - box_.lo[1]) * inv_dy_);
-  return static_cast<std::size_t>(std::clamp(f, 0.0, static_cast<double>(ny_ - 1)));
+  return f > 0 ? static_cast<std::size_t>(std::min(f, static_cast<double>(ny_ - 1))) : 0;
 }
 std::size_t InsideTest::cell_z(double z) const {
   const double f = std::floor((z - box_.lo[2]) * inv_dz_);
-  return static_cast<std::size_t>(std::clamp(f, 0.0, static_cast<double>(nz_ - 1)));
+  return f > 0 ? static_cast<std::size_t>(std::min(f, static_cast<double>(nz_ - 1))) : 0;
 }
 
 Side InsideTest::classify(const geo::Point3& p) const {
@@ -180,8 +184,8 @@ std::vector<Side> InsideTest::classify(std::span<const geo::Point3> points, unsi
 Side classify_brute_force(std::span<const geo::Point3> points, std::span<const std::array<index_t, 3>> triangles,
                           const geo::Point3& p) {
   struct Tri {
-    geo::Point3 v[3];
     double xmin, xmax, ymin, ymax, zmin, zmax;
+    geo::Point3 v[3];
   };
   bool odd = false;
   for (const auto& tr : triangles) {

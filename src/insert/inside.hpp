@@ -30,7 +30,10 @@ class InsideTest {
  public:
   /// `triangles` index `points`; the surface must be closed (every edge used an even number
   /// of times): validate it first (build_tool_surface). Orientation is not used. Copies data.
-  InsideTest(std::span<const geo::Point3> points, std::span<const std::array<index_t, 3>> triangles);
+  /// `cell_scale` sets the grid's cell size relative to the mean projected triangle box (a
+  /// speed/memory trade-off only: answers do not depend on it).
+  InsideTest(std::span<const geo::Point3> points, std::span<const std::array<index_t, 3>> triangles,
+             double cell_scale = 0.5);
   explicit InsideTest(const ToolSurface& surface) : InsideTest(surface.points, surface.triangles) {}
 
   /// Exact side of p. Thread-safe (const).
@@ -45,9 +48,9 @@ class InsideTest {
   [[nodiscard]] std::size_t num_triangles() const { return tris_.size(); }
 
  private:
-  struct Tri {
-    geo::Point3 v[3];
+  struct Tri {  // the box first: most candidates are rejected on it alone
     double xmin, xmax, ymin, ymax, zmin, zmax;
+    geo::Point3 v[3];
   };
   [[nodiscard]] std::size_t cell_y(double y) const;
   [[nodiscard]] std::size_t cell_z(double z) const;
