@@ -19,3 +19,13 @@ if(VTK_FOUND)
 else()
   message(STATUS "nhmd bench: VTK not found, building the NHMD-only benchmark")
 endif()
+
+# nhmd_inside_bench: nhmd's inside test against CGAL's Side_of_triangle_mesh on 1M points and
+# a ~100k-triangle torus, answers compared before timing. CGAL is allowed here (not in src/).
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  add_executable(nhmd_inside_bench inside_bench.cpp)
+  target_link_libraries(nhmd_inside_bench PRIVATE nhmd::core benchmark::benchmark CGAL::CGAL)
+else()
+  message(STATUS "nhmd bench: CGAL not found, nhmd_inside_bench not built")
+endif()
