@@ -379,8 +379,9 @@ void VtuReader::read_piece(const PieceRef& p, MeshArrays& m, std::map<std::strin
   const std::vector<std::int64_t> conn = ints(*p.connectivity, static_cast<std::uint64_t>(prev));
   std::array<index_t, 8> nodes{};
   std::int64_t begin = 0;
+  const std::string where_types = where(*p.types);  // once: line_of() scans the file
   for (std::size_t c = 0; c < p.num_cells; ++c) {
-    const std::string where_cell = where(*p.types) + fmt::format("cell {}: ", c);
+    const std::string where_cell = where_types + fmt::format("cell {}: ", c);
     check_vtk_cell_type(types[c], where_cell);
     const std::int64_t k = offsets[c] - begin;
     if (k != vtk_cell_node_count(types[c]))
