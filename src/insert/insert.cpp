@@ -127,6 +127,7 @@ InsertResult insert_mesh(const MeshArrays& target, const MeshArrays& tool, const
 
   phases.start("tool surface");
   const ToolSurface surface = build_tool_surface(tool, tool_name);
+  if (surface.triangles.empty()) throw InputError(fmt::format("{}: the tool's surface has no triangles", tool_name));
   const InsideTest inside(surface);
   const ToolGraph graph(tool, surface);
 

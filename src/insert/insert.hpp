@@ -41,7 +41,9 @@ struct InsertReport {
 };
 
 struct InsertResult {
-  MeshArrays mesh;  // output: tool nodes first (same ids), then the kept target nodes
+  /// Output: the tool's nodes first (same ids), then the target nodes the output cells use, in
+  /// target order (isolated and removed target nodes are dropped).
+  MeshArrays mesh;
   InsertReport report;
 };
 
