@@ -5,6 +5,10 @@ find_package(rapidcheck REQUIRED)
 include(GoogleTest)
 
 set(NHMD_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Path to the shared/ folder (data, guide)")
+# RapidCheck properties run from an explicit seed under CTest, so CI is reproducible; a failure
+# prints the seed and the shrunk case. Explore other seeds with -DNHMD_RC_SEED=N (or run a test
+# program directly with RC_PARAMS="seed=N").
+set(NHMD_RC_SEED "20261213" CACHE STRING "RapidCheck seed used by CTest")
 file(GLOB _areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(area IN LISTS _areas)
   if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area})
@@ -33,5 +37,6 @@ foreach(area IN LISTS _areas)
     NHMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     NHMD_CLI="$<TARGET_FILE:nhmd>")
   add_dependencies(${exe} nhmd)
-  gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${area}")
+  gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "${area}" ENVIRONMENT "RC_PARAMS=seed=${NHMD_RC_SEED}")
 endforeach()
