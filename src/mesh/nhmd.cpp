@@ -23,11 +23,24 @@ bool same_node_set(const LocalNodes& a, const LocalNodes& b) {
 }  // namespace
 
 void Nhmd::cells_around_node(NodeId n, std::vector<CellId>& out) const {
-  out.clear();
-  for (index_t k = cells_begin(n), e = cells_end(n); k < e; ++k) {
-    CellId c = cell_of_entry(cj_[k]);
-    if (out.empty() || out.back() != c) out.push_back(c);  // a degenerate cell may repeat a node
+  const index_t b = cells_begin(n), e = cells_end(n);
+  out.resize(e - b);
+  if (b == e) return;
+  // A node's CJ entries ascend, so their type blocks never go back: one lookup, then a
+  // forward step where a block ends (entry_begin_[7] = nnz stops it). The block's constants
+  // live in locals: stores into `out` could otherwise alias them and force reloads.
+  int t = block_of_entry(cj_[b]);
+  index_t block_end = entry_begin_[t + 1];
+  const index_t* cj = cj_.data();
+  CellId* o = out.data();
+  std::size_t m = 0;
+  for (index_t k = b; k < e; ++k) {
+    const index_t entry = cj[k];
+    while (entry >= block_end) block_end = entry_begin_[++t + 1];
+    const CellId c = cell_in_block(entry, t);
+    if (m == 0 || o[m - 1] != c) o[m++] = c;  // a degenerate cell may repeat a node
   }
+  out.resize(m);
 }
 
 std::vector<CellId> Nhmd::cells_around_node(NodeId n) const {
@@ -63,13 +76,17 @@ void Nhmd::edge_occurrences(NodeId a, NodeId b, std::vector<EdgeId>& out) const 
   out.clear();
   const NodeId pivot = valence(a) <= valence(b) ? a : b;
   CellId last;
-  for (index_t k = cells_begin(pivot), e = cells_end(pivot); k < e; ++k) {
-    const CellId c = cell_of_entry(cj_[k]);
+  const index_t kb = cells_begin(pivot), ke = cells_end(pivot);
+  int t = kb < ke ? block_of_entry(cj_[kb]) : 0;  // ascending entries: the block only steps forward
+  for (index_t k = kb; k < ke; ++k) {
+    const index_t entry = cj_[k];
+    while (entry >= entry_begin_[t + 1]) ++t;
+    const CellId c = cell_in_block(entry, t);
     if (c == last) continue;
     last = c;
     // Every local edge on {a, b}: a degenerate cell (repeated node) may hold the edge twice.
-    const auto& d = descriptor(type(c));
-    const index_t f = first_entry(c);
+    const auto& d = descriptor(static_cast<CellType>(t));
+    const index_t f = entry_begin_[t] + (c.value - cell_begin_[t]) * nodes_per_type_[t];
     for (int i = 0; i < d.num_edges; ++i) {
       const index_t p = ci_[f + d.edges[i][0]], q = ci_[f + d.edges[i][1]];
       if ((p == a.value && q == b.value) || (p == b.value && q == a.value))

@@ -55,7 +55,25 @@ class Nhmd {
   [[nodiscard]] CellId cell_of_entry(index_t k) const {
     int t = 0;
     for (int b = 1; b < 7; ++b) t += static_cast<int>(k >= entry_begin_[b]);
-    return CellId(cell_begin_[t] + (k - entry_begin_[t]) / nodes_per_type_[t]);
+    return cell_in_block(k, t);
+  }
+  /// The cell of CI entry k, known to lie in type block t: cell_begin[t] + (k - entry_begin[t])
+  /// / nodes_per_type[t], the division done as a multiply by a 64-bit reciprocal (exact for
+  /// every 32-bit quotient: the error n/2^64 stays below 1/d) in the 32-bit build.
+  [[nodiscard]] CellId cell_in_block(index_t k, int t) const {
+    const index_t r = k - entry_begin_[t];
+#if defined(NHMD_INDEX64)
+    return CellId(cell_begin_[t] + r / nodes_per_type_[t]);
+#else
+    const auto q = static_cast<index_t>((static_cast<unsigned __int128>(r) * reciprocal_[t]) >> 64);
+    return CellId(cell_begin_[t] + q);
+#endif
+  }
+  /// Type block of CI entry k (the first half of Algorithm 1).
+  [[nodiscard]] int block_of_entry(index_t k) const {
+    int t = 0;
+    for (int b = 1; b < 7; ++b) t += static_cast<int>(k >= entry_begin_[b]);
+    return t;
   }
   [[nodiscard]] CellType type(CellId c) const {
     int t = 0;
@@ -141,10 +159,11 @@ class Nhmd {
   std::array<index_t, 7> num_elements_{};
   std::vector<index_t> ci_, cj_, ck_;
   std::vector<double> x_, y_, z_;
-  // Derived block boundaries (not part of the paper's storage count: 23 small integers).
+  // Derived block boundaries (not part of the paper's storage count: 30 small integers).
   std::array<index_t, 8> cell_begin_{};
   std::array<index_t, 8> entry_begin_{};
   std::array<index_t, 7> nodes_per_type_{};
+  std::array<std::uint64_t, 7> reciprocal_{};  // floor((2^64-1) / nodes_per_type) + 1
   std::vector<index_t> to_input_, from_input_;  // output-order maps (not topology)
 };
 

@@ -23,6 +23,7 @@ Nhmd::Nhmd(const MeshArrays& mesh) {
   for (CellType t : mesh.cell_types) ++num_elements_[static_cast<int>(t)];
   for (int t = 0; t < 7; ++t) {
     nodes_per_type_[t] = static_cast<index_t>(descriptor(static_cast<CellType>(t)).num_nodes);
+    reciprocal_[t] = ~std::uint64_t{0} / nodes_per_type_[t] + 1;
     cell_begin_[t + 1] = cell_begin_[t] + num_elements_[t];
     entry_begin_[t + 1] = entry_begin_[t] + num_elements_[t] * nodes_per_type_[t];
   }

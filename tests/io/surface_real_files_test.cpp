@@ -70,6 +70,8 @@ struct Expected {
   const char* file;
   std::size_t boundary_edges;  // 0: closed
 };
+// Names the case in test listings (otherwise gtest prints the struct's bytes, a pointer among them).
+void PrintTo(const Expected& e, std::ostream* os) { *os << e.file << " (" << e.boundary_edges << " boundary edges)"; }
 
 class RealSurface : public ::testing::TestWithParam<Expected> {};
 
