@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fmt/format.h>
 #include <numeric>
+#include <tuple>
 #include <utility>
 
 #include "mesh/error.hpp"
@@ -168,6 +169,12 @@ void same_faces(const Self& m, FaceId f, int dim, std::vector<FaceId>& out) {
     last = c;
     const auto& d = descriptor(m.type(c));
     if (dim >= 0 ? d.dimension != dim : d.dimension < 2) continue;
+    // Most cells around the pivot miss another node of f: skip them before comparing faces.
+    const auto cn = m.nodes(c);
+    bool holds_all = true;
+    for (int i = 0; i < fn.size && holds_all; ++i)
+      holds_all = std::find(cn.begin(), cn.end(), fn.nodes[i].value) != cn.end();
+    if (!holds_all) continue;
     for (int lf = 0; lf < d.num_faces; ++lf) {
       const FaceId g{c, static_cast<std::uint8_t>(lf)};
       if (g == f || d.faces[lf].size != fn.size) continue;
@@ -263,10 +270,21 @@ std::vector<FaceId> Nhmd::non_manifold_faces() const {
 }
 
 std::vector<NodeId> Nhmd::non_manifold_nodes() const {
+  // Per node, only its own star is looked at: the (dim-1)-entities through n of its top cells
+  // (edges {n, m} for surfaces, faces containing n for volumes) are keyed by their sorted node
+  // ids; cells whose keys are equal are joined, and a key held three or more times (counted
+  // by occurrence, so a degenerate cell can hold one twice) is non-manifold.
+  struct Key {
+    std::uint8_t size;
+    std::array<index_t, 4> ids;
+    int cell;  // index in `top`
+    bool operator<(const Key& o) const { return std::tie(size, ids) < std::tie(o.size, o.ids); }
+    bool same(const Key& o) const { return size == o.size && ids == o.ids; }
+  };
   std::vector<NodeId> out;
   std::vector<CellId> around, top;
   std::vector<int> parent;
-  std::vector<EdgeId> occ;
+  std::vector<Key> keys;
   for (index_t v = 0; v < num_nodes(); ++v) {
     const NodeId n(v);
     cells_around_node(n, around);
@@ -276,6 +294,24 @@ std::vector<NodeId> Nhmd::non_manifold_nodes() const {
     top.clear();
     for (CellId c : around)
       if (nhmd::dimension(type(c)) == dim) top.push_back(c);
+    keys.clear();
+    for (std::size_t i = 0; i < top.size(); ++i) {
+      const auto& d = descriptor(type(top[i]));
+      if (dim == 2) {
+        for (int le = 0; le < d.num_edges; ++le) {
+          auto [a, b] = edge_nodes({top[i], static_cast<std::uint8_t>(le)});
+          if (a != n && b != n) continue;
+          keys.push_back({2, {a == n ? b.value : a.value, invalid_index, invalid_index, invalid_index}, static_cast<int>(i)});
+        }
+      } else {
+        for (int lf = 0; lf < d.num_faces; ++lf) {
+          const LocalNodes fn = face_nodes({top[i], static_cast<std::uint8_t>(lf)});
+          if (std::find(fn.nodes.begin(), fn.nodes.begin() + fn.size, n) == fn.nodes.begin() + fn.size) continue;
+          keys.push_back({fn.size, sorted_ids<4>(fn), static_cast<int>(i)});
+        }
+      }
+    }
+    std::sort(keys.begin(), keys.end());
     parent.resize(top.size());
     std::iota(parent.begin(), parent.end(), 0);
     auto find = [&](int i) {
@@ -283,36 +319,14 @@ std::vector<NodeId> Nhmd::non_manifold_nodes() const {
       return i;
     };
     bool bad = false;
-    // Two top cells are joined if they share a (dim-1)-entity through n: an edge {n, m}
-    // for surfaces, a face containing n for volumes.
-    for (std::size_t i = 0; i < top.size(); ++i) {
-      const auto& di = descriptor(type(top[i]));
-      if (dim == 2) {
-        for (int le = 0; le < di.num_edges; ++le) {
-          const EdgeId e{top[i], static_cast<std::uint8_t>(le)};
-          auto [a, b] = edge_nodes(e);
-          if (a != n && b != n) continue;
-          surface_occurrences(*this, e, occ);
-          if (occ.size() >= 3) bad = true;
-          for (EdgeId o : occ) {
-            auto it = std::lower_bound(top.begin(), top.end(), o.cell);
-            if (it != top.end() && *it == o.cell) parent[find(static_cast<int>(i))] = find(static_cast<int>(it - top.begin()));
-          }
-        }
-      } else {
-        std::vector<FaceId> across;
-        for (int lf = 0; lf < di.num_faces; ++lf) {
-          const FaceId f{top[i], static_cast<std::uint8_t>(lf)};
-          auto fn = face_nodes(f);
-          if (std::find(fn.nodes.begin(), fn.nodes.begin() + fn.size, n) == fn.nodes.begin() + fn.size) continue;
-          faces_across(f, across);
-          if (across.size() >= 2) bad = true;  // on a face shared by three or more volumes
-          for (FaceId g : across) {
-            auto it = std::lower_bound(top.begin(), top.end(), g.cell);
-            if (it != top.end() && *it == g.cell) parent[find(static_cast<int>(i))] = find(static_cast<int>(it - top.begin()));
-          }
-        }
+    for (std::size_t g = 0; g < keys.size();) {
+      std::size_t h = g + 1;
+      while (h < keys.size() && keys[h].same(keys[g])) {
+        parent[find(keys[h].cell)] = find(keys[g].cell);
+        ++h;
       }
+      if (h - g >= 3) bad = true;
+      g = h;
     }
     int roots = 0;
     for (std::size_t i = 0; i < top.size(); ++i) roots += find(static_cast<int>(i)) == static_cast<int>(i);
