@@ -55,152 +55,330 @@ class Evidence {
 
 // How many next-closest tool nodes are tried as a strip triangle's apex.
 constexpr std::size_t kApexCandidates = 24;
+// How many times a fan's shortest path is recomputed with the tool edge of a conflicting fan
+// triangle forbidden, before the conflict is reported.
+constexpr int kFanRetries = 64;
 
-// Local validity of a strip triangle (b, a, t) on terminal edge (a, b): not degenerate, no
-// fold or crossing with the kept cells on that edge, no improper contact with the tool.
-class StripValidity {
+// Validity of a new filler triangle against everything already in the result: not
+// degenerate, and no intersection beyond shared nodes with a kept target cell, a tool triangle
+// or an active filler triangle accepted before it. Every strip and fan triangle enters the
+// result through this guard, so the filler set stays free of folds and crossings as it grows;
+// a filler can be withdrawn (made inactive) when its strip is repaired.
+class FillerGuard {
  public:
-  StripValidity(const Work& w, const Detection& det) : w_(w) {
-    std::set<std::pair<index_t, index_t>> wanted;
-    for (const TerminalEdge& e : det.terminal_edges) wanted.insert(std::minmax(e.a, e.b));
+  FillerGuard(const Work& w, const Detection& det) : w_(w) {
     const MeshArrays& m = w.target;
+    auto add_kept = [&](int size, std::array<index_t, 3> ids) {
+      for (int i = 0; i < size; ++i) ids[i] += w.tool_n;
+      const geo::IdSimplex s = simplex(size, ids);
+      if (size == 3 && geo::collinear(s.p[0], s.p[1], s.p[2])) return;  // degenerate input cell
+      kept_.push_back(s);
+    };
     for (index_t c = 0; c < m.num_cells(); ++c) {
-      if (det.removed(c) || dimension(m.cell_types[c]) != 2) continue;
+      if (det.removed(c) || dimension(m.cell_types[c]) > 2) continue;
       const auto n = m.cell(c);
-      std::vector<std::array<index_t, 3>> pieces;
-      if (n.size() == 3) pieces.push_back({n[0], n[1], n[2]});
-      else pieces = {{n[0], n[1], n[2]}, {n[0], n[2], n[3]}};
-      for (std::size_t i = 0; i < n.size(); ++i) {
-        const auto key = std::minmax(n[i], n[(i + 1) % n.size()]);
-        if (!wanted.count(key)) continue;
-        for (const auto& piece : pieces) kept_[key].push_back(simplex({w.tool_n + piece[0], w.tool_n + piece[1], w.tool_n + piece[2]}));
+      if (n.size() == 2) add_kept(2, {n[0], n[1], 0});
+      if (n.size() == 3) add_kept(3, {n[0], n[1], n[2]});
+      if (n.size() == 4) {
+        add_kept(3, {n[0], n[1], n[2]});
+        add_kept(3, {n[0], n[2], n[3]});
       }
     }
     std::vector<geo::Box3> boxes;
-    for (const auto& t : w.surface.triangles) boxes.push_back(geo::bounding_box(w.point(t[0]), w.point(t[1]), w.point(t[2])));
+    for (const auto& k : kept_) boxes.push_back(box(k));
+    kept_tree_ = geo::BoxTree(boxes);
+    for (const auto& t : w.surface.triangles) tool_.push_back(simplex(3, t));
+    boxes.clear();
+    for (const auto& t : tool_) boxes.push_back(box(t));
     tool_tree_ = geo::BoxTree(boxes);
   }
-  [[nodiscard]] bool valid(const TerminalEdge& e, index_t t) const {
-    const geo::IdSimplex f = simplex({w_.tool_n + e.b, w_.tool_n + e.a, t});
+
+  /// Not degenerate, and meets no kept cell, tool triangle or active filler beyond shared nodes
+  /// (an active filler with the same three nodes is not a conflict: duplicates are merged).
+  [[nodiscard]] bool valid(const Tri& t) const {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return false;
+    const geo::IdSimplex f = simplex(3, t);
     if (geo::collinear(f.p[0], f.p[1], f.p[2])) return false;
-    auto it = kept_.find(std::minmax(e.a, e.b));
-    if (it != kept_.end())
-      for (const auto& k : it->second)
-        if (!geo::collinear(k.p[0], k.p[1], k.p[2]) && geo::improper_intersection(f, k)) return false;
+    const geo::Box3 b = box(f);
     bool ok = true;
-    tool_tree_.for_each_overlap(geo::bounding_box(f.p[0], f.p[1], f.p[2]), [&](index_t i) {
-      if (ok) ok = !geo::improper_intersection(f, simplex(w_.surface.triangles[i]));
-    });
+    kept_tree_.for_each_overlap(b, [&](index_t i) { ok = ok && !geo::improper_intersection(f, kept_[i]); });
+    if (ok) tool_tree_.for_each_overlap(b, [&](index_t i) { ok = ok && !geo::improper_intersection(f, tool_[i]); });
+    const Tri mine = sorted(t);
+    for (std::size_t i = 0; ok && i < fillers_.size(); ++i)
+      ok = !active_[i] || !filler_boxes_[i].overlaps(b) || sorted(fillers_[i].ids) == mine ||
+           !geo::improper_intersection(f, fillers_[i]);
     return ok;
+  }
+  /// Adds t (active) and returns its handle.
+  std::size_t accept(const Tri& t) {
+    fillers_.push_back(simplex(3, t));
+    filler_boxes_.push_back(box(fillers_.back()));
+    active_.push_back(1);
+    return fillers_.size() - 1;
+  }
+  void set_active(std::size_t h, bool on) { active_[h] = on ? 1 : 0; }
+  [[nodiscard]] Tri triangle(std::size_t h) const { return fillers_[h].ids; }
+
+ private:
+  [[nodiscard]] static Tri sorted(Tri t) {
+    std::sort(t.begin(), t.end());
+    return t;
+  }
+  [[nodiscard]] geo::IdSimplex simplex(int size, const std::array<index_t, 3>& ids) const {
+    geo::IdSimplex s{size, ids, {}};
+    for (int i = 0; i < size; ++i) s.p[i] = w_.point(ids[i]);
+    return s;
+  }
+  [[nodiscard]] static geo::Box3 box(const geo::IdSimplex& s) {
+    return geo::bounding_box(std::span<const geo::Point3>(s.p.data(), s.size));
+  }
+  const Work& w_;
+  std::vector<geo::IdSimplex> kept_, tool_, fillers_;
+  std::vector<geo::Box3> filler_boxes_;
+  std::vector<char> active_;
+  geo::BoxTree kept_tree_, tool_tree_;
+};
+
+// Steps 1 and 2 of the paper: strip triangles, then the fans along shortest tool paths, each
+// triangle checked by the guard as it is made. The strip triangles come in apex groups that
+// share one apex: a terminal edge on its own, or all the edges anchored at one non-manifold
+// node (the paper's "closest node of the non-manifold node"). Where no valid fan exists at a
+// terminal node, the apex of one of the groups meeting there is moved to the next closest tool
+// node that gives valid strip triangles and valid fans at every node of that group (a local
+// repair, undone if no candidate works).
+class StripBuilder {
+ public:
+  StripBuilder(const Work& w, const Detection& det, const ToolGraph& graph, SurfaceConnection& out, Evidence& ev)
+      : w_(w), edges_(det.terminal_edges), graph_(graph), out_(out), ev_(ev), guard_(w, det) {
+    for (std::size_t i = 0; i < edges_.size(); ++i) {
+      at_[edges_[i].a].push_back(i);
+      at_[edges_[i].b].push_back(i);
+    }
+    for (const auto& [v, list] : at_) out.non_manifold_nodes += list.size() > 2;
+    make_groups();
+  }
+
+  void run() {
+    choose_apexes();
+    for (const auto& [v, list] : at_) fan_at(v);
+    for (const auto& [v, list] : at_)
+      if (failed_.count(v)) repair(v);
+    for (const auto& [v, ends] : failed_)
+      ev_.add("no path along the tool surface from {} to {} whose fan at {} is free of crossings", w_.name(ends.first),
+              w_.name(ends.second), w_.name(w_.tool_n + v));
+    std::vector<Tri> tris;
+    for (std::size_t h : strip_handle_) tris.push_back(guard_.triangle(h));
+    out_.strip_triangles = tris.size();
+    for (const auto& [v, handles] : fan_handles_)
+      for (std::size_t h : handles) tris.push_back(guard_.triangle(h));
+    out_.path_triangles = tris.size() - out_.strip_triangles;
+    std::set<Tri> seen;
+    for (const Tri& t : tris) {
+      Tri key = t;
+      std::sort(key.begin(), key.end());
+      if (seen.insert(key).second)
+        out_.triangles.push_back(t);
+      else
+        ++out_.duplicates_merged;
+    }
   }
 
  private:
-  [[nodiscard]] geo::IdSimplex simplex(const std::array<index_t, 3>& ids) const {
-    return {3, ids, {w_.point(ids[0]), w_.point(ids[1]), w_.point(ids[2])}};
-  }
-  const Work& w_;
-  std::map<std::pair<index_t, index_t>, std::vector<geo::IdSimplex>> kept_;
-  geo::BoxTree tool_tree_;
-};
-
-// Step 1 and 2 of the paper: strip triangles, then the fans along shortest tool paths.
-void build_strip(const Work& w, const Detection& det, const ToolGraph& graph, SurfaceConnection& out,
-                 Evidence& ev) {
-  const auto& edges = det.terminal_edges;
-  std::map<index_t, std::vector<std::size_t>> at;  // terminal node -> its terminal edges
-  for (std::size_t i = 0; i < edges.size(); ++i) {
-    at[edges[i].a].push_back(i);
-    at[edges[i].b].push_back(i);
-  }
-  auto non_manifold = [&](index_t v) { return at[v].size() > 2; };
-  for (const auto& [v, list] : at) out.non_manifold_nodes += list.size() > 2;
-
-  // The apex of each strip triangle: the paper's closest tool node, unless the triangle it
-  // makes is degenerate, folds over a kept cell on its edge or cuts into the tool (a tool node
-  // "behind" the edge); then the next closest node that makes a valid triangle.
-  const StripValidity validity(w, det);
-  std::vector<index_t> tool_of(edges.size(), invalid_index);
-  std::map<index_t, std::vector<std::size_t>> anchored;  // non-manifold node -> edges anchored there
-  for (std::size_t i = 0; i < edges.size(); ++i) {
-    const TerminalEdge& e = edges[i];
-    const bool na = non_manifold(e.a), nb = non_manifold(e.b);
-    if (na || nb) {
-      anchored[na && nb ? std::min(e.a, e.b) : na ? e.a : e.b].push_back(i);
-      continue;
-    }
-    const geo::Point3 centre = geo::midpoint(w.target.points[e.a], w.target.points[e.b]);
-    const index_t first = graph.closest_node(centre);
-    tool_of[i] = first;
-    if (validity.valid(e, first)) continue;
-    for (index_t t : graph.closest_nodes(centre, kApexCandidates))
-      if (validity.valid(e, t)) {
-        tool_of[i] = t;
-        ++out.apex_not_closest;
-        break;
-      }
-  }
-  for (const auto& [v, list] : anchored) {
-    const geo::Point3& p = w.target.points[v];
-    const index_t first = graph.closest_node(p);
-    index_t apex = first;
-    auto valid_for_all = [&](index_t t) {
-      return std::all_of(list.begin(), list.end(), [&](std::size_t i) { return validity.valid(edges[i], t); });
-    };
-    if (!valid_for_all(first))
-      for (index_t t : graph.closest_nodes(p, kApexCandidates))
-        if (valid_for_all(t)) {
-          apex = t;
-          out.apex_not_closest += list.size();
-          break;
-        }
-    for (std::size_t i : list) tool_of[i] = apex;
-  }
-  std::vector<Tri> tris;
-  for (std::size_t i = 0; i < edges.size(); ++i)
-    tris.push_back({w.tool_n + edges[i].b, w.tool_n + edges[i].a, tool_of[i]});
-  out.strip_triangles = tris.size();
-
-  auto fan = [&](index_t v, index_t from, index_t to) {
-    const std::vector<index_t> path = graph.shortest_path(from, to);
-    if (path.empty()) {
-      ev.add("no path along the tool surface from {} to {} (for the strip at {})", w.name(from), w.name(to),
-             w.name(w.tool_n + v));
-      return;
-    }
-    for (std::size_t s = 0; s + 1 < path.size(); ++s) {
-      tris.push_back({w.tool_n + v, path[s], path[s + 1]});
-      ++out.path_triangles;
-    }
+  struct Group {
+    std::vector<std::size_t> edges;
+    geo::Point3 reference;  // the apex is the tool node closest to it
+    std::vector<index_t> nodes;  // terminal nodes of its edges, ascending
+    index_t apex = invalid_index;
   };
-  for (const auto& [v, list] : at) {
+
+  [[nodiscard]] Tri strip(std::size_t i, index_t t) const { return {w_.tool_n + edges_[i].b, w_.tool_n + edges_[i].a, t}; }
+  [[nodiscard]] bool non_manifold(index_t v) const { return at_.at(v).size() > 2; }
+  [[nodiscard]] index_t apex_of(std::size_t i) const { return groups_[group_of_[i]].apex; }
+
+  void make_groups() {
+    group_of_.assign(edges_.size(), 0);
+    std::map<index_t, std::size_t> anchor;  // non-manifold node -> its group
+    for (std::size_t i = 0; i < edges_.size(); ++i) {
+      const TerminalEdge& e = edges_[i];
+      const bool na = non_manifold(e.a), nb = non_manifold(e.b);
+      std::size_t g;
+      if (na || nb) {
+        const index_t v = na && nb ? std::min(e.a, e.b) : na ? e.a : e.b;
+        auto [it, fresh] = anchor.try_emplace(v, groups_.size());
+        if (fresh) groups_.push_back({{}, w_.target.points[v], {}, invalid_index});
+        g = it->second;
+      } else {
+        g = groups_.size();
+        groups_.push_back({{}, geo::midpoint(w_.target.points[e.a], w_.target.points[e.b]), {}, invalid_index});
+      }
+      group_of_[i] = g;
+      groups_[g].edges.push_back(i);
+      groups_[g].nodes.push_back(e.a);
+      groups_[g].nodes.push_back(e.b);
+    }
+    for (Group& g : groups_) {
+      std::sort(g.nodes.begin(), g.nodes.end());
+      g.nodes.erase(std::unique(g.nodes.begin(), g.nodes.end()), g.nodes.end());
+    }
+    for (const auto& [v, g] : anchor) hub_[v] = g;
+  }
+
+  [[nodiscard]] bool strips_valid(const Group& g, index_t t) const {
+    return std::all_of(g.edges.begin(), g.edges.end(), [&](std::size_t i) { return guard_.valid(strip(i, t)); });
+  }
+  void set_apex(Group& g, index_t t) {
+    g.apex = t;
+    for (std::size_t i : g.edges) strip_handle_[i] = guard_.accept(strip(i, t));
+  }
+
+  // The apex of each group: the paper's closest tool node, unless a strip triangle it makes is
+  // invalid; then the next closest node that makes valid ones (counted in apex_not_closest).
+  // Non-manifold groups first, as their apex is shared by the most triangles.
+  void choose_apexes() {
+    strip_handle_.assign(edges_.size(), 0);
+    std::vector<std::size_t> order;
+    for (std::size_t g = 0; g < groups_.size(); ++g)
+      if (groups_[g].edges.size() > 1 || non_manifold(edges_[groups_[g].edges[0]].a) ||
+          non_manifold(edges_[groups_[g].edges[0]].b))
+        order.push_back(g);
+    for (std::size_t g = 0; g < groups_.size(); ++g)
+      if (std::find(order.begin(), order.end(), g) == order.end()) order.push_back(g);
+    for (std::size_t gi : order) {
+      Group& g = groups_[gi];
+      index_t apex = graph_.closest_node(g.reference);
+      if (!strips_valid(g, apex))
+        for (index_t t : graph_.closest_nodes(g.reference, kApexCandidates))
+          if (strips_valid(g, t)) {
+            apex = t;
+            out_.apex_not_closest += g.edges.size();
+            break;
+          }
+      set_apex(g, apex);
+    }
+  }
+
+  // The fan at terminal node v from tool node `from` to `to`: the shortest tool path whose
+  // every triangle (v, path edge) is valid. An edge whose triangle is invalid is not walked; a
+  // path whose own triangles meet each other is recomputed with the clashing edge forbidden.
+  bool fan(index_t v, index_t from, index_t to, std::vector<std::size_t>& made) {
+    const index_t apex = w_.tool_n + v;
+    std::set<std::pair<index_t, index_t>> forbidden;
+    for (int attempt = 0; attempt <= kFanRetries; ++attempt) {
+      const std::vector<index_t> path = graph_.shortest_path(from, to, [&](index_t p, index_t q) {
+        return !forbidden.count(std::minmax(p, q)) && guard_.valid({apex, p, q});
+      });
+      if (path.empty()) return false;
+      std::vector<geo::IdSimplex> mine;
+      std::size_t clash = path.size();
+      for (std::size_t s = 0; s + 1 < path.size() && clash == path.size(); ++s) {
+        const geo::IdSimplex t{3, {apex, path[s], path[s + 1]}, {w_.point(apex), w_.point(path[s]), w_.point(path[s + 1])}};
+        for (const geo::IdSimplex& o : mine)
+          if (geo::improper_intersection(t, o)) clash = s;
+        mine.push_back(t);
+      }
+      if (clash != path.size()) {
+        forbidden.insert(std::minmax(path[clash], path[clash + 1]));
+        continue;
+      }
+      for (const geo::IdSimplex& t : mine) made.push_back(guard_.accept(t.ids));
+      return true;
+    }
+    return false;
+  }
+
+  // (Re)builds the fans at v from the current apexes of its terminal edges.
+  bool fan_at(index_t v) {
+    for (std::size_t h : fan_handles_[v]) guard_.set_active(h, false);
+    std::vector<std::size_t>& made = fan_handles_[v];
+    made.clear();
+    failed_.erase(v);
+    const std::vector<std::size_t>& list = at_.at(v);
     std::set<index_t> distinct;
-    for (std::size_t i : list) distinct.insert(tool_of[i]);
-    if (distinct.size() < 2) continue;
+    for (std::size_t i : list) distinct.insert(apex_of(i));
+    if (distinct.size() < 2) return true;
+    bool ok = true;
+    auto one = [&](index_t from, index_t to) {
+      if (fan(v, from, to, made)) return;
+      if (ok) failed_[v] = {from, to};
+      ok = false;
+    };
     if (list.size() == 2) {
       // The edge entering v (kept cell runs a -> v) first: the fan then continues both strip
       // triangles' orientation.
       std::size_t first = list[0], second = list[1];
-      if (edges[first].b != v && edges[second].b == v) std::swap(first, second);
-      fan(v, tool_of[first], tool_of[second]);
+      if (edges_[first].b != v && edges_[second].b == v) std::swap(first, second);
+      one(apex_of(first), apex_of(second));
     } else {
-      // A non-manifold node reached from another non-manifold node's closest node: join every
-      // other tool node to its own closest one.
-      const index_t c = graph.closest_node(w.target.points[v]);
+      // A non-manifold node whose edges reach several tool nodes (some are anchored at another
+      // non-manifold node): join every other tool node to the apex anchored here (or to v's
+      // closest node).
+      const auto hub = hub_.find(v);
+      const index_t c = hub != hub_.end() ? groups_[hub->second].apex : graph_.closest_node(w_.target.points[v]);
       for (index_t t : distinct)
-        if (t != c) fan(v, t, c);
+        if (t != c) one(t, c);
+    }
+    return ok;
+  }
+
+  // Moves the apex of one group meeting v so that the fans at all the group's nodes succeed;
+  // restores everything if no candidate does.
+  void repair(index_t v) {
+    std::vector<std::size_t> touching;
+    for (std::size_t i : at_.at(v)) touching.push_back(group_of_[i]);
+    std::sort(touching.begin(), touching.end());
+    touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
+    for (std::size_t gi : touching) {
+      Group& g = groups_[gi];
+      // The nodes whose fans depend on this apex: the group's nodes.
+      std::map<index_t, std::vector<std::size_t>> old_fans;
+      for (index_t u : g.nodes) old_fans[u] = fan_handles_[u];
+      std::vector<std::size_t> old_strips;
+      for (std::size_t i : g.edges) old_strips.push_back(strip_handle_[i]);
+      const index_t old_apex = g.apex;
+      const auto old_failed = failed_;
+      auto withdraw = [&](bool on) {
+        for (std::size_t h : old_strips) guard_.set_active(h, on);
+        for (const auto& [u, hs] : old_fans)
+          for (std::size_t h : hs) guard_.set_active(h, on);
+      };
+      for (index_t c : graph_.closest_nodes(g.reference, kApexCandidates)) {
+        if (c == old_apex) continue;
+        withdraw(false);
+        if (strips_valid(g, c)) {
+          set_apex(g, c);
+          bool ok = true;
+          for (index_t u : g.nodes) ok = ok && fan_at(u);
+          if (ok) {
+            out_.apex_not_closest += g.edges.size();
+            return;
+          }
+          for (std::size_t i : g.edges) guard_.set_active(strip_handle_[i], false);
+          for (index_t u : g.nodes)
+            for (std::size_t h : fan_handles_[u]) guard_.set_active(h, false);
+        }
+        g.apex = old_apex;
+        for (std::size_t k = 0; k < g.edges.size(); ++k) strip_handle_[g.edges[k]] = old_strips[k];
+        for (const auto& [u, hs] : old_fans) fan_handles_[u] = hs;
+        failed_ = old_failed;
+        withdraw(true);
+      }
     }
   }
 
-  std::set<Tri> seen;
-  for (const Tri& t : tris) {
-    Tri key = t;
-    std::sort(key.begin(), key.end());
-    if (seen.insert(key).second)
-      out.triangles.push_back(t);
-    else
-      ++out.duplicates_merged;
-  }
-}
+  const Work& w_;
+  const std::vector<TerminalEdge>& edges_;
+  const ToolGraph& graph_;
+  SurfaceConnection& out_;
+  Evidence& ev_;
+  FillerGuard guard_;
+  std::map<index_t, std::vector<std::size_t>> at_;  // terminal node -> its terminal edges
+  std::vector<Group> groups_;
+  std::vector<std::size_t> group_of_;            // terminal edge -> its apex group
+  std::map<index_t, std::size_t> hub_;           // non-manifold node -> the group anchored there
+  std::vector<std::size_t> strip_handle_;        // terminal edge -> its strip triangle's handle
+  std::map<index_t, std::vector<std::size_t>> fan_handles_;
+  std::map<index_t, std::pair<index_t, index_t>> failed_;  // node -> the fan ends that found no path
+};
 
 void check_degenerate(const Work& w, const SurfaceConnection& out, Evidence& ev) {
   for (const Tri& t : out.triangles)
@@ -301,7 +479,7 @@ SurfaceConnection connect_surface(const MeshArrays& target, const Detection& det
   SurfaceConnection out;
   const Work w{target, surface, static_cast<index_t>(surface.points.size())};
   Evidence ev(out.failures);
-  build_strip(w, det, graph, out, ev);
+  StripBuilder(w, det, graph, out, ev).run();
   check_degenerate(w, out, ev);
   check_watertight(w, det, graph, out, ev);
   check_overlaps(w, det, out, ev);

@@ -72,7 +72,8 @@ bool ToolGraph::is_edge(index_t a, index_t b) const {
   return !occ.empty();
 }
 
-std::vector<index_t> ToolGraph::shortest_path(index_t from, index_t to) const {
+std::vector<index_t> ToolGraph::shortest_path(index_t from, index_t to,
+                                              const std::function<bool(index_t, index_t)>& allowed) const {
   if (from == to) return {from};
   constexpr double inf = std::numeric_limits<double>::infinity();
   // Sparse Dijkstra state: only the visited part of the surface is touched.
@@ -94,6 +95,7 @@ std::vector<index_t> ToolGraph::shortest_path(index_t from, index_t to) const {
       const double old = it == best.end() ? inf : it->second.first;
       // Ties keep the smaller predecessor id, so the path does not depend on visiting order.
       if (nd < old || (nd == old && dist < nd && v < it->second.second)) {
+        if (!allowed(v, w)) continue;  // tested only where it would change the answer
         best[w] = {nd, v};
         if (nd < old) queue.push({nd, w});
       }

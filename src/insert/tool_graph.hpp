@@ -4,6 +4,7 @@
 // distances go to the smaller node id.
 #pragma once
 #include <array>
+#include <functional>
 #include <vector>
 
 #include "geometry/nearest_point.hpp"
@@ -24,7 +25,13 @@ class ToolGraph {
   [[nodiscard]] std::vector<index_t> closest_nodes(const geo::Point3& p, std::size_t count) const;
   /// Shortest path from `from` to `to` along surface edges, both ends included; empty if
   /// they are not connected. Ties between equal-length paths are broken by node id.
-  [[nodiscard]] std::vector<index_t> shortest_path(index_t from, index_t to) const;
+  [[nodiscard]] std::vector<index_t> shortest_path(index_t from, index_t to) const {
+    return shortest_path(from, to, [](index_t, index_t) { return true; });
+  }
+  /// The same over the surface edges (p, q) for which allowed(p, q) is true (p is the node
+  /// the walk comes from).
+  [[nodiscard]] std::vector<index_t> shortest_path(index_t from, index_t to,
+                                                   const std::function<bool(index_t, index_t)>& allowed) const;
   /// True if {a, b} is an edge of a surface face.
   [[nodiscard]] bool is_edge(index_t a, index_t b) const;
   [[nodiscard]] const std::vector<index_t>& surface_nodes() const { return surface_nodes_; }

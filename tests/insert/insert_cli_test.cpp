@@ -97,9 +97,10 @@ TEST(InsertCli, OpenToolIsBadInput) {
   EXPECT_FALSE(fs::exists(d / "o.vtk"));
 }
 
-// A case where the paper's recipe fails (found by the random property): a coarse sphere off
-// the crossing line of two planes, where a shortest-path fan crosses the other plane. The
-// failure is reported with its evidence, exit 1, and no output is written.
+// A case where the connection fails (found by the random property): a coarse sphere off the
+// crossing line of two planes, where every shortest-path fan at a non-manifold node of the
+// terminal loop would cross a filler or the other plane. The failure is reported with its
+// evidence, exit 1, and no output is written.
 TEST(InsertCli, FailedSelfCheckWritesNothingAndExits1) {
   const Dir d;
   io::write_mesh(d / "cross.vtk", crossing_planes(6));
@@ -108,7 +109,8 @@ TEST(InsertCli, FailedSelfCheckWritesNothingAndExits1) {
                                    d / "r.json"),
                        d);
   EXPECT_EQ(r.code, 1) << r.err;
-  EXPECT_NE(r.err.find("intersects"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("free of crossings"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("open filler edge"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "o.vtk"));
   const auto j = nlohmann::json::parse(slurp(d / "r.json"));
   EXPECT_FALSE(j.at("ok").get<bool>());
