@@ -158,8 +158,13 @@ std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArr
 
   // 2b. No filler or kept target cell overlaps a tool triangle; no filler overlaps a filler or
   // kept target cell (shrunk triangles, exact tests).
+  // Tool triangles are shrunk too: both sides of every test are, so what is tested is that
+  // interiors meet. A filler that is tangent to the tool along a tool edge up to the last bit
+  // (a target edge passing 1e-17 beside a box edge) is no overlap, and rounding the shrunk
+  // corners of one side only would report it as one.
   std::vector<std::array<P, 3>> tool_tris;
-  for (const auto& t : surface.triangles) tool_tris.push_back({surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]});
+  for (const auto& t : surface.triangles)
+    tool_tris.push_back(shrink(surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]));
   std::vector<std::array<P, 3>> filler, kept;
   std::vector<std::array<index_t, 3>> filler_ids;
   for (std::size_t c = ncs; c < out.num_cells(); ++c) {

@@ -185,9 +185,10 @@ struct RandomCase {
   std::string what;
 };
 
-rc::Gen<RandomCase> random_surface_case() {
-  return rc::gen::exec([] {
-    const int kind = *rc::gen::inRange(0, 3);  // quad plane, triangle plane, crossing planes
+/// kinds: 0 quad plane, 1 triangle plane, 2 crossing quad planes; drawn from [first, last].
+rc::Gen<RandomCase> random_surface_case(int first, int last) {
+  return rc::gen::exec([first, last] {
+    const int kind = *rc::gen::inRange(first, last + 1);
     const int n = 2 * *rc::gen::inRange(3, 9);
     RandomCase c;
     const double z0 = 0.5;
@@ -214,11 +215,23 @@ rc::Gen<RandomCase> random_surface_case() {
   });
 }
 
-// Either the insertion succeeds and its output meets the guarantees, or it reports a failure
-// whose mesh really breaks one (no false alarm): the paper's recipe does fail on some of these
-// cases (a shortest path whose fan crosses the other plane, ...), and that must be caught.
-RC_GTEST_PROP(InsertProperty, RandomSurfaceCasesMeetTheGuaranteesOrFailVisibly, ()) {
-  const RandomCase c = *random_surface_case();
+// A single quad or triangle plane through a box or a sphere: the insertion succeeds and its
+// output meets the guarantees.
+RC_GTEST_PROP(InsertProperty, RandomPlaneCasesMeetTheGuarantees, ()) {
+  const RandomCase c = *random_surface_case(0, 1);
+  const auto r = insert_mesh(c.target, c.tool, {});
+  if (!r.report.ok()) RC_FAIL(c.what + "\n" + joined(r.report.failures));
+  const auto bad = check_insertion(c.target, c.tool, r.mesh);
+  if (!bad.empty()) RC_FAIL(c.what + "\n" + joined(bad));
+}
+
+// Two crossing planes (a non-manifold target): either the insertion succeeds and its output
+// meets the guarantees, or it reports a failure whose mesh really breaks one (no false alarm).
+// The connection still fails on about 3% of these cases (measured over 1000 seeds on
+// 2026-12-13: every failure is a fan at a non-manifold node of the terminal loop, mostly with
+// tool nodes lying in a target plane); the property pins that such a failure is never written.
+RC_GTEST_PROP(InsertProperty, CrossingPlaneCasesMeetTheGuaranteesOrFailVisibly, ()) {
+  const RandomCase c = *random_surface_case(2, 2);
   const auto r = insert_mesh(c.target, c.tool, {});
   const auto bad = check_insertion(c.target, c.tool, r.mesh);
   RC_CLASSIFY(r.report.ok(), "inserted");
@@ -227,9 +240,8 @@ RC_GTEST_PROP(InsertProperty, RandomSurfaceCasesMeetTheGuaranteesOrFailVisibly, 
   if (!r.report.ok() && bad.empty()) RC_FAIL("false alarm: " + c.what + "\n" + joined(r.report.failures));
 }
 
-// A single plane through a box tool, the paper's first example. It fails, rarely (a seed did):
-// then the failure must be real, as above.
-RC_GTEST_PROP(InsertProperty, PlaneThroughHexBoxMeetsTheGuaranteesOrFailsVisibly, ()) {
+// A single plane through a box tool, the paper's first example.
+RC_GTEST_PROP(InsertProperty, PlaneThroughHexBoxMeetsTheGuarantees, ()) {
   const int n = *rc::gen::inRange(4, 24);
   const bool triangles = *rc::gen::inRange(0, 2) == 1;
   auto coord = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 64.0; };
@@ -241,10 +253,9 @@ RC_GTEST_PROP(InsertProperty, PlaneThroughHexBoxMeetsTheGuaranteesOrFailsVisibly
   const auto r = insert_mesh(target, tool, {});
   const std::string what = fmt::format("n {} triangles {} lo ({}, {}, {}) hi ({}, {}, {}) cells {} {} {}", n, triangles,
                                        lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], cells[0], cells[1], cells[2]);
+  if (!r.report.ok()) RC_FAIL(what + "\n" + joined(r.report.failures));
   const auto bad = check_insertion(target, tool, r.mesh);
-  RC_CLASSIFY(!r.report.ok(), "failure reported");
-  if (r.report.ok() && !bad.empty()) RC_FAIL(what + "\n" + joined(bad));
-  if (!r.report.ok() && bad.empty()) RC_FAIL("false alarm: " + what + "\n" + joined(r.report.failures));
+  if (!bad.empty()) RC_FAIL(what + "\n" + joined(bad));
 }
 
 RC_GTEST_PROP(InsertProperty, RandomLineCasesMeetTheGuarantees, ()) {

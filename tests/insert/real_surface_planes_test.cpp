@@ -8,7 +8,9 @@
 // with L = 2 z - 1.12 for the plane z below.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "generators/catalog.hpp"
 #include "insert/insert.hpp"
@@ -42,6 +44,65 @@ TEST_P(SphereObjCutByAPlane, InsertsAndMeetsTheGuarantees) {
   EXPECT_TRUE(bad.empty()) << "plane z = " << z << "\n" << joined(bad);
 }
 INSTANTIATE_TEST_SUITE_P(Heights, SphereObjCutByAPlane, ::testing::Values(0.0, 0.30, 0.40, 0.441, 0.50, 0.55));
+
+// Every closed real surface, cut by a 40 x 40 quad plane normal to each axis at 1/3 and 2/3 of
+// its bounding box (the plane's square is 1.2 times the box). A sweep of 8 heights per axis
+// (168 cases) passed on 2026-12-13; these 42 stay in the suite.
+struct RealCase {
+  std::string surface;
+  int axis;
+  int third;  // the plane at lo + third / 3 (hi - lo)
+};
+std::string case_name(const ::testing::TestParamInfo<RealCase>& i) {
+  std::string n = i.param.surface.substr(0, i.param.surface.find('.'));
+  std::replace(n.begin(), n.end(), '-', '_');
+  return n + "_axis" + std::to_string(i.param.axis) + "_third" + std::to_string(i.param.third);
+}
+std::vector<RealCase> real_cases() {
+  std::vector<RealCase> v;
+  for (const char* s : {"3holes.off", "bumpy.off", "cube.off", "cylinder.obj", "decimated-max.obj", "screwdriver.off",
+                        "sphere.obj"})
+    for (int axis = 0; axis < 3; ++axis)
+      for (int third = 1; third <= 2; ++third) v.push_back({s, axis, third});
+  return v;
+}
+
+class RealSurfaceCutByAPlane : public ::testing::TestWithParam<RealCase> {};
+
+TEST_P(RealSurfaceCutByAPlane, InsertsAndMeetsTheGuarantees) {
+  const RealCase& c = GetParam();
+  const MeshArrays tool = io::read_mesh(std::string(NHMD_SHARED_DIR) + "/data/surfaces/" + c.surface);
+  std::array<double, 3> lo{}, hi{};
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = hi[k] = tool.points[0][k];
+    for (const auto& p : tool.points) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  }
+  gen::Params p;
+  std::array<double, 3> plo{}, phi{};
+  for (int k = 0; k < 3; ++k) {
+    const double mid = (lo[k] + hi[k]) / 2, half = (hi[k] - lo[k]) * 0.6 + 1e-3;
+    plo[k] = mid - half;
+    phi[k] = mid + half;
+  }
+  const double at = lo[c.axis] + (hi[c.axis] - lo[c.axis]) * c.third / 3.0;
+  plo[c.axis] = 2 * at - phi[c.axis];  // the mid plane of [plo, phi] along the axis is `at`
+  std::array<int, 3> cells{40, 40, 40};
+  cells[c.axis] = 2;
+  p.lo = plo;
+  p.hi = phi;
+  p.cells = cells;
+  p.axis = c.axis;
+  const gen::Generated plane = gen::generate(*gen::find_kind("quad-plane"), p);
+  const auto r = insert::insert_mesh(plane.mesh, tool, {});
+  ASSERT_TRUE(r.report.ok()) << joined(r.report.failures);
+  EXPECT_GT(r.report.strip_triangles, 0u);
+  const auto bad = test::check_insertion(plane.mesh, tool, r.mesh);
+  EXPECT_TRUE(bad.empty()) << joined(bad);
+}
+INSTANTIATE_TEST_SUITE_P(Surfaces, RealSurfaceCutByAPlane, ::testing::ValuesIn(real_cases()), case_name);
 
 }  // namespace
 }  // namespace nhmd
