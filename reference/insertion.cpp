@@ -6,11 +6,13 @@
 #include <cstring>
 #include <fmt/format.h>
 #include <map>
+#include <set>
 #include <unordered_map>
 
 #include "reference/faces.hpp"
 #include "reference/inside.hpp"
 #include "reference/origin.hpp"
+#include "reference/overlap.hpp"
 #include "reference/tetgen_wrap.hpp"
 
 namespace nhmd::ref {
@@ -69,8 +71,10 @@ MeshArrays only_cells(const MeshArrays& m, const std::vector<std::size_t>& cells
   return s;
 }
 
+/// Marks in is_tool the output cells that are tool cells (same type, same node coordinates in
+/// the same order) and reports the tool cells that have none.
 void check_tool_kept(const MeshArrays& out, const MeshArrays& tool, Verdict& v,
-                     const std::unordered_map<P, index_t, PointHash>& out_node) {
+                     const std::unordered_map<P, index_t, PointHash>& out_node, std::vector<char>& is_tool) {
   std::map<std::pair<int, std::vector<index_t>>, std::vector<std::size_t>> by_nodes;
   for (std::size_t c = 0; c < out.num_cells(); ++c) {
     std::vector<index_t> k(out.cell(c).begin(), out.cell(c).end());
@@ -94,7 +98,8 @@ void check_tool_kept(const MeshArrays& out, const MeshArrays& tool, Verdict& v,
       std::sort(k.begin(), k.end());
       const auto it = by_nodes.find({static_cast<int>(tool.cell_types[c]), k});
       if (it != by_nodes.end())
-        for (std::size_t oc : it->second) found = found || std::equal(mapped.begin(), mapped.end(), out.cell(oc).begin());
+        for (std::size_t oc : it->second)
+          if (std::equal(mapped.begin(), mapped.end(), out.cell(oc).begin())) found = true, is_tool[oc] = 1;
     }
     if (found) continue;
     Offender o;
@@ -103,6 +108,151 @@ void check_tool_kept(const MeshArrays& out, const MeshArrays& tool, Verdict& v,
     o.detail = fmt::format("tool {} {} has no output cell with the same node coordinates in the same order{}",
                            name(tool.cell_types[c]), c, all ? "" : " (a node's coordinates are not in the output)");
     v.add(std::move(o));
+  }
+}
+
+using Edge = std::pair<P, P>;  // by coordinates, the smaller point first
+
+Edge edge_key(const MeshArrays& m, index_t a, index_t b) {
+  return m.points[a] < m.points[b] ? Edge{m.points[a], m.points[b]} : Edge{m.points[b], m.points[a]};
+}
+
+/// Edges of the cells of dimension dim, by sorted node ids, with the number of cells using each
+/// (an edge repeated inside one cell is counted once) and one of those cells.
+std::map<std::pair<index_t, index_t>, std::pair<int, index_t>> edge_use(const MeshArrays& m, int dim) {
+  std::map<std::pair<index_t, index_t>, std::pair<int, index_t>> use;
+  for (std::size_t c = 0; c < m.num_cells(); ++c) {
+    const RefCell rc = ref_cell(m.cell_types[c]);
+    if (rc.dim != dim) continue;
+    const auto n = m.cell(c);
+    for (const auto& e : rc.edges) {
+      auto& u = use[std::minmax(n[e[0]], n[e[1]])];
+      ++u.first;
+      u.second = static_cast<index_t>(c);
+    }
+  }
+  return use;
+}
+
+/// Guarantee 3, surface form: every edge of the output's 2D cells is shared by two or more of
+/// them, or is a boundary edge of the target's 2D cells, or an edge of a tool cell, or bridges
+/// the target's boundary to the tool: an edge of a filler cell joining a node of a target
+/// boundary edge to a tool node (where the tool crosses the target's boundary, the removed
+/// boundary edges give way to such an edge on each side: the target's cells are not split).
+/// Coordinates compared bit for bit.
+void check_surface_edges(const MeshArrays& out, const MeshArrays& target, const MeshArrays& tool, Verdict& v) {
+  std::set<Edge> target_bnd, tool_edges;
+  std::set<P> target_bnd_nodes, tool_nodes;
+  for (const auto& [e, u] : edge_use(target, 2))
+    if (u.first == 1) {
+      target_bnd.insert(edge_key(target, e.first, e.second));
+      target_bnd_nodes.insert(target.points[e.first]);
+      target_bnd_nodes.insert(target.points[e.second]);
+    }
+  for (index_t n : tool.connectivity) tool_nodes.insert(tool.points[n]);
+  for (std::size_t c = 0; c < tool.num_cells(); ++c) {
+    const auto n = tool.cell(c);
+    for (const auto& e : ref_cell(tool.cell_types[c]).edges) tool_edges.insert(edge_key(tool, n[e[0]], n[e[1]]));
+  }
+  const auto oit = out.cell_data.find(origin::cell_data_name);
+  const std::vector<std::int64_t>* org = oit == out.cell_data.end() ? nullptr : &oit->second;
+  if (!org) v.notes.push_back("no \"origin\" cell data: any open edge may bridge the target's boundary to the tool");
+  std::size_t open = 0, on_target = 0, on_tool = 0, bridging = 0;
+  for (const auto& [e, u] : edge_use(out, 2)) {
+    if (u.first != 1) continue;
+    ++open;
+    const Edge k = edge_key(out, e.first, e.second);
+    if (target_bnd.count(k)) {
+      ++on_target;
+      continue;
+    }
+    if (tool_edges.count(k)) {
+      ++on_tool;
+      continue;
+    }
+    const bool by_filler = !org || (*org)[u.second] == origin::filler;
+    if (by_filler && ((target_bnd_nodes.count(k.first) && tool_nodes.count(k.second)) ||
+                      (target_bnd_nodes.count(k.second) && tool_nodes.count(k.first)))) {
+      ++bridging;
+      continue;
+    }
+    Offender o;
+    o.kind = "open_surface_edge";
+    o.cells = {u.second};
+    o.face = {e.first, e.second};
+    o.nodes = {e.first, e.second};
+    o.points = {out.points[e.first], out.points[e.second]};
+    o.detail = fmt::format("edge {}-{} of {} {} is used by no other 2D cell and is neither a boundary edge of "
+                           "the target nor an edge of the tool nor joins the target's boundary to the tool",
+                           e.first, e.second, name(out.cell_types[u.second]), u.second);
+    v.add(std::move(o));
+  }
+  v.measures["surface_open_edges"] = static_cast<double>(open);
+  v.measures["surface_open_edges_on_target_boundary"] = static_cast<double>(on_target);
+  v.measures["surface_open_edges_on_tool"] = static_cast<double>(on_tool);
+  v.measures["surface_open_edges_bridging"] = static_cast<double>(bridging);
+}
+
+/// Guarantee 3, line form: every loose end of the output's line cells (a node used by one line
+/// cell) is a loose end of the target's lines or a node of a tool cell (coordinates, bit for bit).
+void check_line_ends(const MeshArrays& out, const MeshArrays& target, const MeshArrays& tool, Verdict& v) {
+  auto ends = [](const MeshArrays& m) {
+    std::map<index_t, std::pair<int, index_t>> deg;  // node -> (line cells, one of them)
+    for (std::size_t c = 0; c < m.num_cells(); ++c)
+      if (m.cell_types[c] == CellType::line) {
+        const auto n = m.cell(c);
+        if (n[0] == n[1]) continue;
+        for (index_t i : n) {
+          auto& d = deg[i];
+          ++d.first;
+          d.second = static_cast<index_t>(c);
+        }
+      }
+    return deg;
+  };
+  std::set<P> target_ends, tool_nodes;
+  for (const auto& [n, d] : ends(target))
+    if (d.first == 1) target_ends.insert(target.points[n]);
+  for (index_t n : tool.connectivity) tool_nodes.insert(tool.points[n]);
+  std::size_t loose = 0, on_target = 0, on_tool = 0;
+  for (const auto& [n, d] : ends(out)) {
+    if (d.first != 1) continue;
+    ++loose;
+    if (target_ends.count(out.points[n])) {
+      ++on_target;
+      continue;
+    }
+    if (tool_nodes.count(out.points[n])) {
+      ++on_tool;
+      continue;
+    }
+    Offender o;
+    o.kind = "loose_line_end";
+    o.cells = {d.second};
+    o.nodes = {n};
+    o.points = {out.points[n]};
+    o.detail = fmt::format("node {} ends line {} but is neither an end of a target line nor a tool node", n, d.second);
+    v.add(std::move(o));
+  }
+  v.measures["line_loose_ends"] = static_cast<double>(loose);
+  v.measures["line_loose_ends_on_target"] = static_cast<double>(on_target);
+  v.measures["line_loose_ends_on_tool"] = static_cast<double>(on_tool);
+}
+
+/// Guarantee 2, the overlap half: no output cell that is not a tool cell overlaps a tool cell
+/// (the overlap oracle's rule, overlap.hpp, for cells of every dimension).
+void check_tool_overlap(const MeshArrays& out, const std::vector<char>& is_tool, Verdict& v) {
+  std::vector<char> side(out.num_cells());
+  for (std::size_t c = 0; c < out.num_cells(); ++c) side[c] = is_tool[c] ? 1 : 2;
+  for (const auto& [a, b] : overlapping_pairs(out, &side)) {
+    const std::size_t t = is_tool[a] ? a : b, o = is_tool[a] ? b : a;
+    Offender off;
+    off.kind = "overlaps_tool";
+    off.cells = {static_cast<index_t>(o), static_cast<index_t>(t)};
+    for (index_t n : out.cell(o)) off.points.push_back(out.points[n]);
+    off.detail = fmt::format("output {} {} (not a tool cell) overlaps tool {} {}", name(out.cell_types[o]), o,
+                             name(out.cell_types[t]), t);
+    v.add(std::move(off));
   }
 }
 
@@ -211,7 +361,9 @@ Verdict check_insertion(const MeshArrays& out, const MeshArrays& target, const M
   v.oracle = "insertion";
   std::unordered_map<P, index_t, PointHash> out_node;
   for (std::size_t i = 0; i < out.num_points(); ++i) out_node.emplace(out.points[i], static_cast<index_t>(i));
-  check_tool_kept(out, tool, v, out_node);
+  std::vector<char> is_tool(out.num_cells(), 0);
+  check_tool_kept(out, tool, v, out_node, is_tool);
+  check_tool_overlap(out, is_tool, v);
 
   // Nodes strictly inside the tool.
   const Surface surface = tool_surface(tool);
@@ -261,8 +413,10 @@ Verdict check_insertion(const MeshArrays& out, const MeshArrays& target, const M
       v.add(face_offender("volume_mismatch", {},
                           fmt::format("output volume {} but target volume {} minus enclosed tool volume {} = {}", vo,
                                       vt, vs, vt - vs)));
-  } else {
-    v.notes.push_back("target is not a volume mesh: boundary and volume balance not checked");
+  } else if (target.dimension() == 2) {
+    check_surface_edges(out, target, tool, v);
+  } else if (target.dimension() == 1) {
+    check_line_ends(out, target, tool, v);
   }
   check_gap(out, v);
   return v;

@@ -1,6 +1,8 @@
 // Insertion oracle: given target T, tool S and output O, the guarantees of an insertion
 // (architecture guide, "What an insertion must guarantee"): S kept bit for bit, no other node
-// strictly inside S, boundary and volume balance, and a closed, non-intersecting filled gap.
+// strictly inside S and no other cell overlapping a cell of S, boundary and volume balance
+// (volume targets), open edges (surface targets) and loose line ends (line targets) accounted
+// for, and a closed, non-intersecting filled gap.
 #pragma once
 #include "mesh/mesh_arrays.hpp"
 #include "reference/verdict.hpp"
@@ -9,7 +11,15 @@ namespace nhmd::ref {
 
 /// Violation kinds: tool_cell_missing (no output cell with the same type and node coordinates,
 /// bit for bit, in the same order), node_inside_tool (an output node that is not a tool node
-/// lies strictly inside the tool surface, CGAL Side_of_triangle_mesh), unexpected_boundary_face
+/// lies strictly inside the tool surface, CGAL Side_of_triangle_mesh), overlaps_tool (an output
+/// cell that is not a tool cell overlaps one, by the overlap oracle's rule: relative interiors
+/// meet, any dimensions; tool cells are the output cells matched to S as above),
+/// open_surface_edge (surface targets, guarantee 3: an edge used by one 2D cell of O that is
+/// not a boundary edge of T's 2D cells, not an edge of a tool cell, and not an edge of a filler
+/// cell joining a node of T's boundary edges to a tool node, as where the tool crosses T's
+/// boundary; without "origin" data any cell's edge may be such a bridge), loose_line_end
+/// (line targets: a node used by one line cell of O that is neither a loose end of T's lines
+/// nor a tool node), unexpected_boundary_face
 /// and missing_boundary_face (boundary of O's 3D cells vs boundary of T's, plus the tool's 2D
 /// cells when the tool is a surface; faces compared by coordinates), volume_mismatch (relative
 /// 1e-9), gap_boundary_open, gap_boundary_self_intersecting (TetGen -d), gap_volume_mismatch
