@@ -55,5 +55,29 @@ TEST(CheckCli, ExitCodesJsonAndViolations) {
   EXPECT_EQ(d.run("--no-such-option"), 3);
 }
 
+// The corpus's line and surface insertions, made by `nhmd insert`, pass `nhmd check` with the
+// target and the tool: the insertion oracle's line form (paper-fig6) and surface form
+// (paper-fig7, and paper-fig13 whose tubes cross the hull's open end: bridging edges).
+TEST(CheckCli, CorpusLineAndSurfaceInsertionsPass) {
+  CliDir d;
+  for (const char* id : {"paper-fig6", "paper-fig7", "paper-fig13"}) {
+    const std::string cases = std::string(NHMD_SOURCE_DIR) + "/corpus/cases/" + id;
+    const std::string target = cases + ".target.vtk", tool = cases + ".tool.vtk", out = d.path("out.vtk");
+    const std::string ins = std::string(NHMD_CLI) + " insert '" + target + "' '" + tool + "' -o '" + out + "' --quiet";
+    ASSERT_EQ(std::system(ins.c_str()), 0) << ins;
+    EXPECT_EQ(d.run(out + " --target " + target + " --tool " + tool + " --json " + d.path("r.json")), 0)
+        << id << "\n" << std::ifstream(d.path("out.txt")).rdbuf();
+    const nlohmann::json j = nlohmann::json::parse(std::ifstream(d.path("r.json")));
+    const auto& m = j["oracles"][3]["measures"];
+    EXPECT_EQ(j["oracles"][3]["oracle"], "insertion");
+    if (std::string(id) == "paper-fig6") {
+      EXPECT_GT(m["line_loose_ends_on_tool"].get<double>(), 0) << id;
+    } else {
+      EXPECT_GT(m["surface_open_edges_on_tool"].get<double>(), 0) << id;
+      EXPECT_GT(m["surface_open_edges_on_target_boundary"].get<double>(), 0) << id;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace nhmd::test
