@@ -155,7 +155,22 @@ VtkLinks& query_vtk(int n, bool shuffled) {
 #endif
 
 // --- queries ------------------------------------------------------------------------------
-std::uint64_t nhmd_node_batch(const Nhmd& m, std::span<const index_t> nodes, std::vector<CellId>& out) {
+// node->cells as VTK's raw links give them: one cell per CJ entry, Algorithm 1 per entry,
+// summed like VTK's GetCells/GetNcells loop. Nhmd::for_each_node_cell (no output vector):
+std::uint64_t nhmd_node_batch(const Nhmd& m, std::span<const index_t> nodes) {
+  std::uint64_t sum = 0;
+  for (index_t n : nodes) m.for_each_node_cell(NodeId(n), [&sum](CellId c) { sum += c.value; });
+  return sum;
+}
+// The same through the lazy range (iterator) Nhmd::node_cells.
+std::uint64_t nhmd_node_range_batch(const Nhmd& m, std::span<const index_t> nodes) {
+  std::uint64_t sum = 0;
+  for (index_t n : nodes)
+    for (CellId c : m.node_cells(NodeId(n))) sum += c.value;
+  return sum;
+}
+// cells_around_node into a reused vector (repeats of degenerate cells dropped).
+std::uint64_t nhmd_node_vector_batch(const Nhmd& m, std::span<const index_t> nodes, std::vector<CellId>& out) {
   std::uint64_t sum = 0;
   for (index_t n : nodes) {
     m.cells_around_node(NodeId(n), out);
@@ -192,9 +207,23 @@ void set_query_counters(benchmark::State& state, std::uint64_t sum) {
 void nhmd_node_cells(benchmark::State& state, int n, bool shuffled) {
   const Nhmd& m = query_nhmd(n, shuffled);
   const auto& q = g_live.c->node_queries;
+  std::uint64_t sum = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(sum = nhmd_node_batch(m, q));
+  set_query_counters(state, sum);
+}
+void nhmd_node_range_cells(benchmark::State& state, int n, bool shuffled) {
+  const Nhmd& m = query_nhmd(n, shuffled);
+  const auto& q = g_live.c->node_queries;
+  std::uint64_t sum = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(sum = nhmd_node_range_batch(m, q));
+  set_query_counters(state, sum);
+}
+void nhmd_node_vector_cells(benchmark::State& state, int n, bool shuffled) {
+  const Nhmd& m = query_nhmd(n, shuffled);
+  const auto& q = g_live.c->node_queries;
   std::vector<CellId> out;
   std::uint64_t sum = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(sum = nhmd_node_batch(m, q, out));
+  for (auto _ : state) benchmark::DoNotOptimize(sum = nhmd_node_vector_batch(m, q, out));
   set_query_counters(state, sum);
 }
 void nhmd_raw_node_cells(benchmark::State& state, int n, bool shuffled) {
@@ -223,8 +252,21 @@ bool same_answers(const Nhmd& m, const VtkLinks& v, const HexCase& c, std::strin
     m.cells_around_node(NodeId(node), cells);
     std::vector<std::int64_t> mine;
     for (CellId x : cells) mine.push_back(x.value);
-    if (mine != v.node_cells(static_cast<std::int32_t>(node))) {
+    const std::vector<std::int64_t> theirs = v.node_cells(static_cast<std::int32_t>(node));
+    if (mine != theirs) {
       why = fmt::format("node {} (query {}): NHMD and VTK disagree", node, i);
+      return false;
+    }
+    mine.clear();  // the lazy forms that the timed NHMD loops use
+    m.for_each_node_cell(NodeId(node), [&mine](CellId x) { mine.push_back(x.value); });
+    if (mine != theirs) {
+      why = fmt::format("node {} (query {}): Nhmd::for_each_node_cell and VTK disagree", node, i);
+      return false;
+    }
+    mine.clear();
+    for (CellId x : m.node_cells(NodeId(node))) mine.push_back(x.value);
+    if (mine != theirs) {
+      why = fmt::format("node {} (query {}): Nhmd::node_cells and VTK disagree", node, i);
       return false;
     }
     const auto [a, b] = c.edge_queries[i];
@@ -283,6 +325,10 @@ void register_all() {
       }
       benchmark::RegisterBenchmark(("node_cells/" + base + "/nhmd").c_str(), nhmd_node_cells, n, shuffled)
           ->Unit(benchmark::kMicrosecond)->Repetitions(reps)->ComputeStatistics("min", min_of);
+      benchmark::RegisterBenchmark(("node_cells_range/" + base + "/nhmd").c_str(), nhmd_node_range_cells, n, shuffled)
+          ->Unit(benchmark::kMicrosecond)->Repetitions(reps)->ComputeStatistics("min", min_of);
+      benchmark::RegisterBenchmark(("node_cells_vector/" + base + "/nhmd").c_str(), nhmd_node_vector_cells, n, shuffled)
+          ->Unit(benchmark::kMicrosecond)->Repetitions(reps)->ComputeStatistics("min", min_of);
       benchmark::RegisterBenchmark(("node_cells_raw/" + base + "/nhmd").c_str(), nhmd_raw_node_cells, n, shuffled)
           ->Unit(benchmark::kMicrosecond)->Repetitions(reps)->ComputeStatistics("min", min_of);
 #if defined(NHMD_BENCH_HAVE_VTK)
@@ -309,6 +355,9 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("nhmd_index_bytes", std::to_string(sizeof(nhmd::index_t)));
   benchmark::AddCustomContext("shuffle_seed", fmt::format("{:#x}", kShuffleSeed));
   benchmark::AddCustomContext("query_seed", fmt::format("{:#x}", kQuerySeed));
+  // NHMD advises its large arrays for transparent huge pages (src/mesh/big_array.hpp); VTK's
+  // arrays get whatever the system default is (/sys/kernel/mm/transparent_hugepage/enabled).
+  benchmark::AddCustomContext("nhmd_huge_page_advice", nhmd::huge_page_advice_enabled() ? "on" : "off (NHMD_HUGE_PAGES=0)");
 #if defined(NHMD_BENCH_HAVE_VTK)
   benchmark::AddCustomContext("vtk_smp", VtkLinks::smp_backend());
 #else

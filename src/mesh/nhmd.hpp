@@ -6,15 +6,20 @@
 //   CK[N]            first CJ position of each node (the end of node N-1 is nnz)
 //   x, y, z[N]       coordinates
 // Topology storage is exactly 2*nnz + N + 7 integers. Cell ids here are NHMD ids (sorted by
-// type); input_cell() maps back to the order the cells were given in, for output.
+// type); input_cell() maps back to the order the cells were given in, for output (no map is
+// stored when the input is already sorted by type: the map is then the identity).
 // Edges and faces are not stored: EdgeId/FaceId = (parent cell, local index).
 // Every query below runs in time independent of the mesh size (it depends on node valence).
 #pragma once
 #include <array>
+#include <cstddef>
+#include <iterator>
 #include <span>
 #include <vector>
 
+#include "mesh/big_array.hpp"
 #include "mesh/cell_type.hpp"
+#include "mesh/divide.hpp"
 #include "mesh/index.hpp"
 #include "mesh/mesh_arrays.hpp"
 
@@ -31,6 +36,8 @@ class Nhmd {
  public:
   Nhmd() = default;
   /// Builds the structure from cells in any order. Throws InputError on inconsistent arrays.
+  /// Large meshes are built on two threads (the result does not depend on it: both counting
+  /// sorts are stable by construction, see nhmd_build.cpp).
   explicit Nhmd(const MeshArrays& mesh);
 
   // --- the paper's arrays -------------------------------------------------------------------
@@ -58,15 +65,14 @@ class Nhmd {
     return cell_in_block(k, t);
   }
   /// The cell of CI entry k, known to lie in type block t: cell_begin[t] + (k - entry_begin[t])
-  /// / nodes_per_type[t], the division done as a multiply by a 64-bit reciprocal (exact for
-  /// every 32-bit quotient: the error n/2^64 stays below 1/d) in the 32-bit build.
+  /// / nodes_per_type[t], the division done exactly as a multiply and a shift (divide.hpp) in
+  /// the 32-bit build.
   [[nodiscard]] CellId cell_in_block(index_t k, int t) const {
     const index_t r = k - entry_begin_[t];
 #if defined(NHMD_INDEX64)
     return CellId(cell_begin_[t] + r / nodes_per_type_[t]);
 #else
-    const auto q = static_cast<index_t>((static_cast<unsigned __int128>(r) * reciprocal_[t]) >> 64);
-    return CellId(cell_begin_[t] + q);
+    return CellId(cell_begin_[t] + divider_[t](r));
 #endif
   }
   /// Type block of CI entry k (the first half of Algorithm 1).
@@ -92,8 +98,14 @@ class Nhmd {
   /// First NHMD cell id of each type (8 entries, the last is num_cells()).
   [[nodiscard]] std::span<const index_t, 8> cell_begin() const { return cell_begin_; }
   /// The position of cell c in the input MeshArrays, and the inverse map.
-  [[nodiscard]] index_t input_cell(CellId c) const { return to_input_[c.value]; }
-  [[nodiscard]] CellId from_input(index_t input_cell) const { return CellId(from_input_[input_cell]); }
+  [[nodiscard]] index_t input_cell(CellId c) const {
+    return identity_order_ ? c.value : to_input_[c.value];
+  }
+  [[nodiscard]] CellId from_input(index_t input_cell) const {
+    return CellId(identity_order_ ? input_cell : from_input_[input_cell]);
+  }
+  /// True if the input cells were already sorted by type (NHMD ids = input positions).
+  [[nodiscard]] bool input_order_is_identity() const { return identity_order_; }
   [[nodiscard]] std::array<double, 3> point(NodeId n) const { return {x_[n.value], y_[n.value], z_[n.value]}; }
 
   // --- node -> cells --------------------------------------------------------------------------
@@ -103,6 +115,39 @@ class Nhmd {
     return n.value + 1 < ck_.size() ? ck_[n.value + 1] : static_cast<index_t>(cj_.size());
   }
   [[nodiscard]] std::size_t valence(NodeId n) const { return cells_end(n) - cells_begin(n); }
+  /// Calls f(CellId) for the cell of each of node n's CJ entries, ascending (the same cells as
+  /// node_cells(n)). The entries of one type block are mapped by a plain countable loop (one
+  /// multiply and shift each, which the compiler can vectorise); entries ascend, so the last
+  /// one tells whether the whole list lies in one block.
+  template <class F>
+  void for_each_node_cell(NodeId n, F&& f) const {
+    const index_t* p = cj_.data() + cells_begin(n);
+    const index_t* const e = cj_.data() + cells_end(n);
+    if (p == e) return;
+    if (only_block_ >= 0) {  // one cell type in the mesh: no block lookup at all
+      map_block(p, e, only_block_, f);
+      return;
+    }
+    int t = block_of_entry(*p);
+    for (;;) {
+      const index_t block_end = entry_begin_[t + 1];
+      const index_t* stop = e;
+      if (e[-1] >= block_end) {
+        stop = p;
+        while (*stop < block_end) ++stop;
+      }
+      map_block(p, stop, t, f);
+      if (stop == e) return;
+      p = stop;
+      while (*p >= entry_begin_[t + 1]) ++t;
+    }
+  }
+  /// Lazy range over node n's CJ entries  /// Lazy range over node n's CJ entries [cells_begin(n), cells_end(n)): each step yields the
+  /// cell of one entry by Algorithm 1 (cell_in_block, the block stepping forward), in ascending
+  /// order, without an output vector. One cell per occurrence of n, like VTK's raw links: a
+  /// degenerate cell that repeats n appears once per repetition (cells_around_node drops them).
+  class NodeCells;
+  [[nodiscard]] NodeCells node_cells(NodeId n) const;
   /// Cells around node n, ascending, appended to out (cleared first).
   void cells_around_node(NodeId n, std::vector<CellId>& out) const;
   [[nodiscard]] std::vector<CellId> cells_around_node(NodeId n) const;
@@ -157,14 +202,90 @@ class Nhmd {
 
  private:
   std::array<index_t, 7> num_elements_{};
-  std::vector<index_t> ci_, cj_, ck_;
-  std::vector<double> x_, y_, z_;
+  big_vector<index_t> ci_, cj_, ck_;
+  big_vector<double> x_, y_, z_;
   // Derived block boundaries (not part of the paper's storage count: 30 small integers).
   std::array<index_t, 8> cell_begin_{};
   std::array<index_t, 8> entry_begin_{};
   std::array<index_t, 7> nodes_per_type_{};
-  std::array<std::uint64_t, 7> reciprocal_{};  // floor((2^64-1) / nodes_per_type) + 1
-  std::vector<index_t> to_input_, from_input_;  // output-order maps (not topology)
+  std::array<Divider, 7> divider_{};  // exact division by nodes_per_type (divide.hpp)
+  int only_block_ = -1;                // the one non-empty type block, or -1 (several or none)
+
+  // f(cell of entry) for the CI entries [p, stop), all in block t: countable loops (a shift
+  // for 2, 4 and 8 nodes per cell, else a multiply and a shift) that the compiler vectorises.
+  template <class F>
+  void map_block(const index_t* p, const index_t* stop, int t, F& f) const {
+    const index_t eb = entry_begin_[t], cb = cell_begin_[t];
+#if defined(NHMD_INDEX64)
+    const index_t d = nodes_per_type_[t];
+    for (; p != stop; ++p) f(CellId(cb + (*p - eb) / d));
+#else
+    const Divider div = divider_[t];
+    if (div.magic == 1) {
+      const unsigned s = div.shift;
+      for (; p != stop; ++p) f(CellId(cb + ((*p - eb) >> s)));
+    } else {
+      for (; p != stop; ++p) f(CellId(cb + div(*p - eb)));
+    }
+#endif
+  }
+  // Output-order maps (not topology); empty when the input order is the identity.
+  big_vector<index_t> to_input_, from_input_;
+  bool identity_order_ = true;
 };
+
+class Nhmd::NodeCells {
+ public:
+  class iterator {
+   public:
+    using value_type = CellId;
+    using difference_type = std::ptrdiff_t;
+    using iterator_category = std::forward_iterator_tag;
+    iterator() = default;
+    [[nodiscard]] CellId operator*() const { return m_->cell_in_block(*p_, t_); }
+    iterator& operator++() {
+      // Entries ascend, so the type block only steps forward (entry_begin_[7] = nnz stops it).
+      if (++p_ != end_ && *p_ >= block_end_) {
+        while (*p_ >= block_end_) block_end_ = m_->entry_begin_[++t_ + 1];
+      }
+      return *this;
+    }
+    iterator operator++(int) {
+      iterator old = *this;
+      ++*this;
+      return old;
+    }
+    friend bool operator==(const iterator& a, const iterator& b) { return a.p_ == b.p_; }
+
+   private:
+    friend class NodeCells;
+    iterator(const Nhmd* m, const index_t* p, const index_t* end) : m_(m), p_(p), end_(end) {
+      if (p_ != end_) {
+        t_ = m_->block_of_entry(*p_);
+        block_end_ = m_->entry_begin_[t_ + 1];
+      }
+    }
+    const Nhmd* m_ = nullptr;
+    const index_t* p_ = nullptr;
+    const index_t* end_ = nullptr;
+    int t_ = 0;
+    index_t block_end_ = 0;
+  };
+  [[nodiscard]] iterator begin() const { return {m_, b_, e_}; }
+  [[nodiscard]] iterator end() const { return {m_, e_, e_}; }
+  [[nodiscard]] std::size_t size() const { return static_cast<std::size_t>(e_ - b_); }
+  [[nodiscard]] bool empty() const { return b_ == e_; }
+
+ private:
+  friend class Nhmd;
+  NodeCells(const Nhmd* m, const index_t* b, const index_t* e) : m_(m), b_(b), e_(e) {}
+  const Nhmd* m_;
+  const index_t* b_;
+  const index_t* e_;
+};
+
+inline Nhmd::NodeCells Nhmd::node_cells(NodeId n) const {
+  return {this, cj_.data() + cells_begin(n), cj_.data() + cells_end(n)};
+}
 
 }  // namespace nhmd
