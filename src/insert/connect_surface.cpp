@@ -223,6 +223,24 @@ class StripBuilder {
     for (const auto& [v, g] : anchor) hub_[v] = g;
   }
 
+  // Group gi keeps its first edge; every other edge gets a group of its own (reference: the
+  // edge centre, as for a manifold edge). The node it was anchored at loses its hub.
+  void split(std::size_t gi) {
+    const std::vector<std::size_t> edges = groups_[gi].edges;
+    for (auto it = hub_.begin(); it != hub_.end();) it = it->second == gi ? hub_.erase(it) : std::next(it);
+    auto single = [&](std::size_t i) {
+      const TerminalEdge& e = edges_[i];
+      return Group{{i}, geo::midpoint(w_.target.points[e.a], w_.target.points[e.b]),
+                   {std::min(e.a, e.b), std::max(e.a, e.b)}, invalid_index};
+    };
+    groups_[gi] = single(edges[0]);
+    for (std::size_t k = 1; k < edges.size(); ++k) {
+      group_of_[edges[k]] = groups_.size();
+      groups_.push_back(single(edges[k]));
+    }
+    ++out_.groups_split;
+  }
+
   [[nodiscard]] bool strips_valid(const Group& g, index_t t) const {
     return std::all_of(g.edges.begin(), g.edges.end(), [&](std::size_t i) { return guard_.valid(strip(i, t)); });
   }
@@ -237,23 +255,39 @@ class StripBuilder {
   void choose_apexes() {
     strip_handle_.assign(edges_.size(), 0);
     std::vector<std::size_t> order;
+    std::vector<char> first(groups_.size(), 0);
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+      const TerminalEdge& e = edges_[groups_[g].edges[0]];
+      first[g] = groups_[g].edges.size() > 1 || non_manifold(e.a) || non_manifold(e.b);
+      if (first[g]) order.push_back(g);
+    }
     for (std::size_t g = 0; g < groups_.size(); ++g)
-      if (groups_[g].edges.size() > 1 || non_manifold(edges_[groups_[g].edges[0]].a) ||
-          non_manifold(edges_[groups_[g].edges[0]].b))
-        order.push_back(g);
-    for (std::size_t g = 0; g < groups_.size(); ++g)
-      if (std::find(order.begin(), order.end(), g) == order.end()) order.push_back(g);
-    for (std::size_t gi : order) {
-      Group& g = groups_[gi];
-      index_t apex = graph_.closest_node(g.reference);
-      if (!strips_valid(g, apex))
-        for (index_t t : graph_.closest_nodes(g.reference, kApexCandidates))
-          if (strips_valid(g, t)) {
+      if (!first[g]) order.push_back(g);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const std::size_t gi = order[k];
+      index_t apex = graph_.closest_node(groups_[gi].reference);
+      bool found = strips_valid(groups_[gi], apex);
+      if (!found)
+        for (index_t t : graph_.closest_nodes(groups_[gi].reference, kApexCandidates))
+          if (strips_valid(groups_[gi], t)) {
             apex = t;
-            out_.apex_not_closest += g.edges.size();
+            found = true;
+            out_.apex_not_closest += groups_[gi].edges.size();
             break;
           }
-      set_apex(g, apex);
+      if (!found && groups_[gi].edges.size() > 1) {
+        // No tool node makes valid strip triangles for every edge anchored at this
+        // non-manifold node (its sheets see different parts of the tool): each edge gets its
+        // own apex, and the fans at the node join them.
+        const std::size_t first_new = groups_.size();
+        split(gi);
+        std::vector<std::size_t> fresh;
+        for (std::size_t g = first_new; g < groups_.size(); ++g) fresh.push_back(g);
+        order.insert(order.begin() + static_cast<std::ptrdiff_t>(k) + 1, fresh.begin(), fresh.end());
+        --k;  // redo this group, now its first edge alone (wraps to 0 and back for k = 0)
+        continue;
+      }
+      set_apex(groups_[gi], apex);
     }
   }
 
@@ -321,47 +355,81 @@ class StripBuilder {
   }
 
   // Moves the apex of one group meeting v so that the fans at all the group's nodes succeed;
-  // restores everything if no candidate does.
+  // restores everything if no candidate does. (Moving two groups' apexes together, 8 x 8
+  // candidates, fixed none of the remaining failures of 1000 random crossing-plane cases and
+  // 84 coarse real-surface planes, so it is not done.)
   void repair(index_t v) {
     std::vector<std::size_t> touching;
     for (std::size_t i : at_.at(v)) touching.push_back(group_of_[i]);
     std::sort(touching.begin(), touching.end());
     touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
-    for (std::size_t gi : touching) {
-      Group& g = groups_[gi];
-      // The nodes whose fans depend on this apex: the group's nodes.
-      std::map<index_t, std::vector<std::size_t>> old_fans;
-      for (index_t u : g.nodes) old_fans[u] = fan_handles_[u];
-      std::vector<std::size_t> old_strips;
-      for (std::size_t i : g.edges) old_strips.push_back(strip_handle_[i]);
-      const index_t old_apex = g.apex;
-      const auto old_failed = failed_;
-      auto withdraw = [&](bool on) {
-        for (std::size_t h : old_strips) guard_.set_active(h, on);
-        for (const auto& [u, hs] : old_fans)
-          for (std::size_t h : hs) guard_.set_active(h, on);
-      };
-      for (index_t c : graph_.closest_nodes(g.reference, kApexCandidates)) {
-        if (c == old_apex) continue;
-        withdraw(false);
-        if (strips_valid(g, c)) {
-          set_apex(g, c);
-          bool ok = true;
-          for (index_t u : g.nodes) ok = ok && fan_at(u);
+    for (std::size_t gi : touching)
+      if (move_apexes({gi}, kApexCandidates)) return;
+  }
+
+  // Tries every combination of the `count` closest tool nodes (to each group's reference) as
+  // the apexes of groups `gs`, other than their current apex combination; keeps the first
+  // that gives valid strips and valid fans at all their nodes.
+  bool move_apexes(const std::vector<std::size_t>& gs, std::size_t count) {
+    std::set<index_t> nodes;
+    for (std::size_t g : gs) nodes.insert(groups_[g].nodes.begin(), groups_[g].nodes.end());
+    // Saved state.
+    std::map<index_t, std::vector<std::size_t>> old_fans;
+    for (index_t u : nodes) old_fans[u] = fan_handles_[u];
+    std::vector<std::vector<std::size_t>> old_strips;
+    std::vector<index_t> old_apex;
+    for (std::size_t g : gs) {
+      old_strips.emplace_back();
+      for (std::size_t i : groups_[g].edges) old_strips.back().push_back(strip_handle_[i]);
+      old_apex.push_back(groups_[g].apex);
+    }
+    const auto old_failed = failed_;
+    auto set_old = [&](bool on) {
+      for (const auto& hs : old_strips)
+        for (std::size_t h : hs) guard_.set_active(h, on);
+      for (const auto& [u, hs] : old_fans)
+        for (std::size_t h : hs) guard_.set_active(h, on);
+    };
+    std::vector<std::vector<index_t>> cands;
+    for (std::size_t g : gs) cands.push_back(graph_.closest_nodes(groups_[g].reference, count));
+    std::vector<std::size_t> pick(gs.size(), 0);
+    std::vector<std::size_t> made;  // strips accepted for the current combination
+    for (;;) {
+      bool same = true;
+      for (std::size_t k = 0; k < gs.size(); ++k) same = same && cands[k][pick[k]] == old_apex[k];
+      if (!same) {
+        set_old(false);
+        made.clear();
+        bool ok = true;
+        for (std::size_t k = 0; k < gs.size() && ok; ++k) {
+          Group& g = groups_[gs[k]];
+          ok = strips_valid(g, cands[k][pick[k]]);
           if (ok) {
-            out_.apex_not_closest += g.edges.size();
-            return;
+            set_apex(g, cands[k][pick[k]]);
+            for (std::size_t i : g.edges) made.push_back(strip_handle_[i]);
           }
-          for (std::size_t i : g.edges) guard_.set_active(strip_handle_[i], false);
-          for (index_t u : g.nodes)
-            for (std::size_t h : fan_handles_[u]) guard_.set_active(h, false);
         }
-        g.apex = old_apex;
-        for (std::size_t k = 0; k < g.edges.size(); ++k) strip_handle_[g.edges[k]] = old_strips[k];
+        for (auto it = nodes.begin(); ok && it != nodes.end(); ++it) ok = fan_at(*it);
+        if (ok) {
+          for (std::size_t g : gs) out_.apex_not_closest += groups_[g].edges.size();
+          return true;
+        }
+        for (std::size_t h : made) guard_.set_active(h, false);
+        for (index_t u : nodes)
+          for (std::size_t h : fan_handles_[u]) guard_.set_active(h, false);
+        for (std::size_t k = 0; k < gs.size(); ++k) {
+          groups_[gs[k]].apex = old_apex[k];
+          for (std::size_t e = 0; e < groups_[gs[k]].edges.size(); ++e)
+            strip_handle_[groups_[gs[k]].edges[e]] = old_strips[k][e];
+        }
         for (const auto& [u, hs] : old_fans) fan_handles_[u] = hs;
         failed_ = old_failed;
-        withdraw(true);
+        set_old(true);
       }
+      // Next combination (odometer).
+      std::size_t k = 0;
+      while (k < gs.size() && ++pick[k] == cands[k].size()) pick[k++] = 0;
+      if (k == gs.size()) return false;
     }
   }
 

@@ -27,6 +27,7 @@ struct SurfaceConnection {
   std::size_t apex_not_closest = 0;   // strip triangles whose closest node made an invalid triangle
   std::size_t duplicates_merged = 0;  // the same triangle from two paths at a non-manifold node
   std::size_t non_manifold_nodes = 0;
+  std::size_t groups_split = 0;  // non-manifold nodes whose edges could not share one apex
   /// Evidence of every violated property (empty on success): a degenerate triangle, an open
   /// edge off the target boundary and the tool, a fold or crossing with a filler, kept target
   /// or tool cell, tool nodes not connected. Capped at a few dozen lines (the count is given).

@@ -5,6 +5,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <fmt/format.h>
+#include <algorithm>
 #include <map>
 
 #include "insert/insert.hpp"
@@ -93,6 +94,22 @@ TEST(InsertSurface, CrossingPlanesKeepTheirNonManifoldLine) {
     four += k == 4 && (e.first < tool.num_points()) != (e.second < tool.num_points());
   }
   EXPECT_EQ(four, 2);
+}
+
+// Found by the crossing-planes property (its seed 942 in a 1000-seed sweep, 2026-12-13): a
+// UV sphere cut through its equator by z = 0.5, the equator's nodes in that plane, and a cap
+// of it through y = 0.5. At the non-manifold node (0.7, 0.5, 0.5) no single tool node makes
+// valid strip triangles for all four terminal edges anchored there (the sheets see different
+// parts of the tool): the edges get one apex each and the fans join them.
+TEST(InsertSurface, NonManifoldNodeWhoseSheetsSeeDifferentPartsOfTheTool) {
+  const MeshArrays target = crossing_planes(10);
+  const std::array<double, 3> lo{0.375, 0.1875, 0.171875}, hi{0.765625, 0.5625, 0.828125};
+  const MeshArrays tool = uv_sphere({(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2},
+                                    std::min({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) / 2, 6, 7);
+  const auto r = insert_mesh(target, tool, {});
+  ASSERT_TRUE(r.report.ok()) << joined(r.report.failures);
+  const auto bad = check_insertion(target, tool, r.mesh);
+  EXPECT_TRUE(bad.empty()) << joined(bad);
 }
 
 TEST(InsertSurface, ToolSmallerThanACellRemovesThatCell) {
@@ -227,9 +244,10 @@ RC_GTEST_PROP(InsertProperty, RandomPlaneCasesMeetTheGuarantees, ()) {
 
 // Two crossing planes (a non-manifold target): either the insertion succeeds and its output
 // meets the guarantees, or it reports a failure whose mesh really breaks one (no false alarm).
-// The connection still fails on about 3% of these cases (measured over 1000 seeds on
-// 2026-12-13: every failure is a fan at a non-manifold node of the terminal loop, mostly with
-// tool nodes lying in a target plane); the property pins that such a failure is never written.
+// The connection still fails on 2.6% of these cases (26 of 1000 seeds on 2026-12-13, after
+// splitting apex groups; 3.1% before): every failure is a fan at a node on the crossing line,
+// mostly with tool nodes lying in a target plane. The property pins that such a failure is
+// reported and never written.
 RC_GTEST_PROP(InsertProperty, CrossingPlaneCasesMeetTheGuaranteesOrFailVisibly, ()) {
   const RandomCase c = *random_surface_case(2, 2);
   const auto r = insert_mesh(c.target, c.tool, {});
