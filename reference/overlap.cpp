@@ -303,10 +303,26 @@ bool solid_face_separates(const Solid& s, Pts other) {
   };
   // Faces with the most nodes in `other` first: a shared face (or the faces around a shared
   // edge) of a conforming neighbour separates it, at the cost of one or two orientations.
+  // Among those, for a tet, the face opposite its node farthest from `other`'s centroid first:
+  // it faces `other` (only the order of the exact tests depends on this rounded guess).
   int by_shared[4][12], n_by[4] = {0, 0, 0, 0};
+  int far = -1;
+  if (s.is_tet) {
+    double c[3] = {0, 0, 0}, best = -1;
+    for (const P3& x : other)
+      for (int k = 0; k < 3; ++k) c[k] += x[k];
+    for (double& x : c) x /= static_cast<double>(other.size());
+    for (int i = 0; i < 4; ++i) {
+      const double dx = s.v[i].x() - c[0], dy = s.v[i].y() - c[1], dz = s.v[i].z() - c[2];
+      const double d = dx * dx + dy * dy + dz * dz;
+      if (d > best) best = d, far = i;
+    }
+  }
   for (int i = 0; i < s.nf; ++i) {
     const int k = ((shared >> s.f[i][0]) & 1) + ((shared >> s.f[i][1]) & 1) + ((shared >> s.f[i][2]) & 1);
+    const bool facing = far >= 0 && s.f[i][0] != far && s.f[i][1] != far && s.f[i][2] != far;
     by_shared[k][n_by[k]++] = i;
+    if (facing) std::swap(by_shared[k][0], by_shared[k][n_by[k] - 1]);
   }
   for (int k = 3; k >= 0; --k)
     for (int j = 0; j < n_by[k]; ++j)
