@@ -540,25 +540,34 @@ std::vector<std::pair<std::size_t, std::size_t>> overlapping_pairs(const MeshArr
                                                                    std::size_t* candidates) {
   // 3D cells: half-open boxes, so that cells whose interiors meet have boxes whose interiors
   // meet, and neighbours that only touch (a grid) are not even proposed. Lower-dimensional
-  // cells: closed boxes (a flat cell's half-open box is empty).
-  std::vector<Box> solids, lows;
+  // cells: closed boxes (a flat cell's half-open box is empty). With sides, only boxes of
+  // different sides are intersected.
+  std::vector<Box> solids[3], lows[3];  // by side (0 when there are no sides)
   for (std::size_t c = 0; c < m.num_cells(); ++c) {
-    if (side && (*side)[c] == 0) continue;
-    (dimension(m.cell_types[c]) == 3 ? solids : lows).emplace_back(cell_box(m, c), static_cast<std::uint32_t>(c));
+    const int sd = side ? (*side)[c] : 0;
+    if (side && sd != 1 && sd != 2) continue;
+    (dimension(m.cell_types[c]) == 3 ? solids : lows)[sd].emplace_back(cell_box(m, c), static_cast<std::uint32_t>(c));
   }
   PairSink sink([&m](std::size_t a, std::size_t b) { return cells_overlap(m, a, b); });
   auto keep = [&](const Box& a, const Box& b) {
-    const std::uint32_t ia = a.info(), ib = b.info(), x = std::min(ia, ib), y = std::max(ia, ib);
-    if (side && (*side)[x] == (*side)[y]) return;
-    sink.add(x, y);
+    const std::uint32_t ia = a.info(), ib = b.info();
+    sink.add(std::min(ia, ib), std::max(ia, ib));
   };
   const std::ptrdiff_t cutoff = 10;
-  CGAL::box_self_intersection_d(solids.begin(), solids.end(), keep, cutoff, CGAL::Box_intersection_d::HALF_OPEN);
-  if (!lows.empty()) {
-    CGAL::box_self_intersection_d(lows.begin(), lows.end(), keep, cutoff, CGAL::Box_intersection_d::CLOSED);
-    if (!solids.empty())
-      CGAL::box_intersection_d(lows.begin(), lows.end(), solids.begin(), solids.end(), keep, cutoff,
-                               CGAL::Box_intersection_d::CLOSED);
+  using CGAL::Box_intersection_d::CLOSED;
+  using CGAL::Box_intersection_d::HALF_OPEN;
+  auto cross = [&](std::vector<Box>& a, std::vector<Box>& b, CGAL::Box_intersection_d::Topology t) {
+    if (!a.empty() && !b.empty()) CGAL::box_intersection_d(a.begin(), a.end(), b.begin(), b.end(), keep, cutoff, t);
+  };
+  if (!side) {
+    CGAL::box_self_intersection_d(solids[0].begin(), solids[0].end(), keep, cutoff, HALF_OPEN);
+    CGAL::box_self_intersection_d(lows[0].begin(), lows[0].end(), keep, cutoff, CLOSED);
+    cross(lows[0], solids[0], CLOSED);
+  } else {
+    cross(solids[1], solids[2], HALF_OPEN);
+    cross(lows[1], lows[2], CLOSED);
+    cross(lows[1], solids[2], CLOSED);
+    cross(lows[2], solids[1], CLOSED);
   }
   const auto bad = sink.result();
   if (candidates) *candidates = sink.candidates();

@@ -33,8 +33,8 @@ namespace nhmd::ref {
 /// Whether cells a and b of m overlap by the rule above (false for a == b).
 [[nodiscard]] bool cells_overlap(const MeshArrays& m, std::size_t a, std::size_t b);
 
-/// All overlapping pairs (a < b), sorted. With `side` (one entry per cell), only pairs of cells
-/// on different nonzero sides are tested (cells with side 0 are left out).
+/// All overlapping pairs (a < b), sorted. With `side` (one entry per cell, 1 or 2), only pairs
+/// of a side-1 cell and a side-2 cell are tested (cells with any other value are left out).
 [[nodiscard]] std::vector<std::pair<std::size_t, std::size_t>> overlapping_pairs(
     const MeshArrays& m, const std::vector<char>* side = nullptr, std::size_t* candidates = nullptr);
 
