@@ -223,6 +223,21 @@ class StripBuilder {
     for (const auto& [v, g] : anchor) hub_[v] = g;
   }
 
+  // Apex candidates of a group, nearest first. For a single edge, the tool nodes strictly on
+  // the front side of its kept cell (exact orientation against the cell's first three nodes)
+  // come first: with every strip apex on one side of a consistently oriented target, the fans
+  // between neighbouring apexes need not cross the target (where a fan crosses it, the
+  // crossing runs from the terminal node to the tool and can cut kept cells of a fine target).
+  [[nodiscard]] std::vector<index_t> candidates(const Group& g) const {
+    std::vector<index_t> c = graph_.closest_nodes(g.reference, kApexCandidates);
+    if (g.edges.size() != 1) return c;
+    const auto n = w_.target.cell(edges_[g.edges[0]].kept_cell);
+    if (n.size() < 3) return c;
+    const geo::Point3 &p0 = w_.target.points[n[0]], &p1 = w_.target.points[n[1]], &p2 = w_.target.points[n[2]];
+    std::stable_partition(c.begin(), c.end(), [&](index_t t) { return geo::orient3d(p0, p1, p2, w_.point(t)) > 0; });
+    return c;
+  }
+
   // Group gi keeps its first edge; every other edge gets a group of its own (reference: the
   // edge centre, as for a manifold edge). The node it was anchored at loses its hub.
   void split(std::size_t gi) {
@@ -265,16 +280,16 @@ class StripBuilder {
       if (!first[g]) order.push_back(g);
     for (std::size_t k = 0; k < order.size(); ++k) {
       const std::size_t gi = order[k];
-      index_t apex = graph_.closest_node(groups_[gi].reference);
-      bool found = strips_valid(groups_[gi], apex);
-      if (!found)
-        for (index_t t : graph_.closest_nodes(groups_[gi].reference, kApexCandidates))
-          if (strips_valid(groups_[gi], t)) {
-            apex = t;
-            found = true;
-            out_.apex_not_closest += groups_[gi].edges.size();
-            break;
-          }
+      const index_t closest = graph_.closest_node(groups_[gi].reference);
+      index_t apex = closest;
+      bool found = false;
+      for (index_t t : candidates(groups_[gi]))
+        if (strips_valid(groups_[gi], t)) {
+          apex = t;
+          found = true;
+          if (t != closest) out_.apex_not_closest += groups_[gi].edges.size();
+          break;
+        }
       if (!found && groups_[gi].edges.size() > 1) {
         // No tool node makes valid strip triangles for every edge anchored at this
         // non-manifold node (its sheets see different parts of the tool): each edge gets its
@@ -295,11 +310,24 @@ class StripBuilder {
   // every triangle (v, path edge) is valid. An edge whose triangle is invalid is not walked; a
   // path whose own triangles meet each other is recomputed with the clashing edge forbidden.
   bool fan(index_t v, index_t from, index_t to, std::vector<std::size_t>& made) {
+    // First along tool nodes not behind v's kept cell (a fan that stays on the apexes' side
+    // does not cross the target), then along any.
+    const auto n = w_.target.cell(edges_[at_.at(v)[0]].kept_cell);
+    if (at_.at(v).size() == 2 && n.size() >= 3) {
+      const geo::Point3 &p0 = w_.target.points[n[0]], &p1 = w_.target.points[n[1]], &p2 = w_.target.points[n[2]];
+      if (fan_along(v, from, to, made, [&](index_t t) { return geo::orient3d(p0, p1, p2, w_.point(t)) >= 0; }))
+        return true;
+    }
+    return fan_along(v, from, to, made, [](index_t) { return true; });
+  }
+
+  template <class NodeOk>
+  bool fan_along(index_t v, index_t from, index_t to, std::vector<std::size_t>& made, NodeOk&& node_ok) {
     const index_t apex = w_.tool_n + v;
     std::set<std::pair<index_t, index_t>> forbidden;
     for (int attempt = 0; attempt <= kFanRetries; ++attempt) {
       const std::vector<index_t> path = graph_.shortest_path(from, to, [&](index_t p, index_t q) {
-        return !forbidden.count(std::minmax(p, q)) && guard_.valid({apex, p, q});
+        return node_ok(q) && !forbidden.count(std::minmax(p, q)) && guard_.valid({apex, p, q});
       });
       if (path.empty()) return false;
       std::vector<geo::IdSimplex> mine;

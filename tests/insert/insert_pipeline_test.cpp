@@ -12,6 +12,9 @@
 #include "insert_cases.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/error.hpp"
+#if defined(NHMD_HAVE_REFERENCE)
+#include "reference/check.hpp"
+#endif
 
 namespace nhmd::test {
 namespace {
@@ -232,6 +235,18 @@ rc::Gen<RandomCase> random_surface_case(int first, int last) {
   });
 }
 
+// The independent oracles of reference/ (CGAL, TetGen) on an insertion output, where they are
+// built: empty if they all pass, else their summary.
+std::vector<std::string> reference_check(const MeshArrays& target, const MeshArrays& tool, const MeshArrays& out) {
+#if defined(NHMD_HAVE_REFERENCE)
+  const ref::CheckReport rep = ref::check_insertion_output(out, target, tool);
+  if (!rep.passed()) return {ref::summary_text(rep)};
+#else
+  (void)target, (void)tool, (void)out;
+#endif
+  return {};
+}
+
 // A single quad or triangle plane through a box or a sphere: the insertion succeeds and its
 // output meets the guarantees.
 RC_GTEST_PROP(InsertProperty, RandomPlaneCasesMeetTheGuarantees, ()) {
@@ -240,6 +255,8 @@ RC_GTEST_PROP(InsertProperty, RandomPlaneCasesMeetTheGuarantees, ()) {
   if (!r.report.ok()) RC_FAIL(c.what + "\n" + joined(r.report.failures));
   const auto bad = check_insertion(c.target, c.tool, r.mesh);
   if (!bad.empty()) RC_FAIL(c.what + "\n" + joined(bad));
+  const auto oracles = reference_check(c.target, c.tool, r.mesh);
+  if (!oracles.empty()) RC_FAIL(c.what + "\n" + joined(oracles));
 }
 
 // Two crossing planes (a non-manifold target): either the insertion succeeds and its output
@@ -256,6 +273,10 @@ RC_GTEST_PROP(InsertProperty, CrossingPlaneCasesMeetTheGuaranteesOrFailVisibly, 
   RC_CLASSIFY(!r.report.ok(), "failure reported");
   if (r.report.ok() && !bad.empty()) RC_FAIL(c.what + "\n" + joined(bad));
   if (!r.report.ok() && bad.empty()) RC_FAIL("false alarm: " + c.what + "\n" + joined(r.report.failures));
+  if (r.report.ok()) {
+    const auto oracles = reference_check(c.target, c.tool, r.mesh);
+    if (!oracles.empty()) RC_FAIL(c.what + "\n" + joined(oracles));
+  }
 }
 
 // A single plane through a box tool, the paper's first example.
@@ -274,6 +295,8 @@ RC_GTEST_PROP(InsertProperty, PlaneThroughHexBoxMeetsTheGuarantees, ()) {
   if (!r.report.ok()) RC_FAIL(what + "\n" + joined(r.report.failures));
   const auto bad = check_insertion(target, tool, r.mesh);
   if (!bad.empty()) RC_FAIL(what + "\n" + joined(bad));
+  const auto oracles = reference_check(target, tool, r.mesh);
+  if (!oracles.empty()) RC_FAIL(what + "\n" + joined(oracles));
 }
 
 RC_GTEST_PROP(InsertProperty, RandomLineCasesMeetTheGuarantees, ()) {

@@ -16,6 +16,9 @@
 #include "insert/insert.hpp"
 #include "insert_cases.hpp"
 #include "io/mesh_io.hpp"
+#if defined(NHMD_HAVE_REFERENCE)
+#include "reference/check.hpp"
+#endif
 
 namespace nhmd {
 namespace {
@@ -24,6 +27,16 @@ std::string joined(const std::vector<std::string>& lines) {
   std::string s;
   for (const auto& l : lines) s += l + "\n";
   return s;
+}
+
+// The independent oracles (CGAL, TetGen) where they are built: nhmd check --target --tool.
+void expect_reference_pass(const MeshArrays& target, const MeshArrays& tool, const MeshArrays& out) {
+#if defined(NHMD_HAVE_REFERENCE)
+  const ref::CheckReport rep = ref::check_insertion_output(out, target, tool);
+  EXPECT_TRUE(rep.passed()) << ref::summary_text(rep);
+#else
+  (void)target, (void)tool, (void)out;
+#endif
 }
 
 class SphereObjCutByAPlane : public ::testing::TestWithParam<double> {};
@@ -42,6 +55,7 @@ TEST_P(SphereObjCutByAPlane, InsertsAndMeetsTheGuarantees) {
   EXPECT_GT(r.report.strip_triangles, 0u);
   const auto bad = test::check_insertion(plane.mesh, tool, r.mesh);
   EXPECT_TRUE(bad.empty()) << "plane z = " << z << "\n" << joined(bad);
+  expect_reference_pass(plane.mesh, tool, r.mesh);
 }
 INSTANTIATE_TEST_SUITE_P(Heights, SphereObjCutByAPlane, ::testing::Values(0.0, 0.30, 0.40, 0.441, 0.50, 0.55));
 
@@ -101,6 +115,7 @@ TEST_P(RealSurfaceCutByAPlane, InsertsAndMeetsTheGuarantees) {
   EXPECT_GT(r.report.strip_triangles, 0u);
   const auto bad = test::check_insertion(plane.mesh, tool, r.mesh);
   EXPECT_TRUE(bad.empty()) << joined(bad);
+  expect_reference_pass(plane.mesh, tool, r.mesh);
 }
 INSTANTIATE_TEST_SUITE_P(Surfaces, RealSurfaceCutByAPlane, ::testing::ValuesIn(real_cases()), case_name);
 
