@@ -1,28 +1,36 @@
-# The corpus as CTest tests: one test per manifest row (corpus.<id>, with the row's labels),
-# run by nhmd_corpus_case, plus corpus.regenerate, which re-runs every provenance command and
-# fails if a committed byte differs.
-add_executable(nhmd_corpus_case check_case.cpp ${PROJECT_SOURCE_DIR}/tests/generators/mesh_checks.cpp)
+# The corpus as CTest tests: one test per manifest row (corpus.<id>, with the row's labels; rows
+# of corpus/manifest and corpus/regressions/manifest), run by nhmd_corpus_case, plus
+# corpus.regenerate, which re-runs every provenance command and fails if a committed byte differs.
+# Our own checks (always): the generator tests' mesh checks and the insertion tests' guarantee
+# check; the reference oracles too when they are built.
+add_executable(nhmd_corpus_case check_case.cpp ${PROJECT_SOURCE_DIR}/tests/generators/mesh_checks.cpp
+                                ${PROJECT_SOURCE_DIR}/tests/insert/insert_cases.cpp)
 target_include_directories(nhmd_corpus_case PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(nhmd_corpus_case PRIVATE nhmd::core nhmd::generators fmt::fmt)
+target_link_libraries(nhmd_corpus_case PRIVATE nhmd::core nhmd::generators fmt::fmt nlohmann_json::nlohmann_json)
 if(TARGET nhmd::reference)
-  target_link_libraries(nhmd_corpus_case PRIVATE nhmd::reference nlohmann_json::nlohmann_json)
+  target_link_libraries(nhmd_corpus_case PRIVATE nhmd::reference)
   target_compile_definitions(nhmd_corpus_case PRIVATE NHMD_HAVE_REFERENCE=1)
 endif()
 add_dependencies(nhmd_corpus_case nhmd)
 
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/manifest)
-file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/manifest _rows REGEX "^[^#]")
+# corpus/manifest (the cases) and corpus/regressions/manifest (minimised failures), same format.
+foreach(_manifest manifest regressions/manifest)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${_manifest})
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${_manifest} _rows REGEX "^[^#]")
 foreach(_row IN LISTS _rows)
   string(REPLACE "|" ";" _fields "${_row}")
   list(LENGTH _fields _n)
   if(NOT _n EQUAL 7)
-    message(FATAL_ERROR "corpus/manifest: row '${_row}' has ${_n} fields, expected 7")
+    message(FATAL_ERROR "corpus/${_manifest}: row '${_row}' has ${_n} fields, expected 7")
   endif()
   list(GET _fields 0 _id)
   list(GET _fields 5 _labels)
   string(STRIP "${_id}" _id)
   string(STRIP "${_labels}" _labels)
   string(REPLACE "," ";" _labels "${_labels}")
+  if(TEST corpus.${_id})
+    message(FATAL_ERROR "corpus/${_manifest}: case id '${_id}' is used twice")
+  endif()
   add_test(NAME corpus.${_id}
            COMMAND nhmd_corpus_case --corpus ${CMAKE_CURRENT_SOURCE_DIR} --shared ${NHMD_SHARED_DIR}
                    --nhmd $<TARGET_FILE:nhmd> ${_id})
@@ -31,6 +39,7 @@ foreach(_row IN LISTS _rows)
   if("pending" IN_LIST _labels)
     set_tests_properties(corpus.${_id} PROPERTIES DISABLED TRUE)
   endif()
+endforeach()
 endforeach()
 
 add_test(NAME corpus.regenerate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regenerate.sh --check $<TARGET_FILE:nhmd>)
