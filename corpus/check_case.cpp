@@ -197,6 +197,7 @@ bool relative_equal(double a, double b, double scale) { return std::abs(a - b) <
 
 // Which property a violation breaks. Reference oracles: by oracle and kind; our own checks
 // (tests/insert/insert_cases.cpp, tests/generators/mesh_checks.cpp): by their message.
+#if defined(NHMD_HAVE_REFERENCE)
 std::string property_of_reference(const std::string& oracle, const std::string& kind) {
   if (oracle == "validity") return "valid";
   if (oracle == "conformity") return "conforming";
@@ -209,6 +210,7 @@ std::string property_of_reference(const std::string& oracle, const std::string& 
     return "conforming";
   return "";
 }
+#endif
 std::string property_of_own(const std::string& line) {
   auto has = [&](const char* w) { return line.find(w) != std::string::npos; };
   if (has("output smaller than the tool") || has("tool points changed") || has("tool cell") || has(": origin "))
