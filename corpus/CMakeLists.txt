@@ -35,10 +35,7 @@ foreach(_row IN LISTS _rows)
            COMMAND nhmd_corpus_case --corpus ${CMAKE_CURRENT_SOURCE_DIR} --shared ${NHMD_SHARED_DIR}
                    --nhmd $<TARGET_FILE:nhmd> ${_id})
   set_tests_properties(corpus.${_id} PROPERTIES LABELS "corpus;${_labels}" TIMEOUT 300)
-  # "pending": the case waits for a part not written yet (named in the manifest's comment).
-  if("pending" IN_LIST _labels)
-    set_tests_properties(corpus.${_id} PROPERTIES DISABLED TRUE)
-  endif()
+  # "pending" rows run too: a known failure must be reported and write nothing (check_case.cpp).
 endforeach()
 endforeach()
 

@@ -45,6 +45,16 @@ namespace {
 struct CaseRow {
   std::string id, category, target, tool, expect, labels, provenance;
   [[nodiscard]] bool expects_error() const { return expect.rfind("error", 0) == 0; }
+  [[nodiscard]] bool has_label(const std::string& l) const {
+    std::istringstream s(labels);
+    for (std::string w; std::getline(s, w, ',');)
+      if (trim_label(w) == l) return true;
+    return false;
+  }
+  static std::string trim_label(const std::string& w) {
+    const auto b = w.find_first_not_of(" \t"), e = w.find_last_not_of(" \t");
+    return b == std::string::npos ? "" : w.substr(b, e - b + 1);
+  }
   [[nodiscard]] bool expects(const std::string& word) const {
     std::istringstream s(expect);
     for (std::string w; s >> w;)
@@ -419,6 +429,19 @@ void check_insertion(Failures& fail, const CaseRow& row, const std::string& nhmd
   for (const std::string& p : props)
     if (std::find(known_properties.begin(), known_properties.end(), p) == known_properties.end())
       fail.check(false, "manifest: known property", p);
+  if (row.has_label("pending")) {
+    // A known failure: the row's expect is the correct behaviour, which nhmd does not reach
+    // yet. What must hold today is that the failure is reported and nothing is written; the
+    // day the insertion succeeds this check fails, and the fixing commit drops the label.
+    const bool reported = run.exit_code == 1 && run.stderr_text.find("breaks a guarantee") != std::string::npos;
+    fail.check(reported, "pending (known failure): nhmd insert reports the broken guarantee and exits 1",
+               reported ? std::string()
+                        : fmt::format("exit {}: if the insertion now succeeds, drop 'pending' from this row{}",
+                                      run.exit_code, first_lines(run.stderr_text, 4)));
+    no_output(run, "known failure");
+    for (const std::string& p : props) std::cout << "SKIP " << p << ": pending (known failure, reported, not written)\n";
+    return;
+  }
   fail.check(run.exit_code == 0, "nhmd insert exits 0",
              run.exit_code == 0 ? "" : fmt::format("exit {}; evidence:{}", run.exit_code, first_lines(run.stderr_text, 12)));
   if (run.exit_code != 0) {
