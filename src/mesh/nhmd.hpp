@@ -123,6 +123,11 @@ class Nhmd {
   void for_each_node_cell(NodeId n, F&& f) const {
     const index_t* p = cj_.data() + cells_begin(n);
     const index_t* const e = cj_.data() + cells_end(n);
+    if (only_shift_ >= 0) {  // one cell type, 2^s nodes each (hex-only: 8): cell = entry >> s
+      const unsigned s = static_cast<unsigned>(only_shift_);
+      for (; p != e; ++p) f(CellId(*p >> s));
+      return;
+    }
     if (p == e) return;
     if (only_block_ >= 0) {  // one cell type in the mesh: no block lookup at all
       map_block(p, e, only_block_, f);
@@ -210,6 +215,9 @@ class Nhmd {
   std::array<index_t, 7> nodes_per_type_{};
   std::array<Divider, 7> divider_{};  // exact division by nodes_per_type (divide.hpp)
   int only_block_ = -1;                // the one non-empty type block, or -1 (several or none)
+  // log2(nodes per cell) of that block if a power of two, else -1: the block then starts at
+  // entry 0 and cell 0 (every block before it is empty), so its cells are entry >> shift.
+  int only_shift_ = -1;
 
   // f(cell of entry) for the CI entries [p, stop), all in block t: countable loops (a shift
   // for 2, 4 and 8 nodes per cell, else a multiply and a shift) that the compiler vectorises.

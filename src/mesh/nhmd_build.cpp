@@ -120,6 +120,16 @@ Nhmd::Nhmd(const MeshArrays& mesh) {
   }
 
   if (only_block_ < 0) only_block_ = -1;
+#if !defined(NHMD_INDEX64)
+  if (only_block_ >= 0 && divider_[only_block_].magic == 1 && entry_begin_[only_block_] == 0 &&
+      cell_begin_[only_block_] == 0)
+    only_shift_ = divider_[only_block_].shift;
+#else
+  if (only_block_ >= 0 && (nodes_per_type_[only_block_] & (nodes_per_type_[only_block_] - 1)) == 0) {
+    only_shift_ = 0;
+    while ((index_t{1} << only_shift_) != nodes_per_type_[only_block_]) ++only_shift_;
+  }
+#endif
 
   // Unsorted input: stable sort of the cells by type (a counting sort over the 7 types),
   // from_input_ in input order, to_input_ block by block; CI then takes each run of input

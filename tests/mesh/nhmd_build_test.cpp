@@ -177,8 +177,12 @@ TEST(NhmdBuild, BadInputAnywhereGivesTheValidatorsMessage) {
 
 TEST(NhmdBuild, NodeCellsRangeIsAlgorithmOnePerEntry) {
   std::vector<CellId> got, around;
-  for (bool mixed : {true, false}) {  // several type blocks, and one (hex only)
-  const MeshArrays mesh = big_mesh(22, mixed, 0x5eed5);
+  // Several type blocks; one block of 2^3 nodes per cell (hex only: the shift path); one block
+  // of 6 (prisms only: the multiply path).
+  const std::vector<MeshArrays> meshes = {
+      big_mesh(22, true, 0x5eed5), big_mesh(22, false, 0x5eed5),
+      gen::prism_box({.lo = {0, 0, 0}, .hi = {1, 1, 1}, .cells = {8, 9, 10}})};
+  for (const MeshArrays& mesh : meshes) {
   const Nhmd m(mesh);
   for (index_t v = 0; v < m.num_nodes(); ++v) {
     const NodeId n(v);
