@@ -20,6 +20,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <system_error>
+#include <exception>
 #include <thread>
 
 #include "mesh/error.hpp"
@@ -36,16 +37,29 @@ constexpr std::size_t kTwoPartsMin = std::size_t(1) << 16;
 template <class F>
 void run_parts(int parts, F&& f) {
   if (parts == 2 && std::thread::hardware_concurrency() >= 2) {
+    std::exception_ptr failed_other;  // an exception of part 1 (e.g. bad_alloc) reaches the caller
     std::thread other;
     try {
-      other = std::thread([&f] { f(1); });
+      other = std::thread([&f, &failed_other] {
+        try {
+          f(1);
+        } catch (...) {
+          failed_other = std::current_exception();
+        }
+      });
     } catch (const std::system_error&) {  // no thread: run both parts here
       f(0);
       f(1);
       return;
     }
-    f(0);
+    try {
+      f(0);
+    } catch (...) {
+      other.join();  // never destroy a joinable thread (std::terminate)
+      throw;
+    }
     other.join();
+    if (failed_other) std::rethrow_exception(failed_other);
     return;
   }
   for (int p = 0; p < parts; ++p) f(p);
