@@ -3,10 +3,14 @@
 // for an edge with one non-manifold node, the edge centre's otherwise); then at each terminal
 // node N_i whose two neighbouring strip triangles reach tool nodes N_j != N_k, the shortest
 // path N_j..N_k along tool edges and one triangle (N_i, path edge) per path edge.
-// Where the closest node makes a strip triangle that is degenerate, folds over the kept cell
-// on its edge or cuts into the tool (a tool node "behind" the edge, e.g. in the target's
-// plane), the next closest node that makes a valid one is used (counted in apex_not_closest).
-// The result is self-checked before it is returned (see SurfaceConnection::failures).
+// Every filler triangle is checked as it is made (exact): not degenerate, and meeting no kept
+// target cell, tool triangle or earlier filler beyond shared nodes. Where the paper's choice
+// fails that check: a strip apex moves to the next closest valid tool node (nodes in front of
+// the kept cell first), a fan takes the shortest tool path whose triangles are all valid, a
+// node left without a valid fan gets a local repair (the apex of one neighbouring group moved),
+// and a non-manifold node whose sheets see different parts of the tool gets one apex per edge.
+// Deviations are counted (apex_not_closest, groups_split). The result is self-checked again as
+// a whole before it is returned (see SurfaceConnection::failures).
 #pragma once
 #include <array>
 #include <string>
