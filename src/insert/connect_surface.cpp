@@ -34,7 +34,33 @@ struct Work {
   [[nodiscard]] std::string tri(const Tri& t) const {
     return fmt::format("[{}; {}; {}]", name(t[0]), name(t[1]), name(t[2]));
   }
+  /// The segment (size 2) or triangle (size 3) of work ids `ids`, with its points.
+  [[nodiscard]] geo::IdSimplex simplex(int size, const std::array<index_t, 3>& ids) const {
+    geo::IdSimplex s{size, ids, {}};
+    for (int i = 0; i < size; ++i) s.p[i] = point(ids[i]);
+    return s;
+  }
 };
+
+geo::Box3 box_of(const geo::IdSimplex& s) { return geo::bounding_box(std::span<const geo::Point3>(s.p.data(), s.size)); }
+
+// Calls f(c, simplex) for every kept line, triangle and quad of the target (quads as the two
+// triangles (0, 1, 2) and (0, 2, 3)), in work ids.
+template <class F>
+void for_each_kept_simplex(const Work& w, const Detection& det, F&& f) {
+  const MeshArrays& m = w.target;
+  for (index_t c = 0; c < m.num_cells(); ++c) {
+    if (det.removed(c) || dimension(m.cell_types[c]) > 2) continue;
+    const auto n = m.cell(c);
+    auto id = [&](int i) { return w.tool_n + n[i]; };
+    if (m.cell_types[c] == CellType::line) f(c, w.simplex(2, {id(0), id(1), 0}));
+    if (m.cell_types[c] == CellType::triangle) f(c, w.simplex(3, {id(0), id(1), id(2)}));
+    if (m.cell_types[c] == CellType::quadrilateral) {
+      f(c, w.simplex(3, {id(0), id(1), id(2)}));
+      f(c, w.simplex(3, {id(0), id(2), id(3)}));
+    }
+  }
+}
 
 class Evidence {
  public:
@@ -67,29 +93,16 @@ constexpr int kFanRetries = 64;
 class FillerGuard {
  public:
   FillerGuard(const Work& w, const Detection& det) : w_(w) {
-    const MeshArrays& m = w.target;
-    auto add_kept = [&](int size, std::array<index_t, 3> ids) {
-      for (int i = 0; i < size; ++i) ids[i] += w.tool_n;
-      const geo::IdSimplex s = simplex(size, ids);
-      if (size == 3 && geo::collinear(s.p[0], s.p[1], s.p[2])) return;  // degenerate input cell
+    for_each_kept_simplex(w, det, [&](index_t, const geo::IdSimplex& s) {
+      if (s.size == 3 && geo::collinear(s.p[0], s.p[1], s.p[2])) return;  // degenerate input cell
       kept_.push_back(s);
-    };
-    for (index_t c = 0; c < m.num_cells(); ++c) {
-      if (det.removed(c) || dimension(m.cell_types[c]) > 2) continue;
-      const auto n = m.cell(c);
-      if (n.size() == 2) add_kept(2, {n[0], n[1], 0});
-      if (n.size() == 3) add_kept(3, {n[0], n[1], n[2]});
-      if (n.size() == 4) {
-        add_kept(3, {n[0], n[1], n[2]});
-        add_kept(3, {n[0], n[2], n[3]});
-      }
-    }
+    });
     std::vector<geo::Box3> boxes;
-    for (const auto& k : kept_) boxes.push_back(box(k));
+    for (const auto& k : kept_) boxes.push_back(box_of(k));
     kept_tree_ = geo::BoxTree(boxes);
-    for (const auto& t : w.surface.triangles) tool_.push_back(simplex(3, t));
+    for (const auto& t : w.surface.triangles) tool_.push_back(w.simplex(3, t));
     boxes.clear();
-    for (const auto& t : tool_) boxes.push_back(box(t));
+    for (const auto& t : tool_) boxes.push_back(box_of(t));
     tool_tree_ = geo::BoxTree(boxes);
   }
 
@@ -97,9 +110,9 @@ class FillerGuard {
   /// (an active filler with the same three nodes is not a conflict: duplicates are merged).
   [[nodiscard]] bool valid(const Tri& t) const {
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return false;
-    const geo::IdSimplex f = simplex(3, t);
+    const geo::IdSimplex f = w_.simplex(3, t);
     if (geo::collinear(f.p[0], f.p[1], f.p[2])) return false;
-    const geo::Box3 b = box(f);
+    const geo::Box3 b = box_of(f);
     bool ok = true;
     kept_tree_.for_each_overlap(b, [&](index_t i) { ok = ok && !geo::improper_intersection(f, kept_[i]); });
     if (ok) tool_tree_.for_each_overlap(b, [&](index_t i) { ok = ok && !geo::improper_intersection(f, tool_[i]); });
@@ -111,8 +124,8 @@ class FillerGuard {
   }
   /// Adds t (active) and returns its handle.
   std::size_t accept(const Tri& t) {
-    fillers_.push_back(simplex(3, t));
-    filler_boxes_.push_back(box(fillers_.back()));
+    fillers_.push_back(w_.simplex(3, t));
+    filler_boxes_.push_back(box_of(fillers_.back()));
     active_.push_back(1);
     return fillers_.size() - 1;
   }
@@ -123,14 +136,6 @@ class FillerGuard {
   [[nodiscard]] static Tri sorted(Tri t) {
     std::sort(t.begin(), t.end());
     return t;
-  }
-  [[nodiscard]] geo::IdSimplex simplex(int size, const std::array<index_t, 3>& ids) const {
-    geo::IdSimplex s{size, ids, {}};
-    for (int i = 0; i < size; ++i) s.p[i] = w_.point(ids[i]);
-    return s;
-  }
-  [[nodiscard]] static geo::Box3 box(const geo::IdSimplex& s) {
-    return geo::bounding_box(std::span<const geo::Point3>(s.p.data(), s.size));
   }
   const Work& w_;
   std::vector<geo::IdSimplex> kept_, tool_, fillers_;
@@ -333,7 +338,7 @@ class StripBuilder {
       std::vector<geo::IdSimplex> mine;
       std::size_t clash = path.size();
       for (std::size_t s = 0; s + 1 < path.size() && clash == path.size(); ++s) {
-        const geo::IdSimplex t{3, {apex, path[s], path[s + 1]}, {w_.point(apex), w_.point(path[s]), w_.point(path[s + 1])}};
+        const geo::IdSimplex t = w_.simplex(3, {apex, path[s], path[s + 1]});
         for (const geo::IdSimplex& o : mine)
           if (geo::improper_intersection(t, o)) clash = s;
         mine.push_back(t);
@@ -528,29 +533,14 @@ void check_overlaps(const Work& w, const Detection& det, const SurfaceConnection
     index_t source;  // filler index, tool triangle, target cell
   };
   std::vector<Item> items;
-  auto simplex = [&](int size, std::array<index_t, 3> ids) {
-    geo::IdSimplex s{size, ids, {}};
-    for (int i = 0; i < size; ++i) s.p[i] = w.point(ids[i]);
-    return s;
-  };
-  for (std::size_t i = 0; i < out.triangles.size(); ++i) items.push_back({simplex(3, out.triangles[i]), 0, static_cast<index_t>(i)});
+  for (std::size_t i = 0; i < out.triangles.size(); ++i)
+    items.push_back({w.simplex(3, out.triangles[i]), 0, static_cast<index_t>(i)});
   const std::size_t fillers = items.size();
   for (std::size_t i = 0; i < w.surface.triangles.size(); ++i)
-    items.push_back({simplex(3, w.surface.triangles[i]), 1, static_cast<index_t>(i)});
-  const MeshArrays& m = w.target;
-  for (index_t c = 0; c < m.num_cells(); ++c) {
-    if (det.removed(c) || dimension(m.cell_types[c]) > 2) continue;
-    const auto n = m.cell(c);
-    auto id = [&](int i) { return w.tool_n + n[i]; };
-    if (m.cell_types[c] == CellType::line) items.push_back({simplex(2, {id(0), id(1), 0}), 2, c});
-    if (m.cell_types[c] == CellType::triangle) items.push_back({simplex(3, {id(0), id(1), id(2)}), 2, c});
-    if (m.cell_types[c] == CellType::quadrilateral) {
-      items.push_back({simplex(3, {id(0), id(1), id(2)}), 2, c});
-      items.push_back({simplex(3, {id(0), id(2), id(3)}), 2, c});
-    }
-  }
+    items.push_back({w.simplex(3, w.surface.triangles[i]), 1, static_cast<index_t>(i)});
+  for_each_kept_simplex(w, det, [&](index_t c, const geo::IdSimplex& s) { items.push_back({s, 2, c}); });
   std::vector<geo::Box3> boxes;
-  for (const Item& it : items) boxes.push_back(geo::bounding_box(std::span<const geo::Point3>(it.s.p.data(), it.s.size)));
+  for (const Item& it : items) boxes.push_back(box_of(it.s));
   const geo::BoxTree tree(boxes);
   std::vector<index_t> near;
   const char* kinds[] = {"filler triangle", "tool triangle", "kept target cell"};
