@@ -11,6 +11,9 @@
 #include "geometry/intersect.hpp"
 #include "insert/inside.hpp"
 #include "insert/tool_surface.hpp"
+#if defined(NHMD_HAVE_REFERENCE)
+#include "reference/check.hpp"
+#endif
 
 namespace nhmd::test {
 
@@ -277,6 +280,22 @@ std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArr
                               pstr(out.points[v])));
   }
   return bad;
+}
+
+std::vector<std::string> reference_check(const MeshArrays& target, const MeshArrays& tool, const MeshArrays& out) {
+#if defined(NHMD_HAVE_REFERENCE)
+  const ref::CheckReport rep = ref::check_insertion_output(out, target, tool);
+  if (!rep.passed()) return {ref::summary_text(rep)};
+#else
+  (void)target, (void)tool, (void)out;
+#endif
+  return {};
+}
+
+std::string joined(const std::vector<std::string>& lines, std::size_t max) {
+  std::string s;
+  for (std::size_t i = 0; i < lines.size() && i < max; ++i) s += lines[i] + "\n";
+  return s;
 }
 
 }  // namespace nhmd::test

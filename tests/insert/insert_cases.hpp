@@ -29,4 +29,12 @@ MeshArrays hex_tool(const std::array<double, 3>& lo, const std::array<double, 3>
 /// line per violation. The output layout is nhmd insert's: tool nodes and cells first.
 std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArrays& tool, const MeshArrays& out);
 
+/// The independent oracles of reference/ (CGAL, TetGen: nhmd check --target --tool) on an
+/// insertion output where they are built (NHMD_HAVE_REFERENCE): empty if they all pass, else
+/// their summary. Always empty without them.
+std::vector<std::string> reference_check(const MeshArrays& target, const MeshArrays& tool, const MeshArrays& out);
+
+/// The first `max` lines, one per line, for failure messages.
+std::string joined(const std::vector<std::string>& lines, std::size_t max = 10);
+
 }  // namespace nhmd::test

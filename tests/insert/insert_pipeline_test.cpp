@@ -12,21 +12,12 @@
 #include "insert_cases.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/error.hpp"
-#if defined(NHMD_HAVE_REFERENCE)
-#include "reference/check.hpp"
-#endif
 
 namespace nhmd::test {
 namespace {
 
 using insert::InsertOptions;
 using insert::insert_mesh;
-
-std::string joined(const std::vector<std::string>& v) {
-  std::string s;
-  for (std::size_t i = 0; i < v.size() && i < 10; ++i) s += v[i] + "\n";
-  return s;
-}
 
 // Quads of plane_grid(n, 0, 1, .) whose closed square meets the closed [lo, hi] footprint,
 // grown by `layers` rings (node-adjacent cells).
@@ -233,18 +224,6 @@ rc::Gen<RandomCase> random_surface_case(int first, int last) {
                          cells[2]);
     return c;
   });
-}
-
-// The independent oracles of reference/ (CGAL, TetGen) on an insertion output, where they are
-// built: empty if they all pass, else their summary.
-std::vector<std::string> reference_check(const MeshArrays& target, const MeshArrays& tool, const MeshArrays& out) {
-#if defined(NHMD_HAVE_REFERENCE)
-  const ref::CheckReport rep = ref::check_insertion_output(out, target, tool);
-  if (!rep.passed()) return {ref::summary_text(rep)};
-#else
-  (void)target, (void)tool, (void)out;
-#endif
-  return {};
 }
 
 // A single quad or triangle plane through a box or a sphere: the insertion succeeds and its

@@ -16,27 +16,16 @@
 #include "insert/insert.hpp"
 #include "insert_cases.hpp"
 #include "io/mesh_io.hpp"
-#if defined(NHMD_HAVE_REFERENCE)
-#include "reference/check.hpp"
-#endif
 
 namespace nhmd {
 namespace {
 
-std::string joined(const std::vector<std::string>& lines) {
-  std::string s;
-  for (const auto& l : lines) s += l + "\n";
-  return s;
-}
+using test::joined;
 
 // The independent oracles (CGAL, TetGen) where they are built: nhmd check --target --tool.
 void expect_reference_pass(const MeshArrays& target, const MeshArrays& tool, const MeshArrays& out) {
-#if defined(NHMD_HAVE_REFERENCE)
-  const ref::CheckReport rep = ref::check_insertion_output(out, target, tool);
-  EXPECT_TRUE(rep.passed()) << ref::summary_text(rep);
-#else
-  (void)target, (void)tool, (void)out;
-#endif
+  const auto oracles = test::reference_check(target, tool, out);
+  EXPECT_TRUE(oracles.empty()) << joined(oracles);
 }
 
 class SphereObjCutByAPlane : public ::testing::TestWithParam<double> {};
