@@ -397,73 +397,47 @@ class StripBuilder {
     std::sort(touching.begin(), touching.end());
     touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
     for (std::size_t gi : touching)
-      if (move_apexes({gi}, kApexCandidates)) return;
+      if (move_apex(gi)) return;
   }
 
-  // Tries every combination of the `count` closest tool nodes (to each group's reference) as
-  // the apexes of groups `gs`, other than their current apex combination; keeps the first
-  // that gives valid strips and valid fans at all their nodes.
-  bool move_apexes(const std::vector<std::size_t>& gs, std::size_t count) {
-    std::set<index_t> nodes;
-    for (std::size_t g : gs) nodes.insert(groups_[g].nodes.begin(), groups_[g].nodes.end());
-    // Saved state.
+  // Tries the kApexCandidates closest tool nodes (to the group's reference) other than its
+  // current apex; keeps the first that gives valid strips and valid fans at all the group's
+  // nodes, and restores the previous strips and fans after each one that does not.
+  bool move_apex(std::size_t gi) {
+    Group& g = groups_[gi];
     std::map<index_t, std::vector<std::size_t>> old_fans;
-    for (index_t u : nodes) old_fans[u] = fan_handles_[u];
-    std::vector<std::vector<std::size_t>> old_strips;
-    std::vector<index_t> old_apex;
-    for (std::size_t g : gs) {
-      old_strips.emplace_back();
-      for (std::size_t i : groups_[g].edges) old_strips.back().push_back(strip_handle_[i]);
-      old_apex.push_back(groups_[g].apex);
-    }
+    for (index_t u : g.nodes) old_fans[u] = fan_handles_[u];
+    std::vector<std::size_t> old_strips;
+    for (std::size_t i : g.edges) old_strips.push_back(strip_handle_[i]);
+    const index_t old_apex = g.apex;
     const auto old_failed = failed_;
     auto set_old = [&](bool on) {
-      for (const auto& hs : old_strips)
-        for (std::size_t h : hs) guard_.set_active(h, on);
+      for (std::size_t h : old_strips) guard_.set_active(h, on);
       for (const auto& [u, hs] : old_fans)
         for (std::size_t h : hs) guard_.set_active(h, on);
     };
-    std::vector<std::vector<index_t>> cands;
-    for (std::size_t g : gs) cands.push_back(graph_.closest_nodes(groups_[g].reference, count));
-    std::vector<std::size_t> pick(gs.size(), 0);
-    std::vector<std::size_t> made;  // strips accepted for the current combination
-    for (;;) {
-      bool same = true;
-      for (std::size_t k = 0; k < gs.size(); ++k) same = same && cands[k][pick[k]] == old_apex[k];
-      if (!same) {
-        set_old(false);
-        made.clear();
+    for (index_t c : graph_.closest_nodes(g.reference, kApexCandidates)) {
+      if (c == old_apex) continue;
+      set_old(false);
+      if (strips_valid(g, c)) {
+        set_apex(g, c);
         bool ok = true;
-        for (std::size_t k = 0; k < gs.size() && ok; ++k) {
-          Group& g = groups_[gs[k]];
-          ok = strips_valid(g, cands[k][pick[k]]);
-          if (ok) {
-            set_apex(g, cands[k][pick[k]]);
-            for (std::size_t i : g.edges) made.push_back(strip_handle_[i]);
-          }
-        }
-        for (auto it = nodes.begin(); ok && it != nodes.end(); ++it) ok = fan_at(*it);
+        for (auto it = g.nodes.begin(); ok && it != g.nodes.end(); ++it) ok = fan_at(*it);
         if (ok) {
-          for (std::size_t g : gs) out_.apex_not_closest += groups_[g].edges.size();
+          out_.apex_not_closest += g.edges.size();
           return true;
         }
-        for (std::size_t h : made) guard_.set_active(h, false);
-        for (index_t u : nodes)
+        for (std::size_t i : g.edges) guard_.set_active(strip_handle_[i], false);
+        for (index_t u : g.nodes)
           for (std::size_t h : fan_handles_[u]) guard_.set_active(h, false);
-        for (std::size_t k = 0; k < gs.size(); ++k) {
-          groups_[gs[k]].apex = old_apex[k];
-          for (std::size_t e = 0; e < groups_[gs[k]].edges.size(); ++e)
-            strip_handle_[groups_[gs[k]].edges[e]] = old_strips[k][e];
-        }
-        for (const auto& [u, hs] : old_fans) fan_handles_[u] = hs;
-        failed_ = old_failed;
-        set_old(true);
       }
-      // Next combination (odometer).
-      std::size_t k = 0;
-      while (k < gs.size() && ++pick[k] == cands[k].size()) pick[k++] = 0;
-      if (k == gs.size()) return false;
+      g.apex = old_apex;
+      for (std::size_t k = 0; k < g.edges.size(); ++k) strip_handle_[g.edges[k]] = old_strips[k];
+      for (const auto& [u, hs] : old_fans) fan_handles_[u] = hs;
+      failed_ = old_failed;
+      set_old(true);
     }
+    return false;
   }
 
   const Work& w_;
