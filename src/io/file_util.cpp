@@ -106,25 +106,43 @@ std::string_view TextCursor::rest_of_line() {
 
 void TextCursor::skip_line() { (void)rest_of_line(); }
 
-std::int64_t TextCursor::integer() {
-  std::string_view t = token();
-  std::int64_t v = 0;
+bool parse_integer(std::string_view t, std::int64_t& v, std::string& error) {
+  v = 0;
   const char* b = t.data();
   if (!t.empty() && *b == '+') ++b;
   auto [p, ec] = std::from_chars(b, t.data() + t.size(), v);
-  if (ec != std::errc() || p != t.data() + t.size()) fail(fmt::format("expected an integer, found '{}'", t));
+  if (ec != std::errc() || p != t.data() + t.size()) {
+    error = fmt::format("expected an integer, found '{}'", t);
+    return false;
+  }
+  return true;
+}
+
+bool parse_real(std::string_view t, double& v, std::string& error) {
+  v = 0;
+  const char* b = t.data();
+  if (!t.empty() && *b == '+') ++b;
+  auto [p, ec] = std::from_chars(b, t.data() + t.size(), v);
+  if (ec == std::errc::result_out_of_range)
+    error = fmt::format("number out of range: '{}'", t);
+  else if (ec != std::errc() || p != t.data() + t.size())
+    error = fmt::format("expected a number, found '{}'", t);
+  else if (!std::isfinite(v))
+    error = fmt::format("coordinate is not finite: '{}'", t);
+  else
+    return true;
+  return false;
+}
+
+std::int64_t TextCursor::integer() {
+  std::int64_t v = 0;
+  if (std::string error; !parse_integer(token(), v, error)) fail(error);
   return v;
 }
 
 double TextCursor::real() {
-  std::string_view t = token();
   double v = 0;
-  const char* b = t.data();
-  if (!t.empty() && *b == '+') ++b;
-  auto [p, ec] = std::from_chars(b, t.data() + t.size(), v);
-  if (ec == std::errc::result_out_of_range) fail(fmt::format("number out of range: '{}'", t));
-  if (ec != std::errc() || p != t.data() + t.size()) fail(fmt::format("expected a number, found '{}'", t));
-  if (!std::isfinite(v)) fail(fmt::format("coordinate is not finite: '{}'", t));
+  if (std::string error; !parse_real(token(), v, error)) fail(error);
   return v;
 }
 

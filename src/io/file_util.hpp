@@ -20,6 +20,11 @@ namespace nhmd::io {
 /// If `write` throws, the temporary is removed and nothing is left at `path`.
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
+/// The whole token `t` as an integer or a finite number (an optional leading '+'), as the text
+/// readers take them; false with the reason in `error` ("expected an integer, found 'x'", ...).
+[[nodiscard]] bool parse_integer(std::string_view t, std::int64_t& v, std::string& error);
+[[nodiscard]] bool parse_real(std::string_view t, double& v, std::string& error);
+
 /// Lower-cased extension without the dot ("vtk", "msh", ...); "" if none.
 [[nodiscard]] std::string extension_of(const std::string& path);
 

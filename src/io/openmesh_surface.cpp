@@ -231,19 +231,12 @@ class LineReader {
   [[noreturn]] void fail(std::string_view msg) const { throw InputError(at_line(file_, line_) + std::string(msg)); }
   [[nodiscard]] double real(std::string_view t) const {
     double v = 0;
-    const char* b = t.data();
-    if (!t.empty() && *b == '+') ++b;
-    auto [p, ec] = std::from_chars(b, t.data() + t.size(), v);
-    if (ec != std::errc() || p != t.data() + t.size()) fail(fmt::format("expected a number, found '{}'", t));
-    if (!std::isfinite(v)) fail(fmt::format("coordinate is not finite: '{}'", t));
+    if (std::string error; !parse_real(t, v, error)) fail(error);
     return v;
   }
   [[nodiscard]] std::int64_t integer(std::string_view t) const {
     std::int64_t v = 0;
-    const char* b = t.data();
-    if (!t.empty() && *b == '+') ++b;
-    auto [p, ec] = std::from_chars(b, t.data() + t.size(), v);
-    if (ec != std::errc() || p != t.data() + t.size()) fail(fmt::format("expected an integer, found '{}'", t));
+    if (std::string error; !parse_integer(t, v, error)) fail(error);
     return v;
   }
   void keep_hashes() { strip_comments_ = false; }
