@@ -3,8 +3,13 @@
 #include "bench_alloc.hpp"
 
 #include <sys/mman.h>
+#include <sys/prctl.h>
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <atomic>
 #include <cstdlib>
 #include <mutex>
@@ -31,6 +36,7 @@ struct Kept {
 std::atomic<std::size_t> g_live{0};
 std::atomic<std::size_t> g_maps{0};
 std::atomic<bool> g_warm{false};
+std::atomic<PageAdvice> g_advice{PageAdvice::none};
 std::mutex g_mutex;
 std::array<Kept, 64> g_kept{};
 
@@ -45,7 +51,7 @@ void* allocate(std::size_t size) {
       std::lock_guard lock(g_mutex);
       Kept* best = nullptr;
       for (Kept& k : g_kept)
-        if (k.base && k.mapped >= want && (!best || k.mapped < best->mapped)) best = &k;
+        if (k.base && k.mapped >= want + kPage && (!best || k.mapped < best->mapped)) best = &k;
       if (best) {
         base = best->base;
         mapped = best->mapped;
@@ -53,9 +59,16 @@ void* allocate(std::size_t size) {
       }
     }
     if (!base) {
-      base = mmap(nullptr, want, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      // One guard page after the block keeps it a VMA of its own (see huge_page_bytes).
+      base = mmap(nullptr, want + kPage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
       if (base == MAP_FAILED) throw std::bad_alloc();
-      mapped = want;
+      (void)mprotect(static_cast<char*>(base) + want, kPage, PROT_NONE);
+      mapped = want + kPage;
+      switch (g_advice.load()) {
+        case PageAdvice::none: break;
+        case PageAdvice::huge: (void)madvise(base, want, MADV_HUGEPAGE); break;
+        case PageAdvice::no_huge: (void)madvise(base, want, MADV_NOHUGEPAGE); break;
+      }
       g_maps.fetch_add(1, std::memory_order_relaxed);
     }
   } else {
@@ -102,6 +115,40 @@ void release_kept_blocks() {
 void set_alloc_mode(AllocMode mode) {
   g_warm.store(mode == AllocMode::warm);
   if (mode == AllocMode::fresh) release_kept_blocks();
+}
+
+void set_page_advice(PageAdvice advice) {
+  g_advice.store(advice);
+  (void)prctl(PR_SET_THP_DISABLE, advice == PageAdvice::no_huge ? 1 : 0, 0, 0, 0);
+}
+
+void forbid_huge_pages(const void* p, std::size_t bytes) {
+  const auto a = reinterpret_cast<std::uintptr_t>(p) / kPage * kPage;
+  const auto b = (reinterpret_cast<std::uintptr_t>(p) + bytes + kPage - 1) / kPage * kPage;
+  (void)madvise(reinterpret_cast<void*>(a), b - a, MADV_NOHUGEPAGE);
+}
+
+std::size_t huge_page_bytes(const void* p, std::size_t bytes) {
+  std::FILE* f = std::fopen("/proc/self/smaps", "r");
+  if (!f) return 0;
+  const auto lo = reinterpret_cast<std::uintptr_t>(p), hi = lo + bytes;
+  std::uintptr_t vma_lo = 0, vma_hi = 0;
+  std::size_t total = 0;
+  char line[512];
+  while (std::fgets(line, sizeof line, f)) {
+    unsigned long a = 0, b = 0;
+    char dash = 0;
+    if (std::sscanf(line, "%lx%c%lx ", &a, &dash, &b) == 3 && dash == '-') {
+      vma_lo = a;
+      vma_hi = b;
+    } else if (std::strncmp(line, "AnonHugePages:", 14) == 0 && vma_lo < hi && lo < vma_hi) {
+      const std::size_t kib = std::strtoul(line + 14, nullptr, 10);
+      const std::size_t overlap = std::min<std::uintptr_t>(hi, vma_hi) - std::max<std::uintptr_t>(lo, vma_lo);
+      total += std::min<std::size_t>(kib * 1024, overlap);
+    }
+  }
+  std::fclose(f);
+  return total;
 }
 
 std::size_t live_bytes() { return g_live.load(); }

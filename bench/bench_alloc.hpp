@@ -20,4 +20,22 @@ void release_kept_blocks();
 /// Number of large blocks that had to be freshly mapped so far (reuses are not counted).
 [[nodiscard]] std::size_t fresh_maps();
 
+/// Transparent-huge-page treatment of the large blocks mapped from now on (each large block is
+/// its own mapping, followed by an inaccessible guard page so that the kernel never merges two
+/// blocks into one VMA: /proc/self/smaps then reports each block's huge pages separately).
+enum class PageAdvice {
+  none,      // no advice: the system default (with THP "madvise", 4 KiB pages)
+  huge,      // madvise(MADV_HUGEPAGE): 2 MiB pages where the kernel has them
+  no_huge,   // madvise(MADV_NOHUGEPAGE), and THP disabled for the process (PR_SET_THP_DISABLE)
+             // while this mode is set, so that a later MADV_HUGEPAGE (NHMD's big arrays advise
+             // themselves) cannot give the block huge pages at its first touch either
+};
+void set_page_advice(PageAdvice advice);
+/// Marks the pages of [p, p + bytes) MADV_NOHUGEPAGE (khugepaged then never collapses them).
+void forbid_huge_pages(const void* p, std::size_t bytes);
+/// Bytes of [p, p + bytes) that the kernel backs with transparent huge pages now: the
+/// AnonHugePages of the VMAs that [p, p + bytes) overlaps (/proc/self/smaps; a large block is
+/// its own VMA), clipped to the range; 0 where smaps is not available.
+[[nodiscard]] std::size_t huge_page_bytes(const void* p, std::size_t bytes);
+
 }  // namespace nhmd::bench

@@ -12,11 +12,19 @@
 
 namespace nhmd::bench {
 
+namespace {
+// The template keeps its arrays protected; the benchmark only reads where they are.
+struct ExposedLinks : vtkStaticCellLinksTemplate<int> {
+  const int* links_array() const { return this->Links; }
+  const int* offsets_array() const { return this->Offsets; }
+};
+}  // namespace
+
 struct VtkLinks::Impl {
   vtkNew<vtkCellArray> cells;
   vtkIdType num_points = 0;
   vtkIdType num_cells = 0;
-  mutable vtkStaticCellLinksTemplate<int> links;  // its getters are not const
+  mutable ExposedLinks links;  // its getters are not const
   mutable vtkNew<vtkIdList> scratch;
   bool built = false;
 };
@@ -63,6 +71,13 @@ std::size_t VtkLinks::cell_array_bytes() const {
                                   impl_->cells->GetOffsetsArray()->GetNumberOfValues()) *
          sizeof(std::int32_t);
 }
+
+const std::int32_t* VtkLinks::links_array() const { return impl_->built ? impl_->links.links_array() : nullptr; }
+const std::int32_t* VtkLinks::offsets_array() const { return impl_->built ? impl_->links.offsets_array() : nullptr; }
+std::size_t VtkLinks::num_links() const {
+  return static_cast<std::size_t>(impl_->cells->GetNumberOfConnectivityIds()) + 1;
+}
+std::size_t VtkLinks::num_offsets() const { return static_cast<std::size_t>(impl_->num_points) + 1; }
 
 std::uint64_t VtkLinks::node_query_batch(const Ids& nodes) const {
   std::uint64_t sum = 0;

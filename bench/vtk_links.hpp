@@ -32,6 +32,13 @@ class VtkLinks {
   [[nodiscard]] std::size_t links_bytes() const;
   [[nodiscard]] std::size_t cell_array_bytes() const;
 
+  /// The links' two arrays (nullptr before build()): Links (nnz + 1 ids, the cells of node n
+  /// from Offsets[n]) and Offsets (num_points + 1), for the huge-page counters.
+  [[nodiscard]] const std::int32_t* links_array() const;
+  [[nodiscard]] const std::int32_t* offsets_array() const;
+  [[nodiscard]] std::size_t num_links() const;   // nnz + 1
+  [[nodiscard]] std::size_t num_offsets() const; // num_points + 1
+
   /// Sum of the cell ids around each node: raw links (GetCells(ptId) / GetNcells(ptId)).
   [[nodiscard]] std::uint64_t node_query_batch(const Ids& nodes) const;
   /// Sum over edges of the ids of the cells holding both nodes: GetCells(2, pts, vtkIdList).

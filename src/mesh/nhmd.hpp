@@ -121,13 +121,18 @@ class Nhmd {
   /// one tells whether the whole list lies in one block.
   template <class F>
   void for_each_node_cell(NodeId n, F&& f) const {
-    const index_t* p = cj_.data() + cells_begin(n);
-    const index_t* const e = cj_.data() + cells_end(n);
-    if (only_shift_ >= 0) {  // one cell type, 2^s nodes each (hex-only: 8): cell = entry >> s
+    const index_t b = cells_begin(n);
+    const std::size_t count = cells_end(n) - b;
+    const index_t* p = cj_.data() + b;
+    if (only_shift_ >= 0) [[likely]] {  // one cell type, 2^s nodes each (hex-only: 8): entry >> s
+      // Counted like VTK's GetCells/GetNcells loop: the trip count is one subtraction away
+      // from the two CK loads (a pointer-pair loop costs ~5-10% more per query on cold caches,
+      // bench/README.md).
       const unsigned s = static_cast<unsigned>(only_shift_);
-      for (; p != e; ++p) f(CellId(*p >> s));
+      for (std::size_t j = 0; j < count; ++j) f(CellId(p[j] >> s));
       return;
     }
+    const index_t* const e = p + count;
     if (p == e) return;
     if (only_block_ >= 0) {  // one cell type in the mesh: no block lookup at all
       map_block(p, e, only_block_, f);
