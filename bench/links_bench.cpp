@@ -395,11 +395,12 @@ void same_loop_node_cells(benchmark::State& state, int n, bool shuffled, Pages p
 // NHMD, then with VTK, and keeps vtk_time / nhmd_time of the pair. The two batches of a pair
 // are milliseconds apart, so whatever slows the machine down at that moment (this VM's memory
 // latency moves 2-4x over seconds) slows both; the median of the pair ratios is the
-// comparison (counters ratio, ratio_p10, ratio_p90). Strict alternation: each batch runs
-// right after the other structure's batch, so neither finds its own lines of the previous
-// batch more often in the cache. `cold`: a 128 MiB sweep (untimed) before each batch, so both
-// start from a cache without their lines (the 65536 queries touch ~10 MB, which otherwise
-// stays largely in the L3 between batches). Time = both batches together.
+// comparison (counters ratio, ratio_p10, ratio_p90). Warm: strict alternation N V N V ...:
+// each batch runs right after the other structure's batch, so neither finds its own lines of
+// the previous batch more often in the cache (the 65536 queries touch ~10 MB, which stays
+// largely in the L3 between batches). `cold`: a 128 MiB sweep (untimed) before each batch, so
+// both start from a cache without their lines, and the order alternates (N V, V N, ...) so
+// that neither side is always first after a sweep. Time = both batches together.
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -420,10 +421,11 @@ void node_cells_paired(benchmark::State& state, int n, bool shuffled, Pages page
   std::vector<double> ratio, t_nhmd, t_vtk;
   std::uint64_t sum_nhmd = 0, sum_vtk = 0;
   using clock = std::chrono::steady_clock;
+  bool vtk_first = false;
   for (auto _ : state) {
     double t[2] = {0, 0};  // nhmd, vtk
     for (int k = 0; k < 2; ++k) {
-      const bool nhmd = k == 0;
+      const bool nhmd = (k == 0) != vtk_first;
       if (cold) benchmark::DoNotOptimize(sweep(evict));
       const auto t0 = clock::now();
       if (nhmd)
@@ -432,6 +434,7 @@ void node_cells_paired(benchmark::State& state, int n, bool shuffled, Pages page
         benchmark::DoNotOptimize(sum_vtk = v.node_query_batch(g_live.vtk_nodes));
       t[nhmd ? 0 : 1] = std::chrono::duration<double>(clock::now() - t0).count();
     }
+    if (cold) vtk_first = !vtk_first;
     state.SetIterationTime(t[0] + t[1]);
     t_nhmd.push_back(t[0]);
     t_vtk.push_back(t[1]);

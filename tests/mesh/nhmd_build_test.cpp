@@ -178,10 +178,13 @@ TEST(NhmdBuild, BadInputAnywhereGivesTheValidatorsMessage) {
 TEST(NhmdBuild, NodeCellsRangeIsAlgorithmOnePerEntry) {
   std::vector<CellId> got, around;
   // Several type blocks; one block of 2^3 nodes per cell (hex only: the shift path); one block
-  // of 6 (prisms only: the multiply path).
+  // of 6 (prisms only: the multiply path); hex only with an isolated last node (the shift
+  // path's last node, which ends at nnz, not at CK[n + 1], with no entries).
+  MeshArrays hex_isolated_last = gen::hex_box({.lo = {0, 0, 0}, .hi = {1, 1, 1}, .cells = {3, 2, 2}});
+  hex_isolated_last.points.push_back({5, 5, 5});
   const std::vector<MeshArrays> meshes = {
       big_mesh(22, true, 0x5eed5), big_mesh(22, false, 0x5eed5),
-      gen::prism_box({.lo = {0, 0, 0}, .hi = {1, 1, 1}, .cells = {8, 9, 10}})};
+      gen::prism_box({.lo = {0, 0, 0}, .hi = {1, 1, 1}, .cells = {8, 9, 10}}), hex_isolated_last};
   for (const MeshArrays& mesh : meshes) {
   const Nhmd m(mesh);
   for (index_t v = 0; v < m.num_nodes(); ++v) {
