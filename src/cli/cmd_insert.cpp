@@ -1,4 +1,4 @@
-// nhmd insert TARGET TOOL -o OUT [--report FILE.json] [--extra-layers N] [--threads N] [--quiet]:
+// nhmd insert TARGET TOOL -o OUT [--report FILE.json] [--extra-layers N] [--room-rounds N] [--threads N] [--quiet]:
 // the insertion pipeline of insert/insert.hpp for line and surface targets. A failed
 // self-check writes no mesh: it prints the evidence, writes the report, and exits 1.
 #include <fmt/format.h>
@@ -20,6 +20,7 @@ namespace {
 struct InsertArgs {
   std::string target, tool, out, report;
   int extra_layers = 0;
+  int room_rounds = insert::InsertOptions{}.room_rounds;
   unsigned threads = 1;
   bool quiet = false;
 };
@@ -43,7 +44,9 @@ nlohmann::json report_json(const InsertArgs& a, const insert::InsertReport& r, d
                 {"added", per_type(r.added)},         {"output", r.output_cells}};
   j["removal"] = {{"node_inside", r.removed_node_inside},
                   {"touching_tool", r.removed_touching},
-                  {"extra_layers", r.removed_extra}};
+                  {"extra_layers", r.removed_extra},
+                  {"room", r.removed_room},
+                  {"room_rounds", r.room_rounds}};
   j["nodes"] = {{"target_inside", r.target_nodes_inside},
                 {"target_on_tool_surface", r.target_nodes_boundary},
                 {"output", r.output_nodes}};
@@ -54,6 +57,7 @@ nlohmann::json report_json(const InsertArgs& a, const insert::InsertReport& r, d
   j["connection"] = {{"strip_triangles", r.strip_triangles},
                      {"path_triangles", r.path_triangles},
                      {"strip_apex_not_closest_node", r.apex_not_closest},
+                     {"non_manifold_groups_split", r.groups_split},
                      {"lines_not_to_closest_node", r.lines_not_to_closest}};
   nlohmann::json t = nlohmann::json::array();
   t.push_back({{"phase", "read"}, {"seconds", read_s}});
@@ -79,6 +83,10 @@ Command add_insert(CLI::App& root) {
   app->add_option("--report", a->report, "Write a JSON report: counts removed/modified/added per type, timings");
   app->add_option("--extra-layers", a->extra_layers, "Remove N more layers of target cells around the tool")
       ->check(CLI::Range(0, 1000));
+  app->add_option("--room-rounds", a->room_rounds,
+                  "Where the surface connection finds no valid filler, grow the hole by one local layer "
+                  "around the failing nodes and connect again, at most N times (0: report the failure)")
+      ->check(CLI::Range(0, 1000));
   app->add_option("--threads", a->threads, "Threads for the inside classification (0: all cores); "
                                            "the output does not depend on it")
       ->check(CLI::Range(0u, 1024u));
@@ -98,6 +106,7 @@ Command add_insert(CLI::App& root) {
             const double read_s = elapsed();
             insert::InsertOptions options;
             options.extra_layers = a->extra_layers;
+            options.room_rounds = a->room_rounds;
             options.threads = a->threads;
             options.progress = progress;
             const insert::InsertResult result = insert::insert_mesh(target, tool, options, a->target, a->tool);

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <map>
 #include <set>
+#include <span>
 
 #include "geometry/box_tree.hpp"
 #include "geometry/intersect.hpp"
@@ -73,10 +74,20 @@ class Evidence {
   void close() {
     if (count_ > out_.size()) out_.push_back(fmt::format("... {} violations in all", count_));
   }
+  /// Names a target node (a work id that is not a tool node is ignored) where the connection
+  /// failed: SurfaceConnection::stuck_nodes.
+  void blame(const Work& w, index_t id) {
+    if (!w.is_tool(id)) stuck_.insert(id - w.tool_n);
+  }
+  void blame(const Work& w, std::span<const index_t> ids) {
+    for (index_t id : ids) blame(w, id);
+  }
+  [[nodiscard]] std::vector<index_t> stuck() const { return {stuck_.begin(), stuck_.end()}; }
 
  private:
   std::vector<std::string>& out_;
   std::size_t count_ = 0;
+  std::set<index_t> stuck_;
 };
 
 // How many next-closest tool nodes are tried as a strip triangle's apex.
@@ -168,9 +179,16 @@ class StripBuilder {
     for (const auto& [v, list] : at_) fan_at(v);
     for (const auto& [v, list] : at_)
       if (failed_.count(v)) repair(v);
-    for (const auto& [v, ends] : failed_)
+    for (const auto& [v, ends] : failed_) {
       ev_.add("no path along the tool surface from {} to {} whose fan at {} is free of crossings", w_.name(ends.first),
               w_.name(ends.second), w_.name(w_.tool_n + v));
+      ev_.blame(w_, w_.tool_n + v);
+    }
+    for (std::size_t i = 0; i < edges_.size(); ++i)
+      if (!strip_ok_[i]) {
+        ev_.blame(w_, w_.tool_n + edges_[i].a);
+        ev_.blame(w_, w_.tool_n + edges_[i].b);
+      }
     std::vector<Tri> tris;
     for (std::size_t h : strip_handle_) tris.push_back(guard_.triangle(h));
     out_.strip_triangles = tris.size();
@@ -274,6 +292,7 @@ class StripBuilder {
   // Non-manifold groups first, as their apex is shared by the most triangles.
   void choose_apexes() {
     strip_handle_.assign(edges_.size(), 0);
+    strip_ok_.assign(edges_.size(), 1);
     std::vector<std::size_t> order;
     std::vector<char> first(groups_.size(), 0);
     for (std::size_t g = 0; g < groups_.size(); ++g) {
@@ -295,6 +314,7 @@ class StripBuilder {
           if (t != closest) out_.apex_not_closest += groups_[gi].edges.size();
           break;
         }
+      if (!found && groups_[gi].edges.size() == 1) strip_ok_[groups_[gi].edges[0]] = 0;
       if (!found && groups_[gi].edges.size() > 1) {
         // No tool node makes valid strip triangles for every edge anchored at this
         // non-manifold node (its sheets see different parts of the tool): each edge gets its
@@ -451,14 +471,18 @@ class StripBuilder {
   std::vector<std::size_t> group_of_;            // terminal edge -> its apex group
   std::map<index_t, std::size_t> hub_;           // non-manifold node -> the group anchored there
   std::vector<std::size_t> strip_handle_;        // terminal edge -> its strip triangle's handle
+  std::vector<char> strip_ok_;                   // terminal edge -> 0 if no candidate apex was valid
   std::map<index_t, std::vector<std::size_t>> fan_handles_;
   std::map<index_t, std::pair<index_t, index_t>> failed_;  // node -> the fan ends that found no path
 };
 
 void check_degenerate(const Work& w, const SurfaceConnection& out, Evidence& ev) {
   for (const Tri& t : out.triangles)
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || geo::collinear(w.point(t[0]), w.point(t[1]), w.point(t[2])))
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
+        geo::collinear(w.point(t[0]), w.point(t[1]), w.point(t[2]))) {
       ev.add("degenerate filler triangle (collinear corners) {}", w.tri(t));
+      ev.blame(w, t);
+    }
 }
 
 // Every filler edge is shared by two faces (filler or kept target cells), or is a tool edge,
@@ -495,6 +519,8 @@ void check_watertight(const Work& w, const Detection& det, const ToolGraph& grap
       if (on_boundary.count(v) && terminal_degree[v] == 1) continue;
     }
     ev.add("open filler edge (one face) off the target boundary and the tool: {} - {}", w.name(a), w.name(b));
+    ev.blame(w, a);
+    ev.blame(w, b);
   }
 }
 
@@ -528,6 +554,8 @@ void check_overlaps(const Work& w, const Detection& det, const SurfaceConnection
       if (!geo::improper_intersection(items[i].s, o.s)) continue;
       ev.add("filler triangle {} {} intersects {} {} {} beyond their shared nodes", i, w.tri(out.triangles[i]),
              kinds[o.kind], o.source, o.s.size == 3 ? w.tri(o.s.ids) : w.name(o.s.ids[0]) + " - " + w.name(o.s.ids[1]));
+      ev.blame(w, out.triangles[i]);
+      if (o.kind != 1) ev.blame(w, std::span<const index_t>(o.s.ids.data(), static_cast<std::size_t>(o.s.size)));
     }
   }
 }
@@ -544,6 +572,7 @@ SurfaceConnection connect_surface(const MeshArrays& target, const Detection& det
   check_watertight(w, det, graph, out, ev);
   check_overlaps(w, det, out, ev);
   ev.close();
+  out.stuck_nodes = ev.stuck();
   return out;
 }
 

@@ -36,6 +36,10 @@ struct SurfaceConnection {
   /// edge off the target boundary and the tool, a fold or crossing with a filler, kept target
   /// or tool cell, tool nodes not connected. Capped at a few dozen lines (the count is given).
   std::vector<std::string> failures;
+  /// Target nodes (ascending) where the connection failed: a terminal node without a valid
+  /// fan, the ends of a terminal edge without a valid strip apex, and the target nodes of every
+  /// filler or kept cell a final check flags. Empty when `failures` is.
+  std::vector<index_t> stuck_nodes;
 };
 
 [[nodiscard]] SurfaceConnection connect_surface(const MeshArrays& target, const Detection& detection,

@@ -68,55 +68,23 @@ class ToolTriangles {
   geo::BoxTree tree_;
 };
 
-}  // namespace
-
-Detection detect_undesired(const MeshArrays& target, const ToolSurface& tool, const InsideTest& inside,
-                           int extra_layers, unsigned threads) {
-  Detection d;
+// Counts the removed cells by reason and type, and marks the terminal nodes, edges and faces
+// of the current removal (replacing any earlier marks).
+void mark_terminals(const MeshArrays& target, const Nhmd& mesh, Detection& d) {
   const std::size_t nc = target.num_cells();
-  d.node_side = inside.classify(target.points, threads);
-  d.cell_removal.assign(nc, Removal::kept);
-
-  const ToolTriangles near(tool);
-  std::vector<std::array<Point3, 3>> tris;
-  std::vector<std::array<Point3, 2>> segs;
-  for (index_t c = 0; c < nc; ++c) {
-    bool inside_node = false;
-    for (index_t v : target.cell(c)) inside_node |= d.node_side[v] == Side::inside;
-    if (inside_node) {
-      d.cell_removal[c] = Removal::node_inside;
-      continue;
-    }
-    cell_simplices(target, c, tris, segs);
-    bool touch = false;
-    for (const auto& s : segs) touch = touch || near.touches(s);
-    for (const auto& t : tris) touch = touch || near.touches(t);
-    if (touch) d.cell_removal[c] = Removal::touches_tool;
-  }
-
-  const Nhmd mesh(target);
+  d.removed_by_type = {};
+  d.removed_node_inside = d.removed_touching = d.removed_extra = d.removed_room = 0;
+  d.terminal_nodes.clear();
+  d.terminal_edges.clear();
+  d.terminal_faces.clear();
   std::vector<CellId> around;
-  for (int layer = 0; layer < extra_layers; ++layer) {
-    std::vector<index_t> grow;
-    for (index_t v = 0; v < target.num_points(); ++v) {
-      mesh.cells_around_node(NodeId(v), around);
-      const bool touches_removed = std::any_of(around.begin(), around.end(), [&](CellId c) {
-        return d.cell_removal[mesh.input_cell(c)] != Removal::kept;
-      });
-      if (!touches_removed) continue;
-      for (CellId c : around)
-        if (d.cell_removal[mesh.input_cell(c)] == Removal::kept) grow.push_back(mesh.input_cell(c));
-    }
-    if (grow.empty()) break;
-    for (index_t c : grow) d.cell_removal[c] = Removal::extra_layer;
-  }
-
   for (index_t c = 0; c < nc; ++c) {
     switch (d.cell_removal[c]) {
       case Removal::kept: continue;
       case Removal::node_inside: ++d.removed_node_inside; break;
       case Removal::touches_tool: ++d.removed_touching; break;
       case Removal::extra_layer: ++d.removed_extra; break;
+      case Removal::room: ++d.removed_room; break;
     }
     ++d.removed_by_type[static_cast<int>(target.cell_types[c])];
   }
@@ -173,7 +141,71 @@ Detection detect_undesired(const MeshArrays& target, const ToolSurface& tool, co
     }
   }
   for (const auto& [key, f] : faces) d.terminal_faces.push_back(f);
+}
+
+}  // namespace
+
+Detection detect_undesired(const MeshArrays& target, const ToolSurface& tool, const InsideTest& inside,
+                           int extra_layers, unsigned threads) {
+  Detection d;
+  const std::size_t nc = target.num_cells();
+  d.node_side = inside.classify(target.points, threads);
+  d.cell_removal.assign(nc, Removal::kept);
+
+  const ToolTriangles near(tool);
+  std::vector<std::array<Point3, 3>> tris;
+  std::vector<std::array<Point3, 2>> segs;
+  for (index_t c = 0; c < nc; ++c) {
+    bool inside_node = false;
+    for (index_t v : target.cell(c)) inside_node |= d.node_side[v] == Side::inside;
+    if (inside_node) {
+      d.cell_removal[c] = Removal::node_inside;
+      continue;
+    }
+    cell_simplices(target, c, tris, segs);
+    bool touch = false;
+    for (const auto& s : segs) touch = touch || near.touches(s);
+    for (const auto& t : tris) touch = touch || near.touches(t);
+    if (touch) d.cell_removal[c] = Removal::touches_tool;
+  }
+
+  const Nhmd mesh(target);
+  std::vector<CellId> around;
+  for (int layer = 0; layer < extra_layers; ++layer) {
+    std::vector<index_t> grow;
+    for (index_t v = 0; v < target.num_points(); ++v) {
+      mesh.cells_around_node(NodeId(v), around);
+      const bool touches_removed = std::any_of(around.begin(), around.end(), [&](CellId c) {
+        return d.cell_removal[mesh.input_cell(c)] != Removal::kept;
+      });
+      if (!touches_removed) continue;
+      for (CellId c : around)
+        if (d.cell_removal[mesh.input_cell(c)] == Removal::kept) grow.push_back(mesh.input_cell(c));
+    }
+    if (grow.empty()) break;
+    for (index_t c : grow) d.cell_removal[c] = Removal::extra_layer;
+  }
+
+  mark_terminals(target, mesh, d);
   return d;
 }
+
+std::size_t make_room(const MeshArrays& target, Detection& d, const std::vector<index_t>& nodes) {
+  const Nhmd mesh(target);
+  std::vector<CellId> around;
+  std::size_t grown = 0;
+  for (index_t v : nodes) {
+    mesh.cells_around_node(NodeId(v), around);
+    for (CellId c : around) {
+      Removal& r = d.cell_removal[mesh.input_cell(c)];
+      if (r != Removal::kept) continue;
+      r = Removal::room;
+      ++grown;
+    }
+  }
+  if (grown) mark_terminals(target, mesh, d);
+  return grown;
+}
+
 
 }  // namespace nhmd::insert

@@ -15,7 +15,8 @@
 namespace nhmd::insert {
 
 /// Why a target cell was removed (kept cells have `kept`).
-enum class Removal : std::uint8_t { kept, node_inside, touches_tool, extra_layer };
+/// `room`: removed after detection to give the connection room (see make_room).
+enum class Removal : std::uint8_t { kept, node_inside, touches_tool, extra_layer, room };
 
 /// An edge of a kept 2D cell that a removed 2D cell also has: a, b in the order of the first
 /// kept cell that has it (so a filler triangle (b, a, x) continues that cell's orientation).
@@ -39,7 +40,7 @@ struct Detection {
   std::vector<TerminalEdge> terminal_edges;  // ascending (min(a,b), max(a,b))
   std::vector<TerminalFace> terminal_faces;  // ascending by sorted node set
   std::array<std::size_t, 7> removed_by_type{};
-  std::size_t removed_node_inside = 0, removed_touching = 0, removed_extra = 0;
+  std::size_t removed_node_inside = 0, removed_touching = 0, removed_extra = 0, removed_room = 0;
   [[nodiscard]] bool removed(index_t cell) const { return cell_removal[cell] != Removal::kept; }
 };
 
@@ -49,5 +50,11 @@ struct Detection {
 [[nodiscard]] Detection detect_undesired(const MeshArrays& target, const ToolSurface& tool,
                                          const InsideTest& inside, int extra_layers,
                                          unsigned threads = 1);
+
+/// Removes every kept target cell that uses one of `nodes` (reason Removal::room) and marks the
+/// terminal entities of the grown removal again. For a connection that found no valid filler
+/// at those terminal nodes: the hole grows by one local layer there, and the new terminal nodes
+/// lie further from the tool. Returns how many cells were removed (0: nothing changed).
+std::size_t make_room(const MeshArrays& target, Detection& d, const std::vector<index_t>& nodes);
 
 }  // namespace nhmd::insert

@@ -1,5 +1,6 @@
 #include "insert/insert.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <fmt/format.h>
 #include <set>
@@ -30,7 +31,13 @@ class Phases {
   void stop() {
     if (name_.empty()) return;
     const std::chrono::duration<double> d = std::chrono::steady_clock::now() - begin_;
-    report_.timings.push_back({name_, d.count()});
+    // A phase run again (a connection redone after make_room) adds to its first entry.
+    auto it = std::find_if(report_.timings.begin(), report_.timings.end(),
+                           [&](const PhaseTime& p) { return p.phase == name_; });
+    if (it == report_.timings.end())
+      report_.timings.push_back({name_, d.count()});
+    else
+      it->seconds += d.count();
     name_.clear();
   }
 
@@ -132,29 +139,40 @@ InsertResult insert_mesh(const MeshArrays& target, const MeshArrays& tool, const
   const ToolGraph graph(tool, surface);
 
   phases.start("detect");
-  const Detection det = detect_undesired(target, surface, inside, options.extra_layers, options.threads);
+  Detection det = detect_undesired(target, surface, inside, options.extra_layers, options.threads);
   for (Side s : det.node_side) {
     r.target_nodes_inside += s == Side::inside;
     r.target_nodes_boundary += s == Side::boundary;
+  }
+
+  // Where the surface connection finds no valid filler, the hole grows by one local layer
+  // around the nodes it names and the connection is made again, up to room_rounds times.
+  LineConnection lines;
+  SurfaceConnection strip;
+  for (int round = 0;; ++round) {
+    phases.start("connect lines");
+    lines = connect_lines(target, det, surface, graph);
+    phases.start("connect surface");
+    strip = connect_surface(target, det, surface, graph);
+    if (strip.failures.empty() || round >= options.room_rounds) break;
+    phases.start("make room");
+    if (make_room(target, det, strip.stuck_nodes) == 0) break;
+    ++r.room_rounds;
   }
   r.removed = det.removed_by_type;
   r.removed_node_inside = det.removed_node_inside;
   r.removed_touching = det.removed_touching;
   r.removed_extra = det.removed_extra;
+  r.removed_room = det.removed_room;
   r.terminal_nodes = det.terminal_nodes.size();
   r.terminal_edges = det.terminal_edges.size();
   r.terminal_faces = det.terminal_faces.size();
-
-  phases.start("connect lines");
-  const LineConnection lines = connect_lines(target, det, surface, graph);
   r.lines_not_to_closest = lines.not_closest;
   for (const auto& f : lines.failures) r.failures.push_back("connect lines: " + f);
-
-  phases.start("connect surface");
-  const SurfaceConnection strip = connect_surface(target, det, surface, graph);
   r.strip_triangles = strip.strip_triangles;
   r.path_triangles = strip.path_triangles;
   r.apex_not_closest = strip.apex_not_closest;
+  r.groups_split = strip.groups_split;
   r.non_manifold_nodes = strip.non_manifold_nodes;
   for (const auto& f : strip.failures) r.failures.push_back("connect surface: " + f);
   r.added[static_cast<int>(CellType::line)] = lines.lines.size();

@@ -15,6 +15,9 @@ namespace nhmd::insert {
 
 struct InsertOptions {
   int extra_layers = 0;  // layers of target cells removed beyond those touching the tool
+  /// How many times the hole may grow by one local layer around the terminal nodes where the
+  /// surface connection found no valid filler (0: the paper's connection only, failures reported).
+  int room_rounds = 8;
   unsigned threads = 1;  // for the inside classification only; the output does not depend on it
   /// Called at the start of each phase with its name (for progress output); may be empty.
   std::function<void(std::string_view)> progress;
@@ -29,9 +32,10 @@ struct InsertReport {
   std::array<std::size_t, 7> target_cells{}, tool_cells{};  // inputs, per type (paper order)
   std::array<std::size_t, 7> removed{}, modified{}, added{};  // target cells, filler cells
   std::size_t removed_node_inside = 0, removed_touching = 0, removed_extra = 0;
+  std::size_t removed_room = 0, room_rounds = 0;  // cells removed to give the connection room, rounds
   std::size_t target_nodes_inside = 0, target_nodes_boundary = 0;
   std::size_t terminal_nodes = 0, terminal_edges = 0, terminal_faces = 0, non_manifold_nodes = 0;
-  std::size_t strip_triangles = 0, path_triangles = 0, apex_not_closest = 0, lines_not_to_closest = 0;
+  std::size_t strip_triangles = 0, path_triangles = 0, apex_not_closest = 0, groups_split = 0, lines_not_to_closest = 0;
   std::size_t output_nodes = 0, output_cells = 0;
   std::vector<PhaseTime> timings;
   /// Evidence of every violated guarantee; non-empty means the insertion failed and `mesh`

@@ -9,6 +9,7 @@
 
 #include "generators/box.hpp"
 #include "geometry/intersect.hpp"
+#include "geometry/overlap.hpp"
 #include "insert/inside.hpp"
 #include "insert/tool_surface.hpp"
 #if defined(NHMD_HAVE_REFERENCE)
@@ -165,40 +166,59 @@ std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArr
   // interiors meet. A filler that is tangent to the tool along a tool edge up to the last bit
   // (a target edge passing 1e-17 beside a box edge) is no overlap, and rounding the shrunk
   // corners of one side only would report it as one.
-  std::vector<std::array<P, 3>> tool_tris;
+  // A hit of the shrunk triangles is confirmed on the unshrunk ones with the exact rule of
+  // geo::improper_intersection (nodes identified by their coordinates): rounding the shrunk
+  // corners can make two nearly coplanar triangles that meet in one node (a filler 1e-17 off
+  // the plane of its neighbour) cross. CGAL's overlap oracle (reference_check) is the
+  // independent exact judge of the same property.
+  std::map<P, index_t> node_id;
+  auto exact = [&](const P& a, const P& b, const P& c) {
+    geo::IdSimplex e{3, {}, {a, b, c}};
+    for (int i = 0; i < 3; ++i)
+      e.ids[i] = node_id.try_emplace(e.p[i], static_cast<index_t>(node_id.size())).first->second;
+    return e;
+  };
+  struct Tri {
+    std::array<P, 3> shrunk;
+    geo::IdSimplex exact;
+  };
+  auto tri = [&](const P& a, const P& b, const P& c) { return Tri{shrink(a, b, c), exact(a, b, c)}; };
+  std::vector<Tri> tool_tris;
   for (const auto& t : surface.triangles)
-    tool_tris.push_back(shrink(surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]));
-  std::vector<std::array<P, 3>> filler, kept;
+    tool_tris.push_back(tri(surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]));
+  std::vector<Tri> filler, kept;
   std::vector<std::array<index_t, 3>> filler_ids;
   for (std::size_t c = ncs; c < out.num_cells(); ++c) {
     const auto n = out.cell(c);
     auto p = [&](int i) { return out.points[n[i]]; };
     auto& dst = origin[c] == 3 ? filler : kept;
     if (out.cell_types[c] == CellType::triangle) {
-      dst.push_back(shrink(p(0), p(1), p(2)));
+      dst.push_back(tri(p(0), p(1), p(2)));
       if (origin[c] == 3) filler_ids.push_back({n[0], n[1], n[2]});
     }
     if (out.cell_types[c] == CellType::quadrilateral) {
-      dst.push_back(shrink(p(0), p(1), p(2)));
-      dst.push_back(shrink(p(0), p(2), p(3)));
+      dst.push_back(tri(p(0), p(1), p(2)));
+      dst.push_back(tri(p(0), p(2), p(3)));
     }
     if (out.cell_types[c] == CellType::line) {
       const P a = p(0), b = p(1);
       const P q{a[0] + (b[0] - a[0]) * 0x1p-16, a[1] + (b[1] - a[1]) * 0x1p-16, a[2] + (b[2] - a[2]) * 0x1p-16};
       const P r{b[0] + (a[0] - b[0]) * 0x1p-16, b[1] + (a[1] - b[1]) * 0x1p-16, b[2] + (a[2] - b[2]) * 0x1p-16};
-      for (const auto& t : tool_tris)
-        if (geo::segment_intersects_triangle(q, r, t[0], t[1], t[2]))
+      for (const auto& tt : tool_tris)
+        if (const auto& t = tt.shrunk; geo::segment_intersects_triangle(q, r, t[0], t[1], t[2]))
           bad.push_back(fmt::format("line cell {} {}-{} crosses the tool", c, pstr(a), pstr(b)));
     }
   }
   for (std::size_t i = 0; i < filler.size(); ++i) {
-    const auto& f = filler[i];
+    const auto& f = filler[i].shrunk;
     if (geo::collinear(out.points[filler_ids[i][0]], out.points[filler_ids[i][1]], out.points[filler_ids[i][2]]))
       bad.push_back(fmt::format("degenerate filler triangle {}", i));
     const geo::Box3 fb = geo::bounding_box(f[0], f[1], f[2]);
-    auto hits = [&](const std::array<P, 3>& t) {
+    auto hits = [&](const Tri& o) {
+      const auto& t = o.shrunk;
       return fb.overlaps(geo::bounding_box(t[0], t[1], t[2])) &&
-             geo::triangles_intersect(f[0], f[1], f[2], t[0], t[1], t[2]);
+             geo::triangles_intersect(f[0], f[1], f[2], t[0], t[1], t[2]) &&
+             geo::improper_intersection(filler[i].exact, o.exact);
     };
     for (const auto& t : tool_tris)
       if (hits(t)) bad.push_back(fmt::format("filler triangle {} overlaps the tool", i));
@@ -207,10 +227,12 @@ std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArr
     for (std::size_t j = i + 1; j < filler.size(); ++j)
       if (hits(filler[j])) bad.push_back(fmt::format("filler triangles {} and {} overlap", i, j));
   }
-  for (const auto& k : kept)
-    for (const auto& t : tool_tris)
-      if (geo::bounding_box(k[0], k[1], k[2]).overlaps(geo::bounding_box(t[0], t[1], t[2])) &&
-          geo::triangles_intersect(k[0], k[1], k[2], t[0], t[1], t[2])) {
+  for (const auto& kt : kept)
+    for (const auto& tt : tool_tris)
+      if (const auto &k = kt.shrunk, &t = tt.shrunk;
+          geo::bounding_box(k[0], k[1], k[2]).overlaps(geo::bounding_box(t[0], t[1], t[2])) &&
+          geo::triangles_intersect(k[0], k[1], k[2], t[0], t[1], t[2]) &&
+          geo::improper_intersection(kt.exact, tt.exact)) {
         bad.push_back("a kept target cell overlaps the tool");
         break;
       }

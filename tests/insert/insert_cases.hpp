@@ -27,6 +27,9 @@ MeshArrays hex_tool(const std::array<double, 3>& lo, const std::array<double, 3>
 /// Checks guarantees 1-3 of the architecture guide (plus no degenerate filler triangle) on
 /// output `out` of inserting `tool` into `target`, independently of src/insert: returns one
 /// line per violation. The output layout is nhmd insert's: tool nodes and cells first.
+/// Overlaps are found on triangles shrunk by 2^-16 and confirmed exactly with
+/// geo::improper_intersection (the rule src/insert's guard uses too; reference_check's CGAL
+/// overlap oracle is the independent one).
 std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArrays& tool, const MeshArrays& out);
 
 /// The independent oracles of reference/ (CGAL, TetGen: nhmd check --target --tool) on an

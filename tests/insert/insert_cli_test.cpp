@@ -105,8 +105,9 @@ TEST(InsertCli, FailedSelfCheckWritesNothingAndExits1) {
   const Dir d;
   io::write_mesh(d / "cross.vtk", crossing_planes(6));
   io::write_mesh(d / "ball.vtk", uv_sphere({24 / 64.0, 0.34, 0.33}, 0.2, 3, 4));
-  const CliRun r = run(fmt::format("insert {} {} -o {} --report {}", d / "cross.vtk", d / "ball.vtk", d / "o.vtk",
-                                   d / "r.json"),
+  // The paper's connection alone (--room-rounds 0) fails on this case...
+  const CliRun r = run(fmt::format("insert {} {} -o {} --report {} --room-rounds 0", d / "cross.vtk", d / "ball.vtk",
+                                   d / "o.vtk", d / "r.json"),
                        d);
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("free of crossings"), std::string::npos) << r.err;
@@ -115,6 +116,17 @@ TEST(InsertCli, FailedSelfCheckWritesNothingAndExits1) {
   const auto j = nlohmann::json::parse(slurp(d / "r.json"));
   EXPECT_FALSE(j.at("ok").get<bool>());
   EXPECT_FALSE(j.at("failures").empty());
+  EXPECT_EQ(j.at("removal").at("room_rounds").get<int>(), 0);
+  // ...and succeeds once the hole may grow around the failing nodes (the default).
+  const CliRun ok = run(fmt::format("insert {} {} -o {} --report {}", d / "cross.vtk", d / "ball.vtk", d / "o.vtk",
+                                    d / "r.json"),
+                        d);
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_TRUE(fs::exists(d / "o.vtk"));
+  const auto k = nlohmann::json::parse(slurp(d / "r.json"));
+  EXPECT_TRUE(k.at("ok").get<bool>());
+  EXPECT_GE(k.at("removal").at("room_rounds").get<int>(), 1);
+  EXPECT_GT(k.at("removal").at("room").get<int>(), 0);
 }
 
 #ifdef NHMD_HAVE_REFERENCE

@@ -212,16 +212,18 @@ rc::Gen<RandomCase> random_surface_case(int first, int last) {
     const std::array<double, 3> hi{coord(36, 56), coord(36, 56), coord(34, 56)};
     const std::array<int, 3> cells{*rc::gen::inRange(1, 5), *rc::gen::inRange(1, 5), *rc::gen::inRange(1, 5)};
     const bool sphere = *rc::gen::inRange(0, 3) == 0;
+    int stacks = 0, slices = 0;
     if (sphere) {
+      stacks = *rc::gen::inRange(3, 9);
+      slices = *rc::gen::inRange(4, 13);
       c.tool = uv_sphere({(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2},
-                         std::min({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) / 2, *rc::gen::inRange(3, 9),
-                         *rc::gen::inRange(4, 13));
+                         std::min({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) / 2, stacks, slices);
     } else {
       c.tool = hex_tool(lo, hi, cells);
     }
     c.what = fmt::format("target kind {} n {}; tool {} lo ({}, {}, {}) hi ({}, {}, {}) cells {} {} {}", kind, n,
-                         sphere ? "sphere" : "hex box", lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], cells[0], cells[1],
-                         cells[2]);
+                         sphere ? fmt::format("sphere stacks {} slices {}", stacks, slices) : "hex box", lo[0], lo[1],
+                         lo[2], hi[0], hi[1], hi[2], cells[0], cells[1], cells[2]);
     return c;
   });
 }
@@ -238,24 +240,66 @@ RC_GTEST_PROP(InsertProperty, RandomPlaneCasesMeetTheGuarantees, ()) {
   if (!oracles.empty()) RC_FAIL(c.what + "\n" + joined(oracles));
 }
 
-// Two crossing planes (a non-manifold target): either the insertion succeeds and its output
-// meets the guarantees, or it reports a failure whose mesh really breaks one (no false alarm).
-// The connection still fails on 2.6% of these cases (26 of 1000 seeds on 2026-12-13, after
-// splitting apex groups; 3.1% before): every failure is a fan at a node on the crossing line,
-// mostly with tool nodes lying in a target plane. The property pins that such a failure is
-// reported and never written.
-RC_GTEST_PROP(InsertProperty, CrossingPlaneCasesMeetTheGuaranteesOrFailVisibly, ()) {
+// Two crossing planes (a non-manifold target) through a box or a sphere: the insertion
+// succeeds and its output meets the guarantees. Without room (room_rounds 0: the paper's
+// connection and the local repairs only) 26 of 1000 such seeds failed, each at a fan on the
+// crossing line, mostly with tool nodes lying in a target plane; growing the hole around the
+// failing nodes (InsertOptions::room_rounds) inserts all 1000 (and 3000 of 3000, 2026-12-13).
+RC_GTEST_PROP(InsertProperty, CrossingPlaneCasesMeetTheGuarantees, ()) {
   const RandomCase c = *random_surface_case(2, 2);
   const auto r = insert_mesh(c.target, c.tool, {});
+  RC_CLASSIFY(r.report.room_rounds > 0, "room made");
+  if (!r.report.ok()) RC_FAIL(c.what + "\n" + joined(r.report.failures));
+  const auto bad = check_insertion(c.target, c.tool, r.mesh);
+  if (!bad.empty()) RC_FAIL(c.what + "\n" + joined(bad));
+  const auto oracles = reference_check(c.target, c.tool, r.mesh);
+  if (!oracles.empty()) RC_FAIL(c.what + "\n" + joined(oracles));
+}
+
+// The same cases with no room made (room_rounds 0): either the insertion succeeds and meets
+// the guarantees, or it reports a failure whose mesh really breaks one (no false alarm).
+RC_GTEST_PROP(InsertProperty, CrossingPlaneCasesWithoutRoomMeetTheGuaranteesOrFailVisibly, ()) {
+  const RandomCase c = *random_surface_case(2, 2);
+  InsertOptions o;
+  o.room_rounds = 0;
+  const auto r = insert_mesh(c.target, c.tool, o);
   const auto bad = check_insertion(c.target, c.tool, r.mesh);
   RC_CLASSIFY(r.report.ok(), "inserted");
   RC_CLASSIFY(!r.report.ok(), "failure reported");
+  RC_ASSERT(r.report.room_rounds == 0u);
+  RC_ASSERT(r.report.removed_room == 0u);
   if (r.report.ok() && !bad.empty()) RC_FAIL(c.what + "\n" + joined(bad));
   if (!r.report.ok() && bad.empty()) RC_FAIL("false alarm: " + c.what + "\n" + joined(r.report.failures));
   if (r.report.ok()) {
     const auto oracles = reference_check(c.target, c.tool, r.mesh);
     if (!oracles.empty()) RC_FAIL(c.what + "\n" + joined(oracles));
   }
+}
+
+// A crossing-plane case the paper's connection cannot make (seed 999 of a scan of random
+// cases): a fan at target node 42 on the crossing line finds no valid tool path. With room,
+// the cells around the failing nodes go and the connection succeeds.
+TEST(InsertSurface, CrossingPlanesFailingFanGetsRoom) {
+  const MeshArrays target = crossing_planes(6);
+  const MeshArrays tool = uv_sphere({0.453125, 0.5859375, 0.3515625}, 0.1640625, 5, 10);
+  InsertOptions none;
+  none.room_rounds = 0;
+  const auto paper = insert_mesh(target, tool, none);
+  ASSERT_FALSE(paper.report.ok());
+  EXPECT_NE(joined(paper.report.failures).find("fan at target node 42 "), std::string::npos)
+      << joined(paper.report.failures);
+  const auto r = insert_mesh(target, tool, {});
+  ASSERT_TRUE(r.report.ok()) << joined(r.report.failures);
+  EXPECT_GE(r.report.room_rounds, 1u);
+  EXPECT_GT(r.report.removed_room, 0u);
+  std::size_t removed = 0, removed_before = 0;
+  for (std::size_t k : r.report.removed) removed += k;
+  for (std::size_t k : paper.report.removed) removed_before += k;
+  EXPECT_EQ(removed, removed_before + r.report.removed_room);
+  const auto bad = check_insertion(target, tool, r.mesh);
+  EXPECT_TRUE(bad.empty()) << joined(bad);
+  const auto oracles = reference_check(target, tool, r.mesh);
+  EXPECT_TRUE(oracles.empty()) << joined(oracles);
 }
 
 // A single plane through a box tool, the paper's first example.
