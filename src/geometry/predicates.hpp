@@ -1,5 +1,6 @@
 // Exact geometric predicates: orient2d and orient3d with a floating-point filter (Shewchuk's
-// proven error bounds, evaluated on the actual terms) and an exact GMP rational fallback,
+// proven error bounds, evaluated on the actual terms) and an exact fallback (floating-point
+// expansions, GMP rationals for extreme magnitudes: predicates.cpp),
 // plus the symbolic perturbation (Simulation of Simplicity) the ray-parity inside test uses.
 //
 // Sign conventions (pinned by tests/geometry/predicates_test.cpp):
@@ -30,7 +31,7 @@ inline constexpr double kUnderflowSlack = 0x1p-1000;
 inline constexpr int sign_of(double v) { return (v > 0) - (v < 0); }
 }  // namespace detail
 
-/// Exact sign of det(b - a, c - a) without the floating-point filter (rational arithmetic,
+/// Exact sign of det(b - a, c - a) without the floating-point filter (expansions or rationals,
 /// after shortcuts for obvious exact zeros). For tests and for the filter's fallback.
 [[nodiscard]] int orient2d_exact(const Point2& a, const Point2& b, const Point2& c);
 /// Exact sign of det(b - a, c - a, d - a) without the floating-point filter (as above).
@@ -82,9 +83,10 @@ inline constexpr int sign_of(double v) { return (v > 0) - (v < 0); }
   return detail::sign_of(b[0] - a[0]);
 }
 
-/// Counters of the rational (GMP) evaluations since program start (all threads), for
-/// benchmarks; exact zeros recognised without rationals (repeated points, points on one
-/// axis-parallel line or plane) are not counted.
+/// Counters of the exact evaluations (the filter declined: floating-point expansions, or GMP
+/// rationals outside their range) since program start (all threads), for benchmarks; exact
+/// zeros recognised directly (repeated points, points on one axis-parallel line or plane) are
+/// not counted.
 struct PredicateStats {
   unsigned long long orient2d_exact = 0;
   unsigned long long orient3d_exact = 0;

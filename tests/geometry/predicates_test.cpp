@@ -116,6 +116,60 @@ TEST(Predicates, TinyAndHugeMagnitudesAreExact) {
   }
 }
 
+// The exact path alone (no filter in front), on nearly degenerate inputs at every magnitude:
+// inside [2^-200, 2^200] it runs in floating-point expansions, outside in GMP rationals, and
+// both must give the rational reference's sign. Points are exactly coplanar (collinear in 2D)
+// integer combinations scaled by a power of two, or rounded points of a random plane, then
+// half of them nudged by a few ulps: exact zeros and signs decided by the last bit are common.
+TEST(Predicates, ExactPathAgreesWithTheReferenceAtEveryMagnitude) {
+  std::mt19937_64 rng(20261213);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> big(-(1 << 20), 1 << 20), small(-3, 3), nudge(-2, 2), axis(0, 2);
+  int zeros = 0, pos = 0, neg = 0, zeros2 = 0;
+  for (int e : {0, -199, -201, -250, 199, 201, -30, 40}) {
+    const double two_e = std::ldexp(1.0, e);
+    for (int trial = 0; trial < 3000; ++trial) {
+      Point3 a, b, c, d;
+      if (trial % 2 == 0) {  // exact: integers times 2^e
+        auto ip = [&] { return std::array<double, 3>{double(big(rng)), double(big(rng)), double(big(rng))}; };
+        const auto A = ip(), B = ip(), C = ip();
+        const double s = small(rng), t = small(rng);
+        for (int k = 0; k < 3; ++k) {
+          a[k] = A[k] * two_e;
+          b[k] = B[k] * two_e;
+          c[k] = C[k] * two_e;
+          d[k] = (A[k] + s * (B[k] - A[k]) + t * (C[k] - A[k])) * two_e;
+        }
+      } else {  // rounded: a random plane
+        auto pt = [&] { return Point3{u(rng) * two_e, u(rng) * two_e, u(rng) * two_e}; };
+        a = pt(), b = pt(), c = pt();
+        d = add(a, add(scale(sub(b, a), u(rng)), scale(sub(c, a), u(rng))));
+      }
+      if (trial % 4 >= 2) {
+        const int k = axis(rng);
+        for (int n = nudge(rng); n != 0; n += n > 0 ? -1 : 1) d[k] = std::nextafter(d[k], n > 0 ? HUGE_VAL : -HUGE_VAL);
+      }
+      const int got = orient3d_exact(a, b, c, d);
+      ASSERT_EQ(got, ref_orient3d(a, b, c, d)) << "seed 20261213 2^" << e << " trial " << trial;
+      zeros += got == 0;
+      pos += got > 0;
+      neg += got < 0;
+      // 2D: (a, b, d) projected, and the collinear integer point a + s (b - a).
+      const Point2 p{a[0], a[1]}, q{b[0], b[1]}, r{d[0], d[1]};
+      const Point2 m{2 * a[0] - b[0], 2 * a[1] - b[1]};
+      for (const Point2& x : {r, m}) {
+        const int g2 = orient2d_exact(p, q, x);
+        ASSERT_EQ(g2, ref_orient2d(p, q, x)) << "seed 20261213 2^" << e << " trial " << trial;
+        zeros2 += g2 == 0;
+      }
+    }
+  }
+  EXPECT_GT(zeros, 1000);
+  EXPECT_GT(pos, 1000);
+  EXPECT_GT(neg, 1000);
+  EXPECT_GT(zeros2, 1000);
+}
+
 /// A double from a few integer bits times a power of two: degeneracies are frequent.
 rc::Gen<double> coordinate() {
   return rc::gen::map(rc::gen::pair(rc::gen::inRange(-8, 9), rc::gen::inRange(-3, 4)),
