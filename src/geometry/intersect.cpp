@@ -85,6 +85,15 @@ bool segment_intersects_triangle(const Point3& p, const Point3& q, const Point3&
 
 bool triangles_intersect(const Point3& a0, const Point3& a1, const Point3& a2, const Point3& b0, const Point3& b1,
                          const Point3& b2) {
+  // Neither meets the other if all corners of one lie strictly on one side of the other's
+  // plane (a degenerate triangle has no plane: its signs are all 0 and nothing is decided).
+  auto one_side = [](const Point3& p, const Point3& q, const Point3& r, const Point3& x, const Point3& y,
+                     const Point3& z) {
+    const int sx = orient3d(p, q, r, x);
+    if (sx == 0) return false;
+    return orient3d(p, q, r, y) == sx && orient3d(p, q, r, z) == sx;
+  };
+  if (one_side(b0, b1, b2, a0, a1, a2) || one_side(a0, a1, a2, b0, b1, b2)) return false;
   // Closed triangles meet iff an edge of one meets the other: an extreme point of the convex
   // intersection lies on the relative boundary of one of them.
   return segment_intersects_triangle(a0, a1, b0, b1, b2) || segment_intersects_triangle(a1, a2, b0, b1, b2) ||

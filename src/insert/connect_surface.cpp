@@ -128,9 +128,12 @@ class FillerGuard {
     kept_tree_.for_each_overlap(b, [&](index_t i) { ok = ok && !geo::improper_intersection(f, kept_[i]); });
     if (ok) tool_tree_.for_each_overlap(b, [&](index_t i) { ok = ok && !geo::improper_intersection(f, tool_[i]); });
     const Tri mine = sorted(t);
-    for (std::size_t i = 0; ok && i < fillers_.size(); ++i)
-      ok = !active_[i] || !filler_boxes_[i].overlaps(b) || sorted(fillers_[i].ids) == mine ||
-           !geo::improper_intersection(f, fillers_[i]);
+    auto check = [&](index_t i) {
+      ok = ok && (!active_[i] || sorted(fillers_[i].ids) == mine || !geo::improper_intersection(f, fillers_[i]));
+    };
+    if (ok) filler_tree_.for_each_overlap(b, check);
+    for (std::size_t i = in_tree_; ok && i < fillers_.size(); ++i)
+      if (filler_boxes_[i].overlaps(b)) check(static_cast<index_t>(i));
     return ok;
   }
   /// Adds t (active) and returns its handle.
@@ -138,6 +141,12 @@ class FillerGuard {
     fillers_.push_back(w_.simplex(3, t));
     filler_boxes_.push_back(box_of(fillers_.back()));
     active_.push_back(1);
+    // The fillers accepted last are scanned one by one; the others are in a box tree, rebuilt
+    // when that tail outgrows a third of it.
+    if (fillers_.size() - in_tree_ > std::max<std::size_t>(64, in_tree_ / 3)) {
+      filler_tree_ = geo::BoxTree(filler_boxes_);
+      in_tree_ = fillers_.size();
+    }
     return fillers_.size() - 1;
   }
   void set_active(std::size_t h, bool on) { active_[h] = on ? 1 : 0; }
@@ -152,7 +161,8 @@ class FillerGuard {
   std::vector<geo::IdSimplex> kept_, tool_, fillers_;
   std::vector<geo::Box3> filler_boxes_;
   std::vector<char> active_;
-  geo::BoxTree kept_tree_, tool_tree_;
+  geo::BoxTree kept_tree_, tool_tree_, filler_tree_;
+  std::size_t in_tree_ = 0;  // fillers [0, in_tree_) are in filler_tree_
 };
 
 // Steps 1 and 2 of the paper: strip triangles, then the fans along shortest tool paths, each
