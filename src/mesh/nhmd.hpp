@@ -11,6 +11,7 @@
 // Edges and faces are not stored: EdgeId/FaceId = (parent cell, local index).
 // Every query below runs in time independent of the mesh size (it depends on node valence).
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <iterator>
@@ -120,36 +121,28 @@ class Nhmd {
   /// multiply and shift each, which the compiler can vectorise); entries ascend, so the last
   /// one tells whether the whole list lies in one block.
   template <class F>
-  void for_each_node_cell(NodeId n, F&& f) const {
-    const index_t b = cells_begin(n);
-    const std::size_t count = cells_end(n) - b;
-    const index_t* p = cj_.data() + b;
-    if (only_shift_ >= 0) [[likely]] {  // one cell type, 2^s nodes each (hex-only: 8): entry >> s
-      // Counted like VTK's GetCells/GetNcells loop: the trip count is one subtraction away
-      // from the two CK loads (a pointer-pair loop costs ~5-10% more per query on cold caches,
-      // bench/README.md).
+  [[gnu::always_inline]] inline void for_each_node_cell(NodeId n, F&& f) const {
+    if (n.value < shift_nodes_) [[likely]] {
+      // One cell type of 2^s nodes (hex-only: 8), and not the last node (whose end is nnz,
+      // not CK[n+1]): one compare decides both, and the run is counted like VTK's
+      // GetCells/GetNcells loop, cell = entry >> s.
+      const index_t b = ck_[n.value];
+      const std::size_t count = ck_[n.value + 1] - b;
+      const index_t* const p = cj_.data() + b;
       const unsigned s = static_cast<unsigned>(only_shift_);
       for (std::size_t j = 0; j < count; ++j) f(CellId(p[j] >> s));
       return;
     }
-    const index_t* const e = p + count;
-    if (p == e) return;
-    if (only_block_ >= 0) {  // one cell type in the mesh: no block lookup at all
-      map_block(p, e, only_block_, f);
-      return;
-    }
-    int t = block_of_entry(*p);
-    for (;;) {
-      const index_t block_end = entry_begin_[t + 1];
-      const index_t* stop = e;
-      if (e[-1] >= block_end) {
-        stop = p;
-        while (*stop < block_end) ++stop;
-      }
-      map_block(p, stop, t, f);
-      if (stop == e) return;
-      p = stop;
-      while (*p >= entry_begin_[t + 1]) ++t;
+    // Every other node: the cells of its entries in chunks, by an out-of-line function that
+    // never sees f and writes only the chunk, so that a loop of queries keeps its values in
+    // registers around the shift path.
+    index_t k = cells_begin(n);
+    const index_t e = cells_end(n);
+    std::array<index_t, kCellChunk> chunk;
+    while (k < e) {
+      const std::size_t m = cells_of_entries(k, e, chunk.data());
+      for (std::size_t j = 0; j < m; ++j) f(CellId(chunk[j]));
+      k += static_cast<index_t>(m);
     }
   }
   /// Lazy range over node n's CJ entries  /// Lazy range over node n's CJ entries [cells_begin(n), cells_end(n)): each step yields the
@@ -211,6 +204,39 @@ class Nhmd {
   [[nodiscard]] std::vector<NodeId> non_manifold_nodes() const;
 
  private:
+  static constexpr std::size_t kCellChunk = 64;
+  /// The cells of CI entries CJ[k], CJ[k + 1], ... (at most kCellChunk, and not past CJ[e - 1])
+  /// into out, ascending; returns how many (for_each_node_cell off its shift path). Out of
+  /// line, but visible: the compiler sees that it writes nothing but out.
+  [[gnu::noinline]] std::size_t cells_of_entries(index_t k, index_t e, index_t* out) const {
+    const std::size_t m = std::min<std::size_t>(e - k, kCellChunk);
+    const index_t* p = cj_.data() + k;
+    if (only_shift_ >= 0) {  // the last node of a single 2^s-node type mesh
+      const auto s = static_cast<unsigned>(only_shift_);
+      for (std::size_t j = 0; j < m; ++j) out[j] = p[j] >> s;
+      return m;
+    }
+    auto put = [&out](CellId c) { *out++ = c.value; };
+    const index_t* const stop = p + m;
+    if (only_block_ >= 0) {  // one cell type in the mesh: no block lookup at all
+      map_block(p, stop, only_block_, put);
+      return m;
+    }
+    int t = block_of_entry(*p);
+    for (;;) {
+      const index_t block_end = entry_begin_[t + 1];
+      const index_t* run_end = stop;
+      if (stop[-1] >= block_end) {
+        run_end = p;
+        while (*run_end < block_end) ++run_end;
+      }
+      map_block(p, run_end, t, put);
+      if (run_end == stop) return m;
+      p = run_end;
+      while (*p >= entry_begin_[t + 1]) ++t;
+    }
+  }
+
   std::array<index_t, 7> num_elements_{};
   big_vector<index_t> ci_, cj_, ck_;
   big_vector<double> x_, y_, z_;
@@ -223,6 +249,9 @@ class Nhmd {
   // log2(nodes per cell) of that block if a power of two, else -1: the block then starts at
   // entry 0 and cell 0 (every block before it is empty), so its cells are entry >> shift.
   int only_shift_ = -1;
+  // only_shift_ >= 0: N - 1 (the nodes for_each_node_cell maps by the shift with CK[n + 1] as
+  // the end; the last node ends at nnz), else 0.
+  index_t shift_nodes_ = 0;
 
   // f(cell of entry) for the CI entries [p, stop), all in block t: countable loops (a shift
   // for 2, 4 and 8 nodes per cell, else a multiply and a shift) that the compiler vectorises.

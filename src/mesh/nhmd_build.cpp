@@ -242,6 +242,7 @@ Nhmd::Nhmd(const MeshArrays& mesh) {
     index_t* cj = cj_.data();
     for (std::size_t k = k1; k-- > k0;) cj[--cursor[ci[k]]] = static_cast<index_t>(k);
   });
+  shift_nodes_ = only_shift_ >= 0 && n_nodes > 0 ? static_cast<index_t>(n_nodes - 1) : 0;
 }
 
 }  // namespace nhmd

@@ -182,9 +182,17 @@ TEST(NhmdBuild, NodeCellsRangeIsAlgorithmOnePerEntry) {
   // path's last node, which ends at nnz, not at CK[n + 1], with no entries).
   MeshArrays hex_isolated_last = gen::hex_box({.lo = {0, 0, 0}, .hi = {1, 1, 1}, .cells = {3, 2, 2}});
   hex_isolated_last.points.push_back({5, 5, 5});
+  // A node in 115 cells of two types (lines and tets, interleaved in the input): its list
+  // spans both type blocks and several of for_each_node_cell's 64-cell chunks.
+  MeshArrays fan;
+  for (int i = 0; i < 80; ++i) fan.points.push_back({double(i), double(i % 3), double(i % 5)});
+  for (index_t i = 1; i + 2 < 80; ++i) {
+    fan.add_cell(CellType::tetrahedron, {0, i, i + 1, i + 2});
+    if (i % 2 == 0) fan.add_cell(CellType::line, {0, i});
+  }
   const std::vector<MeshArrays> meshes = {
       big_mesh(22, true, 0x5eed5), big_mesh(22, false, 0x5eed5),
-      gen::prism_box({.lo = {0, 0, 0}, .hi = {1, 1, 1}, .cells = {8, 9, 10}}), hex_isolated_last};
+      gen::prism_box({.lo = {0, 0, 0}, .hi = {1, 1, 1}, .cells = {8, 9, 10}}), hex_isolated_last, fan};
   for (const MeshArrays& mesh : meshes) {
   const Nhmd m(mesh);
   for (index_t v = 0; v < m.num_nodes(); ++v) {
