@@ -17,7 +17,7 @@ struct InsertOptions {
   int extra_layers = 0;  // layers of target cells removed beyond those touching the tool
   /// How many times the hole may grow by one local layer around the terminal nodes where the
   /// surface connection found no valid filler (0: the paper's connection only, failures reported).
-  int room_rounds = 8;
+  int room_rounds = 32;
   unsigned threads = 1;  // for the inside classification only; the output does not depend on it
   /// Called at the start of each phase with its name (for progress output); may be empty.
   std::function<void(std::string_view)> progress;
