@@ -1,7 +1,8 @@
 // nhmd_inside_bench: classify 1M points against a ~100k-triangle closed torus with nhmd's
 // inside test (insert/inside.hpp) and with CGAL's Side_of_triangle_mesh (EPICK, AABB tree) in
 // the same run. Before timing, every answer of the two is compared (any difference: exit 1).
-// Prints points/s of each and the ratio; then Google Benchmark repeats the timings.
+// Prints points/s of each and the ratio; then Google Benchmark repeats the timings (the batch
+// classify, which visits the points grid cell by grid cell, and nhmd point by point as CGAL).
 #include <benchmark/benchmark.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -108,6 +109,19 @@ void BM_nhmd_inside(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * c.queries.size()));
 }
 BENCHMARK(BM_nhmd_inside)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+
+// One point at a time in input order (InsideTest::classify(p)), as CGAL is called: without the
+// batch's visit in grid-cell order.
+void BM_nhmd_inside_point_by_point(benchmark::State& state) {
+  const Case& c = the_case();
+  std::vector<Side> out(c.queries.size());
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < c.queries.size(); ++i) out[i] = c.mine->classify(c.queries[i]);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * c.queries.size()));
+}
+BENCHMARK(BM_nhmd_inside_point_by_point)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 
 void BM_cgal_side_of_triangle_mesh(benchmark::State& state) {
   const Case& c = the_case();

@@ -162,8 +162,27 @@ void InsideTest::classify(std::span<const geo::Point3> points, std::span<Side> o
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t n = points.size();
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, n / 4096)));
+  // A large batch is visited grid cell by grid cell (a counting sort of the points by cell):
+  // the triangles of a cell and of its neighbours are then read from cache, not memory, for
+  // most points. The answers do not depend on the order (each point is classified alone).
+  std::vector<index_t> order;
+  const std::size_t cells = ny_ * nz_;
+  if (n >= 4096 && cells <= 2 * n + 65536 && cells + 2 < static_cast<std::size_t>(invalid_index)) {
+    std::vector<index_t> key(n), start(cells + 2, 0);  // key: 1 + cell, 0 outside the box
+    for (std::size_t i = 0; i < n; ++i) {
+      const geo::Point3& p = points[i];
+      key[i] = box_.contains(p) ? static_cast<index_t>(1 + cell_y(p[1]) + ny_ * cell_z(p[2])) : 0;
+      ++start[key[i] + 1];
+    }
+    for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+    order.resize(n);
+    for (std::size_t i = 0; i < n; ++i) order[start[key[i]]++] = static_cast<index_t>(i);
+  }
   auto run = [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t i = lo; i < hi; ++i) out[i] = classify(points[i]);
+    for (std::size_t i = lo; i < hi; ++i) {
+      const std::size_t at = order.empty() ? i : order[i];
+      out[at] = classify(points[at]);
+    }
   };
   if (threads <= 1) {
     run(0, n);

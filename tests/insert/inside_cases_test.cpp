@@ -147,15 +147,29 @@ TEST(InsideCases, EmptySurfaceHasNoInside) {
   EXPECT_EQ(t.classify({0, 0, 0}), Side::outside);
 }
 
+// A batch of 4096 points or more is visited grid cell by grid cell: the answers must still come
+// back in input order, equal to one-by-one classification, for any thread count (points
+// inside, outside, outside the box, and on the surface: the torus's own vertices).
 TEST(InsideCases, ManyPointsInOrderWithAnyThreadCount) {
   const auto tor = test::torus(2, 0.5, 40, 20);
   const InsideTest t(tor.points, tor.triangles);
   std::vector<Point3> pts;
-  for (int i = 0; i < 20000; ++i) pts.push_back({-3 + 6.0 * (i % 97) / 96, -3 + 6.0 * (i % 89) / 88, -1 + (i % 83) / 41.0});
+  for (int i = 0; i < 20000; ++i) {
+    pts.push_back({-3 + 6.0 * (i % 97) / 96, -3 + 6.0 * (i % 89) / 88, -1 + (i % 83) / 41.0});
+    if (i % 5 == 0) pts.push_back(tor.points[i % tor.points.size()]);
+    if (i % 11 == 0) pts.push_back({10.0 + i, -5, 0});
+  }
   const auto one = t.classify(pts, 1);
   EXPECT_EQ(t.classify(pts, 2), one);
   EXPECT_EQ(t.classify(pts, 0), one);
-  for (std::size_t i = 0; i < pts.size(); i += 7) ASSERT_EQ(one[i], t.classify(pts[i]));
+  std::size_t counts[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    ASSERT_EQ(one[i], t.classify(pts[i])) << i;
+    ++counts[static_cast<int>(one[i])];
+  }
+  EXPECT_GT(counts[static_cast<int>(Side::inside)], 100u);
+  EXPECT_GT(counts[static_cast<int>(Side::outside)], 100u);
+  EXPECT_GE(counts[static_cast<int>(Side::boundary)], 4000u);
 }
 
 }  // namespace
