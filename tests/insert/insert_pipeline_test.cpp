@@ -228,16 +228,21 @@ rc::Gen<RandomCase> random_surface_case(int first, int last) {
   });
 }
 
-// A single quad or triangle plane through a box or a sphere: the insertion succeeds and its
-// output meets the guarantees.
-RC_GTEST_PROP(InsertProperty, RandomPlaneCasesMeetTheGuarantees, ()) {
-  const RandomCase c = *random_surface_case(0, 1);
-  const auto r = insert_mesh(c.target, c.tool, {});
+// The insertion of case c succeeded (r) and its output meets the guarantees, by the
+// independent check and by the reference oracles.
+void require_guarantees(const RandomCase& c, const insert::InsertResult& r) {
   if (!r.report.ok()) RC_FAIL(c.what + "\n" + joined(r.report.failures));
   const auto bad = check_insertion(c.target, c.tool, r.mesh);
   if (!bad.empty()) RC_FAIL(c.what + "\n" + joined(bad));
   const auto oracles = reference_check(c.target, c.tool, r.mesh);
   if (!oracles.empty()) RC_FAIL(c.what + "\n" + joined(oracles));
+}
+
+// A single quad or triangle plane through a box or a sphere: the insertion succeeds and its
+// output meets the guarantees.
+RC_GTEST_PROP(InsertProperty, RandomPlaneCasesMeetTheGuarantees, ()) {
+  const RandomCase c = *random_surface_case(0, 1);
+  require_guarantees(c, insert_mesh(c.target, c.tool, {}));
 }
 
 // Two crossing planes (a non-manifold target) through a box or a sphere: the insertion
@@ -249,11 +254,7 @@ RC_GTEST_PROP(InsertProperty, CrossingPlaneCasesMeetTheGuarantees, ()) {
   const RandomCase c = *random_surface_case(2, 2);
   const auto r = insert_mesh(c.target, c.tool, {});
   RC_CLASSIFY(r.report.room_rounds > 0, "room made");
-  if (!r.report.ok()) RC_FAIL(c.what + "\n" + joined(r.report.failures));
-  const auto bad = check_insertion(c.target, c.tool, r.mesh);
-  if (!bad.empty()) RC_FAIL(c.what + "\n" + joined(bad));
-  const auto oracles = reference_check(c.target, c.tool, r.mesh);
-  if (!oracles.empty()) RC_FAIL(c.what + "\n" + joined(oracles));
+  require_guarantees(c, r);
 }
 
 // The same cases with no room made (room_rounds 0): either the insertion succeeds and meets
