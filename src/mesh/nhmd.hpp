@@ -122,26 +122,31 @@ class Nhmd {
   /// one tells whether the whole list lies in one block.
   template <class F>
   [[gnu::always_inline]] inline void for_each_node_cell(NodeId n, F&& f) const {
+    // Read before the branch (on every path), so that a loop of queries can keep them in
+    // registers (a load on one branch only was reloaded per query).
+    const index_t* const ck = ck_.data();
+    const index_t* const cj = cj_.data();
+    const auto s = static_cast<unsigned>(only_shift_);
     if (n.value < shift_nodes_) [[likely]] {
       // One cell type of 2^s nodes (hex-only: 8), and not the last node (whose end is nnz,
       // not CK[n+1]): one compare decides both, and the run is counted like VTK's
       // GetCells/GetNcells loop, cell = entry >> s.
-      const index_t b = ck_[n.value];
-      const std::size_t count = ck_[n.value + 1] - b;
-      const index_t* const p = cj_.data() + b;
-      const unsigned s = static_cast<unsigned>(only_shift_);
+      const index_t b = ck[n.value];
+      const std::size_t count = ck[n.value + 1] - b;
+      const index_t* const p = cj + b;
       for (std::size_t j = 0; j < count; ++j) f(CellId(p[j] >> s));
       return;
     }
     // Every other node: the cells of its entries in chunks, by an out-of-line function that
     // never sees f and writes only the chunk, so that a loop of queries keeps its values in
-    // registers around the shift path.
+    // registers around the shift path (the chunk is 64-bit: a store to it cannot alias the
+    // 32-bit members that the loop holds).
     index_t k = cells_begin(n);
     const index_t e = cells_end(n);
-    std::array<index_t, kCellChunk> chunk;
+    std::array<std::uint64_t, kCellChunk> chunk;
     while (k < e) {
       const std::size_t m = cells_of_entries(k, e, chunk.data());
-      for (std::size_t j = 0; j < m; ++j) f(CellId(chunk[j]));
+      for (std::size_t j = 0; j < m; ++j) f(CellId(static_cast<index_t>(chunk[j])));
       k += static_cast<index_t>(m);
     }
   }
@@ -208,7 +213,7 @@ class Nhmd {
   /// The cells of CI entries CJ[k], CJ[k + 1], ... (at most kCellChunk, and not past CJ[e - 1])
   /// into out, ascending; returns how many (for_each_node_cell off its shift path). Out of
   /// line, but visible: the compiler sees that it writes nothing but out.
-  [[gnu::noinline]] std::size_t cells_of_entries(index_t k, index_t e, index_t* out) const {
+  [[gnu::noinline]] std::size_t cells_of_entries(index_t k, index_t e, std::uint64_t* out) const {
     const std::size_t m = std::min<std::size_t>(e - k, kCellChunk);
     const index_t* p = cj_.data() + k;
     if (only_shift_ >= 0) {  // the last node of a single 2^s-node type mesh
