@@ -207,5 +207,4 @@ std::size_t make_room(const MeshArrays& target, Detection& d, const std::vector<
   return grown;
 }
 
-
 }  // namespace nhmd::insert

@@ -1,7 +1,8 @@
 // Detection and removal of the undesired target entities (paper 3.1): target cells with a
 // node inside the tool, or that touch the tool's closed surface at all (a tool smaller than a
 // cell, a corner poking in, a cell lying on the surface), then `extra_layers` more layers; the
-// new terminal nodes, edges and faces (the interface kept | removed) are marked.
+// new terminal nodes, edges and faces (the interface kept | removed) are marked. make_room grows
+// the removal later around given nodes, where the connection needs it.
 #pragma once
 #include <array>
 #include <cstdint>
