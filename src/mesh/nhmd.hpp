@@ -117,9 +117,9 @@ class Nhmd {
   }
   [[nodiscard]] std::size_t valence(NodeId n) const { return cells_end(n) - cells_begin(n); }
   /// Calls f(CellId) for the cell of each of node n's CJ entries, ascending (the same cells as
-  /// node_cells(n)). The entries of one type block are mapped by a plain countable loop (one
-  /// multiply and shift each, which the compiler can vectorise); entries ascend, so the last
-  /// one tells whether the whole list lies in one block.
+  /// node_cells(n)). On a mesh of one 2^s-node cell type (hex only: 8) a counted loop of
+  /// entry >> s, which the compiler vectorises like VTK's raw-link loop; otherwise Algorithm 1
+  /// (cell_of_entry) per entry.
   template <class F>
   [[gnu::always_inline]] inline void for_each_node_cell(NodeId n, F&& f) const {
     // Read before the branch (on every path), so that a loop of queries can keep them in
@@ -137,20 +137,14 @@ class Nhmd {
       for (std::size_t j = 0; j < count; ++j) f(CellId(p[j] >> s));
       return;
     }
-    // Every other node: the cells of its entries in chunks, by an out-of-line function that
-    // never sees f and writes only the chunk, so that a loop of queries keeps its values in
-    // registers around the shift path (the chunk is 64-bit: a store to it cannot alias the
-    // 32-bit members that the loop holds).
-    index_t k = cells_begin(n);
+    // Every other node (other meshes, the last node): Algorithm 1 per entry. Inline and
+    // without a call, so that a loop of queries keeps its values in registers around the
+    // shift path (the block-run mapping inlined here spilled the query loop's values, and an
+    // out-of-line chunk call left one reload per query); mixed meshes pay the per-entry lookup.
     const index_t e = cells_end(n);
-    std::array<std::uint64_t, kCellChunk> chunk;
-    while (k < e) {
-      const std::size_t m = cells_of_entries(k, e, chunk.data());
-      for (std::size_t j = 0; j < m; ++j) f(CellId(static_cast<index_t>(chunk[j])));
-      k += static_cast<index_t>(m);
-    }
+    for (index_t k = cells_begin(n); k < e; ++k) f(cell_of_entry(cj[k]));
   }
-  /// Lazy range over node n's CJ entries  /// Lazy range over node n's CJ entries [cells_begin(n), cells_end(n)): each step yields the
+  /// Lazy range over node n's CJ entries [cells_begin(n), cells_end(n)): each step yields the
   /// cell of one entry by Algorithm 1 (cell_in_block, the block stepping forward), in ascending
   /// order, without an output vector. One cell per occurrence of n, like VTK's raw links: a
   /// degenerate cell that repeats n appears once per repetition (cells_around_node drops them).
@@ -209,39 +203,6 @@ class Nhmd {
   [[nodiscard]] std::vector<NodeId> non_manifold_nodes() const;
 
  private:
-  static constexpr std::size_t kCellChunk = 64;
-  /// The cells of CI entries CJ[k], CJ[k + 1], ... (at most kCellChunk, and not past CJ[e - 1])
-  /// into out, ascending; returns how many (for_each_node_cell off its shift path). Out of
-  /// line, but visible: the compiler sees that it writes nothing but out.
-  [[gnu::noinline]] std::size_t cells_of_entries(index_t k, index_t e, std::uint64_t* out) const {
-    const std::size_t m = std::min<std::size_t>(e - k, kCellChunk);
-    const index_t* p = cj_.data() + k;
-    if (only_shift_ >= 0) {  // the last node of a single 2^s-node type mesh
-      const auto s = static_cast<unsigned>(only_shift_);
-      for (std::size_t j = 0; j < m; ++j) out[j] = p[j] >> s;
-      return m;
-    }
-    auto put = [&out](CellId c) { *out++ = c.value; };
-    const index_t* const stop = p + m;
-    if (only_block_ >= 0) {  // one cell type in the mesh: no block lookup at all
-      map_block(p, stop, only_block_, put);
-      return m;
-    }
-    int t = block_of_entry(*p);
-    for (;;) {
-      const index_t block_end = entry_begin_[t + 1];
-      const index_t* run_end = stop;
-      if (stop[-1] >= block_end) {
-        run_end = p;
-        while (*run_end < block_end) ++run_end;
-      }
-      map_block(p, run_end, t, put);
-      if (run_end == stop) return m;
-      p = run_end;
-      while (*p >= entry_begin_[t + 1]) ++t;
-    }
-  }
-
   std::array<index_t, 7> num_elements_{};
   big_vector<index_t> ci_, cj_, ck_;
   big_vector<double> x_, y_, z_;
@@ -258,24 +219,6 @@ class Nhmd {
   // the end; the last node ends at nnz), else 0.
   index_t shift_nodes_ = 0;
 
-  // f(cell of entry) for the CI entries [p, stop), all in block t: countable loops (a shift
-  // for 2, 4 and 8 nodes per cell, else a multiply and a shift) that the compiler vectorises.
-  template <class F>
-  void map_block(const index_t* p, const index_t* stop, int t, F& f) const {
-    const index_t eb = entry_begin_[t], cb = cell_begin_[t];
-#if defined(NHMD_INDEX64)
-    const index_t d = nodes_per_type_[t];
-    for (; p != stop; ++p) f(CellId(cb + (*p - eb) / d));
-#else
-    const Divider div = divider_[t];
-    if (div.magic == 1) {
-      const unsigned s = div.shift;
-      for (; p != stop; ++p) f(CellId(cb + ((*p - eb) >> s)));
-    } else {
-      for (; p != stop; ++p) f(CellId(cb + div(*p - eb)));
-    }
-#endif
-  }
   // Output-order maps (not topology); empty when the input order is the identity.
   big_vector<index_t> to_input_, from_input_;
   bool identity_order_ = true;
