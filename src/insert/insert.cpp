@@ -22,9 +22,10 @@ class Phases {
  public:
   Phases(InsertReport& r, const InsertOptions& o) : report_(r), options_(o) {}
   ~Phases() { stop(); }
-  void start(std::string name) {
+  /// Starts phase `name`; progress shows `label` if given (the phase's time goes to `name`).
+  void start(std::string name, const std::string& label = {}) {
     stop();
-    if (options_.progress) options_.progress(name);
+    if (options_.progress) options_.progress(label.empty() ? name : label);
     name_ = std::move(name);
     begin_ = std::chrono::steady_clock::now();
   }
@@ -150,9 +151,10 @@ InsertResult insert_mesh(const MeshArrays& target, const MeshArrays& tool, const
   LineConnection lines;
   SurfaceConnection strip;
   for (int round = 0;; ++round) {
-    phases.start("connect lines");
+    const std::string again = round > 0 ? fmt::format(" (room round {})", round) : "";
+    phases.start("connect lines", again.empty() ? "" : "connect lines" + again);
     lines = connect_lines(target, det, surface, graph);
-    phases.start("connect surface");
+    phases.start("connect surface", again.empty() ? "" : "connect surface" + again);
     strip = connect_surface(target, det, surface, graph);
     if (strip.failures.empty() || round >= options.room_rounds) break;
     phases.start("make room");
