@@ -211,9 +211,9 @@ class Nhmd {
   std::array<index_t, 8> entry_begin_{};
   std::array<index_t, 7> nodes_per_type_{};
   std::array<Divider, 7> divider_{};  // exact division by nodes_per_type (divide.hpp)
-  int only_block_ = -1;                // the one non-empty type block, or -1 (several or none)
-  // log2(nodes per cell) of that block if a power of two, else -1: the block then starts at
-  // entry 0 and cell 0 (every block before it is empty), so its cells are entry >> shift.
+  // log2(nodes per cell) of the one non-empty type block if a power of two, else -1: the
+  // block then starts at entry 0 and cell 0 (every block before it is empty), so its cells
+  // are entry >> shift.
   int only_shift_ = -1;
   // only_shift_ >= 0: N - 1 (the nodes for_each_node_cell maps by the shift with CK[n + 1] as
   // the end; the last node ends at nnz), else 0.

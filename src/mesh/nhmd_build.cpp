@@ -126,22 +126,23 @@ Nhmd::Nhmd(const MeshArrays& mesh) {
   if (cp[0].bad || cp[1].bad) reject(mesh);
   for (int t = 0; t < 7; ++t) num_elements_[t] = cp[0].count[t] + cp[1].count[t];
   identity_order_ = cp[0].sorted && cp[1].sorted && (cp[0].last < 0 || cp[1].first < 0 || cp[0].last <= cp[1].first);
+  int only_block = -1;  // the one non-empty type block, or -1 (several or none)
   for (int t = 0; t < 7; ++t) {
     divider_[t] = Divider::make(nodes_per_type_[t]);
-    if (num_elements_[t] > 0) only_block_ = only_block_ == -1 ? t : -2;
+    if (num_elements_[t] > 0) only_block = only_block == -1 ? t : -2;
     cell_begin_[t + 1] = cell_begin_[t] + num_elements_[t];
     entry_begin_[t + 1] = entry_begin_[t] + num_elements_[t] * nodes_per_type_[t];
   }
 
-  if (only_block_ < 0) only_block_ = -1;
+  if (only_block < 0) only_block = -1;
 #if !defined(NHMD_INDEX64)
-  if (only_block_ >= 0 && divider_[only_block_].magic == 1 && entry_begin_[only_block_] == 0 &&
-      cell_begin_[only_block_] == 0)
-    only_shift_ = divider_[only_block_].shift;
+  if (only_block >= 0 && divider_[only_block].magic == 1 && entry_begin_[only_block] == 0 &&
+      cell_begin_[only_block] == 0)
+    only_shift_ = divider_[only_block].shift;
 #else
-  if (only_block_ >= 0 && (nodes_per_type_[only_block_] & (nodes_per_type_[only_block_] - 1)) == 0) {
+  if (only_block >= 0 && (nodes_per_type_[only_block] & (nodes_per_type_[only_block] - 1)) == 0) {
     only_shift_ = 0;
-    while ((index_t{1} << only_shift_) != nodes_per_type_[only_block_]) ++only_shift_;
+    while ((index_t{1} << only_shift_) != nodes_per_type_[only_block]) ++only_shift_;
   }
 #endif
 
