@@ -146,7 +146,10 @@ std::size_t InsideTest::cell_z(double z) const {
 
 Side InsideTest::classify(const geo::Point3& p) const {
   if (!box_.contains(p)) return Side::outside;
-  const std::size_t k = cell_y(p[1]) + ny_ * cell_z(p[2]);
+  return classify_in_cell(p, cell_y(p[1]) + ny_ * cell_z(p[2]));
+}
+
+Side InsideTest::classify_in_cell(const geo::Point3& p, std::size_t k) const {
   bool odd = false;
   for (index_t e = cell_begin_[k]; e < cell_begin_[k + 1]; ++e) {
     const Tri& t = tris_[cell_tris_[e]];
@@ -165,10 +168,11 @@ void InsideTest::classify(std::span<const geo::Point3> points, std::span<Side> o
   // A large batch is visited grid cell by grid cell (a counting sort of the points by cell):
   // the triangles of a cell and of its neighbours are then read from cache, not memory, for
   // most points. The answers do not depend on the order (each point is classified alone).
-  std::vector<index_t> order;
+  std::vector<index_t> order, key;
   const std::size_t cells = ny_ * nz_;
   if (n >= 4096 && cells <= 2 * n + 65536 && cells + 2 < static_cast<std::size_t>(invalid_index)) {
-    std::vector<index_t> key(n), start(cells + 2, 0);  // key: 1 + cell, 0 outside the box
+    key.resize(n);  // 1 + cell, 0 outside the box
+    std::vector<index_t> start(cells + 2, 0);
     for (std::size_t i = 0; i < n; ++i) {
       const geo::Point3& p = points[i];
       key[i] = box_.contains(p) ? static_cast<index_t>(1 + cell_y(p[1]) + ny_ * cell_z(p[2])) : 0;
@@ -180,8 +184,12 @@ void InsideTest::classify(std::span<const geo::Point3> points, std::span<Side> o
   }
   auto run = [&](std::size_t lo, std::size_t hi) {
     for (std::size_t i = lo; i < hi; ++i) {
-      const std::size_t at = order.empty() ? i : order[i];
-      out[at] = classify(points[at]);
+      if (order.empty()) {
+        out[i] = classify(points[i]);
+        continue;
+      }
+      const std::size_t at = order[i];
+      out[at] = key[at] == 0 ? Side::outside : classify_in_cell(points[at], key[at] - 1);
     }
   };
   if (threads <= 1) {

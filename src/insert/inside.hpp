@@ -52,6 +52,8 @@ class InsideTest {
     double xmin, xmax, ymin, ymax, zmin, zmax;
     geo::Point3 v[3];
   };
+  /// classify(p) for p inside the box, in grid cell k.
+  [[nodiscard]] Side classify_in_cell(const geo::Point3& p, std::size_t k) const;
   [[nodiscard]] std::size_t cell_y(double y) const;
   [[nodiscard]] std::size_t cell_z(double z) const;
   std::vector<Tri> tris_;
