@@ -1,4 +1,5 @@
-// nhmd insert TARGET TOOL -o OUT [--report FILE.json] [--extra-layers N] [--room-rounds N] [--threads N] [--quiet]:
+// nhmd insert TARGET TOOL -o OUT [--report FILE.json] [--extra-layers N] [--room-rounds N] [--threads N] [--quiet]
+// [--trust-inputs]: both inputs are checked first (check/input_check.hpp; invalid: exit 2);
 // the insertion pipeline of insert/insert.hpp for line and surface targets. A failed
 // self-check writes no mesh: it prints the evidence, writes the report, and exits 1.
 #include <fmt/format.h>
@@ -23,6 +24,7 @@ struct InsertArgs {
   int room_rounds = insert::InsertOptions{}.room_rounds;
   unsigned threads = 1;
   bool quiet = false;
+  bool trust_inputs = false;
 };
 
 nlohmann::json per_type(const std::array<std::size_t, 7>& n) {
@@ -91,6 +93,9 @@ Command add_insert(CLI::App& root) {
                                            "the output does not depend on it")
       ->check(CLI::Range(0u, 1024u));
   app->add_flag("--quiet", a->quiet, "No progress messages on stderr");
+  app->add_flag("--trust-inputs", a->trust_inputs,
+                "Skip the check of both inputs (valid cells, a conforming tool with a closed, oriented, "
+                "non-self-intersecting surface, non-overlapping target cells) for inputs checked already");
   return {app, [a]() {
             using clock = std::chrono::steady_clock;
             const auto start = clock::now();
@@ -108,6 +113,7 @@ Command add_insert(CLI::App& root) {
             options.extra_layers = a->extra_layers;
             options.room_rounds = a->room_rounds;
             options.threads = a->threads;
+            options.trust_inputs = a->trust_inputs;
             options.progress = progress;
             const insert::InsertResult result = insert::insert_mesh(target, tool, options, a->target, a->tool);
             double write_s = 0;

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <set>
 
+#include "check/input_check.hpp"
 #include "insert/connect_lines.hpp"
 #include "insert/connect_surface.hpp"
 #include "insert/detect.hpp"
@@ -132,6 +133,10 @@ InsertResult insert_mesh(const MeshArrays& target, const MeshArrays& tool, const
   r.target_cells = target.count_by_type();
   r.tool_cells = tool.count_by_type();
   Phases phases(r, options);
+  if (!options.trust_inputs) {
+    phases.start("input check");
+    check::require_valid_inputs(target, tool, target_name, tool_name);
+  }
 
   phases.start("tool surface");
   const ToolSurface surface = build_tool_surface(tool, tool_name);

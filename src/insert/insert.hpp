@@ -19,6 +19,8 @@ struct InsertOptions {
   /// surface connection found no valid filler (0: the paper's connection only, failures reported).
   int room_rounds = 32;
   unsigned threads = 1;  // for the inside classification only; the output does not depend on it
+  /// Skip the input check (check/input_check.hpp) for inputs checked already.
+  bool trust_inputs = false;
   /// Called at the start of each phase with its name (for progress output); may be empty.
   std::function<void(std::string_view)> progress;
 };
@@ -51,7 +53,8 @@ struct InsertResult {
   InsertReport report;
 };
 
-/// Inserts `tool` into `target`. Throws InputError (naming `tool_name`) if the tool has no
+/// Inserts `tool` into `target`. Throws InputError (naming the file, the cells and what is
+/// wrong) if an input fails the input check (unless options.trust_inputs) or the tool has no
 /// closed, consistently oriented surface, UsageError for a volume target. A failed self-check
 /// is not an exception: it is in report.failures (and the mesh is then not a result).
 /// Output cells: the tool's cells in order (origin tool), the kept target cells in order

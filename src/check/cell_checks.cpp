@@ -1,0 +1,104 @@
+#include "check/cell_checks.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "geometry/cell_validity.hpp"
+#include "geometry/intersect.hpp"
+
+namespace nhmd::check {
+
+namespace {
+
+// A cell is, by the overlap oracle's rule (reference/overlap.hpp, restated), the cone of its
+// faces (quads split on the diagonal through the smallest node id) from the centroid of its
+// nodes (summed in node order, then divided). Every cone tet must be positive: an inverted
+// one is a face seen from behind, and that cone pokes out of the cell into what lies there.
+void check_star_shaped(CellType t, std::span<const index_t> nodes, std::span<const geo::Vec3> p, index_t id,
+                       InputCheck& out) {
+  if (t == CellType::tetrahedron) return;  // the cone is the tet itself
+  double g[3] = {0, 0, 0};
+  for (const auto& q : p)
+    for (int k = 0; k < 3; ++k) g[k] += q[k];
+  for (double& x : g) x /= static_cast<double>(p.size());
+  const geo::Point3 apex{g[0], g[1], g[2]};
+  const auto& d = descriptor(t);
+  for (int f = 0; f < d.num_faces; ++f) {
+    const auto& lf = d.faces[f];
+    auto inverted = [&](int a, int b, int c) { return geo::orient3d(p[a], p[b], p[c], apex) > 0; };
+    bool bad = false;
+    if (lf.size == 3) {
+      bad = inverted(lf.nodes[0], lf.nodes[1], lf.nodes[2]);
+    } else {
+      int k = 0;
+      for (int i = 1; i < 4; ++i)
+        if (nodes[lf.nodes[i]] < nodes[lf.nodes[k]]) k = i;
+      const int a = lf.nodes[k], b = lf.nodes[(k + 1) % 4], c = lf.nodes[(k + 2) % 4], e = lf.nodes[(k + 3) % 4];
+      bad = inverted(a, b, c) || inverted(a, c, e);
+    }
+    if (bad) {
+      out.add({ProblemKind::cell_not_star_shaped, {id},
+               fmt::format("{}: its centroid sees local face {} from behind (an inverted cone tet): the cell "
+                           "reaches beyond that face",
+                           name(t), f)});
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+void check_cells(const MeshArrays& m, InputCheck& out) {
+  std::array<geo::Vec3, 8> p{};
+  for (std::size_t c = 0; c < m.num_cells(); ++c) {
+    const CellType t = m.cell_types[c];
+    const auto nodes = m.cell(c);
+    const index_t id = static_cast<index_t>(c);
+    bool repeated = false;
+    for (std::size_t i = 0; i < nodes.size() && !repeated; ++i)
+      for (std::size_t j = i + 1; j < nodes.size(); ++j) repeated = repeated || nodes[i] == nodes[j];
+    if (repeated) {
+      out.add({ProblemKind::repeated_node, {id}, fmt::format("{} lists a node id twice", name(t))});
+      continue;
+    }
+    for (std::size_t i = 0; i < nodes.size(); ++i) p[i] = m.points[nodes[i]];
+    const std::span<const geo::Vec3> pts(p.data(), nodes.size());
+    switch (dimension(t)) {
+      case 3: {
+        if (geo::corner_validity(t, pts) == geo::CellValidity::valid) {
+          check_star_shaped(t, nodes, pts, id, out);
+          break;
+        }
+        std::array<int, 8> s{};
+        const int n = geo::corner_signs(t, pts, s);
+        std::string which;
+        for (int k = 0; k < n; ++k)
+          if (s[k] <= 0) which += fmt::format("{}{} ({})", which.empty() ? "" : ", ", k, s[k] < 0 ? "inverted" : "flat");
+        out.add({ProblemKind::invalid_cell, {id},
+                 fmt::format("{} is not valid: corner tet at local node {} not positive", name(t), which)});
+        break;
+      }
+      case 2: {
+        bool flat = false;
+        const std::size_t k = nodes.size();
+        int corner = -1;
+        for (std::size_t i = 0; i < k && !flat; ++i)
+          if (geo::collinear(p[(i + k - 1) % k], p[i], p[(i + 1) % k])) {
+            flat = true;
+            corner = static_cast<int>(i);
+          }
+        if (flat)
+          out.add({ProblemKind::degenerate_cell, {id},
+                   fmt::format("{} is degenerate: collinear corners at local node {}", name(t), corner)});
+        break;
+      }
+      case 1:
+        if (p[0] == p[1]) out.add({ProblemKind::degenerate_cell, {id}, "line has zero length"});
+        break;
+      default: break;
+    }
+  }
+}
+
+}  // namespace nhmd::check

@@ -1,0 +1,72 @@
+// The input check that `nhmd insert` runs before it works (issue 11): an insertion keeps the
+// tool bit for bit, so an invalid tool can only give an invalid output, and a target that is
+// already broken gives an output the oracles reject. Fast, exact, src/ only (the oracles of
+// reference/ judge it in the tests). What each input must satisfy (README "nhmd insert"):
+//   both   every cell has distinct node ids; 3D cells are valid (corner rule,
+//          geometry/cell_validity.hpp); 2D cells and lines are not degenerate (cell_checks.hpp)
+//   tool   faces of its 3D cells conform (volume_conformity.hpp); its closed surface (the
+//          boundary of its 3D cells, else its 2D cells) is closed and consistently oriented
+//          (insert/tool_surface.hpp, reused) and does not intersect itself (self_overlap.hpp);
+//          a volume tool covers each point near its boundary once (tool_coverage.hpp)
+//   target its 2D cells and lines do not overlap each other (self_overlap.hpp)
+// Cells are named by their 0-based position in the file's cell order (the readers keep no
+// file ids yet, issue 17); the message says so.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mesh/index.hpp"
+#include "mesh/mesh_arrays.hpp"
+
+namespace nhmd::check {
+
+enum class ProblemKind : std::uint8_t {
+  repeated_node,                // a cell lists one node id twice
+  invalid_cell,                 // a 3D cell with a corner tet that is not positive
+  undecided_cell,               // whole-cell validity could not decide (treated as invalid)
+  degenerate_cell,              // a 2D cell with collinear corners, a zero-length line
+  cell_not_star_shaped,         // a 3D cell whose cone from its centroid has an inverted tet
+  face_shared_by_more_than_two, // a face of 3D cells matched by three or more cells
+  face_same_orientation,        // two 3D cells on the same side of their common face
+  quad_met_by_triangles,        // a quad face whose node set is covered by triangle faces
+  cells_fold_over_face,         // two cells whose cones over their common face overlap
+  surface_open,                 // the tool's surface has edges used an odd number of times
+  surface_misoriented,          // ... or used more often in one direction than the other
+  surface_self_intersection,    // two triangles of the tool's surface meet beyond shared nodes
+  tool_covered_twice,           // a point inside a tool cell is covered by another part too
+  cells_overlap,                // two target 2D/1D cells meet beyond their shared nodes
+};
+
+[[nodiscard]] std::string_view to_string(ProblemKind k);
+
+struct InputProblem {
+  ProblemKind kind{};
+  std::vector<index_t> cells;  // 0-based positions in the input's cell order
+  std::string detail;          // what is wrong, with local indices or coordinates
+};
+
+struct InputCheck {
+  std::string source;  // the file name (or "target"/"tool")
+  std::vector<InputProblem> problems;  // the first kMaxStored of them, in check order
+  std::size_t total = 0;               // all problems found
+  [[nodiscard]] bool ok() const { return total == 0; }
+  /// Records p (keeps at most kMaxStored).
+  void add(InputProblem p);
+  static constexpr std::size_t kMaxStored = 1000;
+};
+
+/// One line per stored problem, at most `max_lines`, then "... and N more".
+[[nodiscard]] std::string describe(const InputCheck& c, std::size_t max_lines = 10);
+
+/// The checks of one input in its role (the header's list).
+[[nodiscard]] InputCheck check_target(const MeshArrays& target, const std::string& source);
+[[nodiscard]] InputCheck check_tool(const MeshArrays& tool, const std::string& source);
+
+/// check_target and check_tool; throws InputError naming the file, the cells and what is wrong
+/// (the tool's problems first when both fail). The arrays must be consistent (validate_arrays).
+void require_valid_inputs(const MeshArrays& target, const MeshArrays& tool, const std::string& target_name,
+                          const std::string& tool_name);
+
+}  // namespace nhmd::check

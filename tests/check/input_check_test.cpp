@@ -1,0 +1,259 @@
+// The input check of `nhmd insert` (src/check): each rule refuses the broken input it is about,
+// names the cell by its 0-based position, and passes the valid inputs of the paper's cases;
+// the CLI exits 2 naming the file and writes nothing, and --trust-inputs skips the check.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "check/input_check.hpp"
+#include "generators/box.hpp"
+#include "generators/catalog.hpp"
+#include "geometry/cell_validity.hpp"
+#include "io/mesh_io.hpp"
+#include "mesh/error.hpp"
+
+namespace nhmd::check {
+namespace {
+
+namespace fs = std::filesystem;
+
+MeshArrays hex_block(std::array<double, 3> lo, std::array<double, 3> hi, std::array<int, 3> cells) {
+  gen::BoxSpec s;
+  s.lo = lo;
+  s.hi = hi;
+  s.cells = cells;
+  return gen::hex_box(s);
+}
+
+// `b` appended to `a` (nodes renumbered): two parts of one mesh.
+MeshArrays merged(const MeshArrays& a, const MeshArrays& b) {
+  MeshArrays m = a;
+  const index_t off = static_cast<index_t>(a.num_points());
+  m.points.insert(m.points.end(), b.points.begin(), b.points.end());
+  std::vector<index_t> n;
+  for (std::size_t c = 0; c < b.num_cells(); ++c) {
+    n.clear();
+    for (index_t v : b.cell(c)) n.push_back(v + off);
+    m.add_cell(b.cell_types[c], n);
+  }
+  m.cell_data.clear();
+  return m;
+}
+
+MeshArrays quad_plane(int n) {
+  MeshArrays m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.points.push_back({double(i) / n, double(j) / n, 0.5});
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const index_t a = static_cast<index_t>(i + (n + 1) * j);
+      m.add_cell(CellType::quadrilateral, {a, a + 1, a + 1 + static_cast<index_t>(n + 1), a + static_cast<index_t>(n + 1)});
+    }
+  return m;
+}
+
+bool has(const InputCheck& c, ProblemKind k, std::vector<index_t> cells = {}) {
+  return std::any_of(c.problems.begin(), c.problems.end(), [&](const InputProblem& p) {
+    if (p.kind != k) return false;
+    for (index_t id : cells)
+      if (std::find(p.cells.begin(), p.cells.end(), id) == p.cells.end()) return false;
+    return true;
+  });
+}
+
+TEST(CornerValidity, UnitCellsArePositiveAndMirroredOnesInverted) {
+  for (CellType t : {CellType::hexahedron, CellType::prism, CellType::pyramid, CellType::tetrahedron}) {
+    const auto& d = descriptor(t);
+    // The reference cells of cell_type.hpp (node order pinned by tests/mesh/cell_table_test).
+    std::vector<geo::Vec3> p;
+    switch (t) {
+      case CellType::hexahedron: p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}; break;
+      case CellType::prism: p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}}; break;
+      case CellType::pyramid: p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}}; break;
+      default: p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}; break;
+    }
+    ASSERT_EQ(p.size(), d.num_nodes);
+    EXPECT_EQ(geo::corner_validity(t, p), geo::CellValidity::valid) << d.name;
+    for (auto& q : p) q[2] = -q[2];  // mirrored: every corner inverted
+    EXPECT_EQ(geo::corner_validity(t, p), geo::CellValidity::invalid) << d.name;
+  }
+}
+
+TEST(InputCheck, ThePapersCasesPass) {
+  for (const char* kind : {"paper-fig6", "paper-fig7", "paper-fig13"}) {
+    gen::Params p;
+    p.seed = 1;
+    const gen::Generated g = gen::generate(*gen::find_kind(kind), p);
+    const InputCheck t = check_tool(*g.tool, "tool");
+    const InputCheck s = check_target(g.mesh, "target");
+    EXPECT_TRUE(t.ok()) << kind << "\n" << describe(t);
+    EXPECT_TRUE(s.ok()) << kind << "\n" << describe(s);
+  }
+}
+
+TEST(InputCheck, InvertedHexIsNamed) {
+  MeshArrays tool = hex_block({0, 0, 0}, {1, 1, 1}, {2, 2, 2});
+  // Cell 5: swap its bottom and top faces (mirrored node order, every corner inverted).
+  const index_t b = tool.offsets[5];
+  for (int k = 0; k < 4; ++k) std::swap(tool.connectivity[b + k], tool.connectivity[b + 4 + k]);
+  const InputCheck c = check_tool(tool, "tool.vtk");
+  EXPECT_TRUE(has(c, ProblemKind::invalid_cell, {5})) << describe(c);
+}
+
+TEST(InputCheck, NodeMovedThroughAFaceFoldsTheTool) {
+  MeshArrays tool = hex_block({0, 0, 0}, {1, 1, 1}, {3, 3, 3});
+  // The interior node (1,1,1) of the 4^3 grid moved across the hexes around it.
+  const index_t v = 1 + 4 * (1 + 4 * 1);
+  tool.points[v] = {0.7, 0.7, 0.7};
+  const InputCheck c = check_tool(tool, "tool");
+  EXPECT_TRUE(has(c, ProblemKind::invalid_cell)) << describe(c);
+}
+
+TEST(InputCheck, TwoOverlappingBlocksAreRefused) {
+  const MeshArrays tool = merged(hex_block({0, 0, 0}, {1, 1, 1}, {2, 2, 2}), hex_block({0.6, 0.6, 0.6}, {1.6, 1.6, 1.6}, {2, 2, 2}));
+  const InputCheck c = check_tool(tool, "tool");
+  EXPECT_TRUE(has(c, ProblemKind::surface_self_intersection)) << describe(c);
+}
+
+TEST(InputCheck, ABlockInsideAnotherIsCoveredTwice) {
+  // No surface crossing: the small block's boundary lies inside the big one (winding 2).
+  const MeshArrays tool = merged(hex_block({0, 0, 0}, {1, 1, 1}, {2, 2, 2}), hex_block({0.3, 0.3, 0.3}, {0.45, 0.45, 0.45}, {1, 1, 1}));
+  const InputCheck c = check_tool(tool, "tool");
+  EXPECT_TRUE(has(c, ProblemKind::tool_covered_twice, {8})) << describe(c);
+}
+
+TEST(InputCheck, DuplicatedCellIsRefused) {
+  MeshArrays tool = hex_block({0, 0, 0}, {1, 1, 1}, {2, 2, 2});
+  const auto n = tool.cell(3);
+  const std::vector<index_t> copy(n.begin(), n.end());
+  tool.add_cell(CellType::hexahedron, copy);
+  const InputCheck c = check_tool(tool, "tool");
+  EXPECT_TRUE(has(c, ProblemKind::face_same_orientation, {3, 8}) || has(c, ProblemKind::face_shared_by_more_than_two, {3, 8}))
+      << describe(c);
+}
+
+TEST(InputCheck, HangingNodeIsRefused) {
+  // One hex of size 2 beside four of size 1 sharing its face plane x = 1: a hanging node at
+  // (1, 1, 1) on the big hex's face.
+  MeshArrays tool = hex_block({0, 0, 0}, {1, 2, 2}, {1, 1, 1});
+  tool = merged(tool, hex_block({1, 0, 0}, {2, 2, 2}, {1, 2, 2}));
+  const InputCheck c = check_tool(tool, "tool");
+  EXPECT_TRUE(has(c, ProblemKind::surface_self_intersection)) << describe(c);
+}
+
+TEST(InputCheck, QuadMetByTrianglesIsRefused) {
+  // A hex and two tets on its face x = 1 (its two triangles along one diagonal): the quad is
+  // matched by the wrong node set.
+  MeshArrays tool = hex_block({0, 0, 0}, {1, 1, 1}, {1, 1, 1});
+  // hex face x = 1: nodes 1 (1,0,0), 3 (1,1,0), 7 (1,1,1), 5 (1,0,1) (generators/box.hpp).
+  tool.points.push_back({2, 0.5, 0.5});  // 8
+  tool.add_cell(CellType::tetrahedron, {1, 3, 7, 8});
+  tool.add_cell(CellType::tetrahedron, {1, 7, 5, 8});
+  const InputCheck c = check_tool(tool, "tool");
+  EXPECT_TRUE(has(c, ProblemKind::quad_met_by_triangles, {0})) << describe(c);
+}
+
+TEST(InputCheck, FacesSeenFromBehindAreNotStarShaped) {
+  MeshArrays tool = hex_block({0, 0, 0}, {1, 1, 1}, {1, 1, 1});
+  // Corner 6 pulled far inwards past the centroid's view of the top face, keeping the corner
+  // tets positive.
+  tool.points[6] = {0.55, 0.55, 0.6};
+  const InputCheck c = check_tool(tool, "tool");
+  const bool corners_ok = !has(c, ProblemKind::invalid_cell);
+  if (corners_ok) EXPECT_TRUE(has(c, ProblemKind::cell_not_star_shaped, {0})) << describe(c);
+  else EXPECT_TRUE(has(c, ProblemKind::invalid_cell, {0}));
+}
+
+TEST(InputCheck, OverlappingTargetQuadsAreNamed) {
+  MeshArrays target = quad_plane(4);
+  // Node (2,2) moved over its neighbour (3,2) and beyond: quads fold over each other.
+  target.points[2 + 5 * 2] = {0.9, 0.5, 0.5};
+  const InputCheck c = check_target(target, "target");
+  EXPECT_TRUE(has(c, ProblemKind::cells_overlap)) << describe(c);
+  EXPECT_TRUE(check_target(quad_plane(4), "target").ok());
+}
+
+TEST(InputCheck, DegenerateTargetCellsAreNamed) {
+  MeshArrays target = quad_plane(2);
+  target.points.push_back({2, 2, 2});
+  target.add_cell(CellType::line, {9, 9});
+  target.add_cell(CellType::triangle, {0, 1, 2});  // collinear nodes (0,0) (0.5,0) (1,0)
+  const InputCheck c = check_target(target, "target");
+  EXPECT_TRUE(has(c, ProblemKind::repeated_node, {4})) << describe(c);
+  target.connectivity.pop_back();
+  target.connectivity.pop_back();
+  target.connectivity.pop_back();
+  target.offsets.pop_back();
+  target.cell_types.pop_back();
+  target.connectivity.back() = 0;  // line 9-0: not degenerate
+  target.add_cell(CellType::triangle, {0, 1, 2});
+  const InputCheck d = check_target(target, "target");
+  EXPECT_TRUE(has(d, ProblemKind::degenerate_cell, {5})) << describe(d);
+}
+
+// --- the CLI ---------------------------------------------------------------------------------
+
+struct Dir {
+  fs::path path;
+  Dir() {
+    std::random_device rd;
+    path = fs::temp_directory_path() / ("nhmd_input_check_" + std::to_string(rd()) + std::to_string(rd()));
+    fs::create_directories(path);
+  }
+  ~Dir() { fs::remove_all(path); }
+  [[nodiscard]] std::string operator/(const std::string& f) const { return (path / f).string(); }
+};
+
+int run(const std::string& args, const Dir& d, std::string& err) {
+  const std::string e = d / "stderr.txt";
+  const int rc = std::system((std::string(NHMD_CLI) + " " + args + " 2> " + e).c_str());
+  std::ifstream in(e);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  err = ss.str();
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+TEST(InputCheckCli, InvalidToolExits2NamingFileAndCellAndWritesNothing) {
+  const Dir d;
+  MeshArrays tool = hex_block({0.3, 0.3, 0.2}, {0.7, 0.7, 0.8}, {2, 2, 2});
+  const index_t b = tool.offsets[5];
+  for (int k = 0; k < 4; ++k) std::swap(tool.connectivity[b + k], tool.connectivity[b + 4 + k]);
+  io::write_mesh(d / "plane.vtk", quad_plane(8));
+  io::write_mesh(d / "tool.vtk", tool);
+  std::string err;
+  EXPECT_EQ(run(fmt::format("insert {} {} -o {} --report {}", d / "plane.vtk", d / "tool.vtk", d / "o.vtk", d / "r.json"), d, err), 2);
+  EXPECT_NE(err.find(d / "tool.vtk"), std::string::npos) << err;
+  EXPECT_NE(err.find("invalid_cell: cell 5"), std::string::npos) << err;
+  EXPECT_NE(err.find("0-based"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(d / "o.vtk"));
+  EXPECT_FALSE(fs::exists(d / "r.json"));
+}
+
+TEST(InputCheckCli, TrustInputsSkipsTheCheck) {
+  const Dir d;
+  MeshArrays target = quad_plane(8);
+  target.points[1] = {0.3, 0.06, 0.5};  // a node of the first quads moved over its neighbour: overlap far from the tool
+  io::write_mesh(d / "plane.vtk", target);
+  io::write_mesh(d / "tool.vtk", hex_block({0.3, 0.3, 0.2}, {0.7, 0.7, 0.8}, {2, 2, 2}));
+  std::string err;
+  const std::string args = fmt::format("insert {} {} -o {} --report {}", d / "plane.vtk", d / "tool.vtk", d / "o.vtk", d / "r.json");
+  EXPECT_EQ(run(args, d, err), 2);
+  EXPECT_NE(err.find("the target is not a valid input"), std::string::npos) << err;
+  EXPECT_NE(err.find("cells_overlap"), std::string::npos) << err;
+  EXPECT_EQ(run(args + " --trust-inputs", d, err), 0) << err;  // the overlap is far from the tool
+  std::ifstream in(d / "r.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_EQ(ss.str().find("input check"), std::string::npos);  // no such phase when skipped
+}
+
+}  // namespace
+}  // namespace nhmd::check
