@@ -16,8 +16,10 @@ endif()
 # parses the surface formats itself and OpenMesh is the independent reader in the tests.
 target_link_libraries(nhmd_core PUBLIC fmt::fmt PRIVATE ZLIB::ZLIB)
 # GMP rationals: the exact fallback of the geometric predicates (src/geometry/predicates.cpp).
+# GMP's C++ integers: the exact path of whole-cell validity (src/geometry/cell_validity.cpp).
 find_library(NHMD_GMP_LIB gmp REQUIRED)
-target_link_libraries(nhmd_core PRIVATE ${NHMD_GMP_LIB})
+find_library(NHMD_GMPXX_LIB gmpxx REQUIRED)
+target_link_libraries(nhmd_core PRIVATE ${NHMD_GMPXX_LIB} ${NHMD_GMP_LIB})
 
 # The rule that keeps the oracles independent: fail the configure if core links them.
 get_target_property(_nhmd_core_libs nhmd_core LINK_LIBRARIES)
