@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "check/corner_tets.hpp"
 #include "geometry/cell_validity.hpp"
 #include "geometry/intersect.hpp"
 
@@ -66,17 +67,29 @@ void check_cells(const MeshArrays& m, InputCheck& out) {
     const std::span<const geo::Vec3> pts(p.data(), nodes.size());
     switch (dimension(t)) {
       case 3: {
-        if (geo::corner_validity(t, pts) == geo::CellValidity::valid) {
+        const geo::CellValidity v = geo::whole_cell_validity(t, pts);
+        if (v == geo::CellValidity::valid) {
           check_star_shaped(t, nodes, pts, id, out);
           break;
         }
         std::array<int, 8> s{};
-        const int n = geo::corner_signs(t, pts, s);
+        const int n = corner_signs(t, pts, s);
         std::string which;
         for (int k = 0; k < n; ++k)
-          if (s[k] <= 0) which += fmt::format("{}{} ({})", which.empty() ? "" : ", ", k, s[k] < 0 ? "inverted" : "flat");
-        out.add({ProblemKind::invalid_cell, {id},
-                 fmt::format("{} is not valid: corner tet at local node {} not positive", name(t), which)});
+          if (s[k] <= 0) which += fmt::format("{}{} ({})", which.empty() ? "" : ", ", corner_tets(t)[k][0], s[k] < 0 ? "inverted" : "flat");
+        if (v == geo::CellValidity::undecided)
+          out.add({ProblemKind::undecided_cell, {id},
+                   fmt::format("{}: whole-cell validity is undecided (its Jacobian determinant comes within the "
+                               "subdivision limit of 0 inside); treated as invalid",
+                               name(t))});
+        else if (!which.empty())
+          out.add({ProblemKind::invalid_cell, {id},
+                   fmt::format("{} is not valid: corner tet at local node {} not positive", name(t), which)});
+        else
+          out.add({ProblemKind::invalid_cell, {id},
+                   fmt::format("{} is not valid: its corners are positive but its Jacobian determinant is negative "
+                               "inside (it folds)",
+                               name(t))});
         break;
       }
       case 2: {

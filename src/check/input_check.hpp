@@ -2,8 +2,8 @@
 // tool bit for bit, so an invalid tool can only give an invalid output, and a target that is
 // already broken gives an output the oracles reject. Fast, exact, src/ only (the oracles of
 // reference/ judge it in the tests). What each input must satisfy (README "nhmd insert"):
-//   both   every cell has distinct node ids; 3D cells are valid (corner rule,
-//          geometry/cell_validity.hpp); 2D cells and lines are not degenerate (cell_checks.hpp)
+//   both   every cell has distinct node ids; 3D cells are valid over the whole
+//          cell (geometry/cell_validity.hpp); 2D cells and lines are not degenerate (cell_checks.hpp)
 //   tool   faces of its 3D cells conform (volume_conformity.hpp); its closed surface (the
 //          boundary of its 3D cells, else its 2D cells) is closed and consistently oriented
 //          (insert/tool_surface.hpp, reused) and does not intersect itself (self_overlap.hpp);
@@ -24,7 +24,7 @@ namespace nhmd::check {
 
 enum class ProblemKind : std::uint8_t {
   repeated_node,                // a cell lists one node id twice
-  invalid_cell,                 // a 3D cell with a corner tet that is not positive
+  invalid_cell,                 // a 3D cell whose Jacobian determinant is not positive everywhere
   undecided_cell,               // whole-cell validity could not decide (treated as invalid)
   degenerate_cell,              // a 2D cell with collinear corners, a zero-length line
   cell_not_star_shaped,         // a 3D cell whose cone from its centroid has an inverted tet

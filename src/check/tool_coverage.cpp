@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "geometry/cell_validity.hpp"
+#include "check/corner_tets.hpp"
 #include "geometry/predicates.hpp"
 #include "insert/inside.hpp"
 
@@ -24,7 +24,7 @@ void check_tool_coverage(const MeshArrays& tool, const insert::ToolSurface& surf
     bool any_inside = false, decided = false;
     insert::Side s = insert::Side::outside;
     geo::Point3 q{};
-    for (const auto& ct : geo::detail::corner_tets(type)) {
+    for (const auto& ct : corner_tets(type)) {
       const geo::Point3& p0 = tool.points[nodes[ct[0]]];
       const geo::Point3& p1 = tool.points[nodes[ct[1]]];
       const geo::Point3& p2 = tool.points[nodes[ct[2]]];

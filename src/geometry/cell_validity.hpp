@@ -1,14 +1,27 @@
-// Validity of one 3D cell from its node coordinates (nhmd's node order, cell_type.hpp).
-// corner_validity: Verdict's rule, decided exactly: every corner tet (a corner and its three
-// edge neighbours; for the pyramid the four base corners with the apex) must be positive.
-// PLACEHOLDER: whole_cell_validity (the Jacobian determinant positive over the whole cell,
-// issue 12) lands with the `validity` branch; until then callers use corner_validity.
+// Whole-cell validity of linear 3D cells: is the Jacobian determinant of the cell's map from
+// its reference cell positive everywhere, not only at the corners? For a tet the determinant
+// is one constant (its orientation). For a hexahedron it is a tri-quadratic polynomial, for a
+// prism linear on the triangle times quadratic along the height, for a pyramid (Gmsh's and
+// Johnen-Remacle-Geuzaine's rational form, where it does not depend on the height) a
+// bi-quadratic polynomial on the base square. Its Bezier (Bernstein) coefficients bound it:
+// all positive -> valid; a corner coefficient (the value at a corner) <= 0 -> invalid;
+// otherwise subdivide (de Casteljau at 1/2) and look again, up to kMaxSubdivisionDepth.
+//
+// Arithmetic: the corners by the exact orient3d of predicates.hpp; the coefficients and the
+// subdivision first in floating point with a proved error bound per coefficient (valid for
+// coordinates of magnitude 0 or in [2^-200, 2^200], where nothing can underflow or overflow),
+// and where that does not decide, exactly in GMP integers (every double is an integer times a
+// power of two). The prism is then decided in closed form (three quadratics in Bernstein form),
+// the hexahedron and the pyramid by exact subdivision. Still undecided at the depth limit (the
+// determinant touches 0 inside, or comes within 2^-depth of it) -> `undecided`: callers that
+// need a yes/no (the insertion's guard) treat it as invalid.
+//
+// This file knows nhmd's node order (Gmsh's; see mesh/cell_type.hpp) through the reference
+// coordinates of each node; tests/geometry/cell_validity_test.cpp pins it on the unit cells.
 #pragma once
-#include <array>
 #include <cstdint>
 #include <span>
 
-#include "geometry/predicates.hpp"
 #include "geometry/vec3.hpp"
 #include "mesh/cell_type.hpp"
 
@@ -16,47 +29,28 @@ namespace nhmd::geo {
 
 enum class CellValidity : std::uint8_t { valid, invalid, undecided };
 
-namespace detail {
-// Corner tets (c; a, b, d): det(a - c, b - c, d - c) > 0 for a positive cell, i.e.
-// orient3d(c, a, b, d) = +1 (predicates.hpp's convention).
-inline constexpr std::array<std::uint8_t, 4> kHexCorners[] = {{0, 1, 3, 4}, {1, 2, 0, 5}, {2, 3, 1, 6},
-                                                              {3, 0, 2, 7}, {4, 7, 5, 0}, {5, 4, 6, 1},
-                                                              {6, 5, 7, 2}, {7, 6, 4, 3}};
-inline constexpr std::array<std::uint8_t, 4> kPrismCorners[] = {{0, 1, 2, 3}, {1, 2, 0, 4}, {2, 0, 1, 5},
-                                                                {3, 5, 4, 0}, {4, 3, 5, 1}, {5, 4, 3, 2}};
-inline constexpr std::array<std::uint8_t, 4> kPyramidCorners[] = {{0, 1, 3, 4}, {1, 2, 0, 4}, {2, 3, 1, 4},
-                                                                  {3, 0, 2, 4}};
-inline constexpr std::array<std::uint8_t, 4> kTetCorners[] = {{0, 1, 2, 3}};
+/// Largest number of bisections of the parameter box along one path of the subdivision
+/// (sub-boxes of side 2^-8 of the reference cell), and the most sub-boxes looked at per cell;
+/// past either the verdict is `undecided`.
+inline constexpr int kMaxSubdivisionDepth = 8;
+inline constexpr int kMaxSubdivisionBoxes = 4096;
 
-[[nodiscard]] inline std::span<const std::array<std::uint8_t, 4>> corner_tets(CellType t) {
-  switch (t) {
-    case CellType::hexahedron: return kHexCorners;
-    case CellType::prism: return kPrismCorners;
-    case CellType::pyramid: return kPyramidCorners;
-    case CellType::tetrahedron: return kTetCorners;
-    default: return {};
-  }
-}
-}  // namespace detail
+/// Whole-cell validity of a linear 3D cell in nhmd's node order (Gmsh's; see
+/// src/mesh/cell_type.hpp): the Jacobian determinant positive over the whole cell.
+/// nodes.size() == num_nodes(type), finite coordinates; type must be 3D (else
+/// std::invalid_argument). A zero anywhere (a flat corner, a flat tet, a pyramid with its apex
+/// in its base plane) is never `valid`.
+[[nodiscard]] CellValidity whole_cell_validity(CellType type, std::span<const Vec3> nodes);
 
-/// Exact orientation of each corner tet of a 3D cell, in the order of the tables above (one
-/// for a tet). `p` holds the cell's num_nodes(t) points. Not for 2D/1D cells (empty result).
-/// Returns how many corners were written to `signs` (at most 8).
-[[nodiscard]] inline int corner_signs(CellType t, std::span<const Vec3> p, std::array<int, 8>& signs) {
-  const auto corners = detail::corner_tets(t);
-  int k = 0;
-  for (const auto& c : corners) signs[k++] = orient3d(p[c[0]], p[c[1]], p[c[2]], p[c[3]]);
-  return k;
-}
+/// Verdict's rule: every corner tet positive (kept for `--validity corners`). Exact; never
+/// `undecided`. Same preconditions.
+[[nodiscard]] CellValidity corner_validity(CellType type, std::span<const Vec3> nodes);
 
-/// Verdict's corner rule, exact: valid iff every corner tet is positive (a tet: its one sign).
-/// Never `undecided`. 2D and 1D cells are `valid` (this is about 3D cells only).
-[[nodiscard]] inline CellValidity corner_validity(CellType t, std::span<const Vec3> p) {
-  std::array<int, 8> s{};
-  const int n = corner_signs(t, p, s);
-  for (int i = 0; i < n; ++i)
-    if (s[i] <= 0) return CellValidity::invalid;
-  return CellValidity::valid;
-}
+/// A bound on the scaled Jacobian over the whole cell in Gmsh's minJ/maxJ sense: a lower bound
+/// of min J divided by an upper bound of max J (both from Bezier coefficients, refined until
+/// the lower bound is within 1e-4 * maxJ of a value J actually takes, or the depth limit).
+/// 1 for an affine cell, <= 0 when the cell is invalid somewhere, -1 when J <= 0 everywhere.
+/// Floating point: a measure for reports, not a verdict (use whole_cell_validity for that).
+[[nodiscard]] double scaled_jacobian_bound(CellType type, std::span<const Vec3> nodes);
 
 }  // namespace nhmd::geo

@@ -15,7 +15,6 @@
 #include "check/input_check.hpp"
 #include "generators/box.hpp"
 #include "generators/catalog.hpp"
-#include "geometry/cell_validity.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/error.hpp"
 
@@ -66,24 +65,6 @@ bool has(const InputCheck& c, ProblemKind k, std::vector<index_t> cells = {}) {
       if (std::find(p.cells.begin(), p.cells.end(), id) == p.cells.end()) return false;
     return true;
   });
-}
-
-TEST(CornerValidity, UnitCellsArePositiveAndMirroredOnesInverted) {
-  for (CellType t : {CellType::hexahedron, CellType::prism, CellType::pyramid, CellType::tetrahedron}) {
-    const auto& d = descriptor(t);
-    // The reference cells of cell_type.hpp (node order pinned by tests/mesh/cell_table_test).
-    std::vector<geo::Vec3> p;
-    switch (t) {
-      case CellType::hexahedron: p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}}; break;
-      case CellType::prism: p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}}; break;
-      case CellType::pyramid: p = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}}; break;
-      default: p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}; break;
-    }
-    ASSERT_EQ(p.size(), d.num_nodes);
-    EXPECT_EQ(geo::corner_validity(t, p), geo::CellValidity::valid) << d.name;
-    for (auto& q : p) q[2] = -q[2];  // mirrored: every corner inverted
-    EXPECT_EQ(geo::corner_validity(t, p), geo::CellValidity::invalid) << d.name;
-  }
 }
 
 TEST(InputCheck, ThePapersCasesPass) {
