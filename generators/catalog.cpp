@@ -133,9 +133,20 @@ Generated make_paper_fig4(const Params& p) {
   s.radius = p.radius.value_or(0.35);
   return pair(hex_box(box_of(p, {16, 8, 8}, {0, -1, -1}, {4, 1, 1})), tri_submarine(s));
 }
+// --jitter J (fig6 only): every tool node moved by a seeded offset in [-J r, J r] per
+// coordinate (r the radius), so that its boundary quads are warped (the warped-quad rule,
+// issue 11); the line network is not jittered.
 Generated make_paper_fig6(const Params& p) {
-  return pair(line_network(box_of(p, {8, 8, 8}), p.spacing.value_or(2)),
-              hex_cylinder(cylinder_of(p, {0.5, 0.5, 0.2}, 2, 0.3, 0.6)));
+  Params q = p;
+  q.jitter.reset();
+  MeshArrays tool = hex_cylinder(cylinder_of(q, {0.5, 0.5, 0.2}, 2, 0.3, 0.6));
+  if (p.jitter && *p.jitter > 0) {
+    const double h = *p.jitter * p.radius.value_or(0.3);
+    Rng rng(mix64(p.seed ^ 0x6669673677617270ULL));
+    for (auto& x : tool.points)
+      for (double& c : x) c += rng.uniform(-h, h);
+  }
+  return pair(line_network(box_of(q, {8, 8, 8}), p.spacing.value_or(2)), std::move(tool));
 }
 Generated make_paper_fig7(const Params& p) {
   return pair(quad_cross(box_of(p, {8, 8, 8})), hex_cylinder(cylinder_of(p, {0.2, 0.5, 0.5}, 0, 0.2, 0.6)));
@@ -230,7 +241,7 @@ const Kind kKinds[] = {
     {"paper-fig11", Role::insertion_case, "tet sphere in a hex box (paper Fig. 11)", "--cells --radius --subdivisions", make_paper_fig11},
     {"paper-fig8", Role::insertion_case, "hex cylinder in a hex box (paper Fig. 8)", "--cells --radius --length --block --rings --layers", make_paper_fig8},
     {"paper-fig4", Role::insertion_case, "triangle submarine shell in a hex ocean (paper Figs. 4, 10, 14)", "--cells --radius --length", make_paper_fig4},
-    {"paper-fig6", Role::insertion_case, "hex cylinder in a line network (paper Fig. 6)", "--cells --spacing --radius", make_paper_fig6},
+    {"paper-fig6", Role::insertion_case, "hex cylinder in a line network (paper Fig. 6); --jitter J moves the tool's nodes by up to J radius (warped quads)", "--cells --spacing --radius --jitter", make_paper_fig6},
     {"paper-fig7", Role::insertion_case, "hex cylinder through two perpendicular quad planes (paper Fig. 7)", "--cells --radius --length", make_paper_fig7},
     {"paper-fig13", Role::insertion_case, "two hex stern tubes through a quad hull (paper Fig. 13)", "--radius --inner-radius --around --rings --layers", make_paper_fig13},
     {"case-grid-planes", Role::insertion_case, "tool nodes on the target's grid planes (+x rays hit tool vertices/edges, run in face planes)", "--cells", make_case_grid_planes},

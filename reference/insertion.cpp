@@ -11,6 +11,7 @@
 
 #include "reference/faces.hpp"
 #include "reference/inside.hpp"
+#include "reference/validity.hpp"
 #include "reference/origin.hpp"
 #include "reference/overlap.hpp"
 #include "reference/tetgen_wrap.hpp"
@@ -240,18 +241,46 @@ void check_line_ends(const MeshArrays& out, const MeshArrays& target, const Mesh
 }
 
 /// Guarantee 2, the overlap half: no output cell that is not a tool cell overlaps a tool cell
-/// (the overlap oracle's rule, overlap.hpp, for cells of every dimension).
-void check_tool_overlap(const MeshArrays& out, const std::vector<char>& is_tool, Verdict& v) {
+/// (the overlap oracle's rule, overlap.hpp, for cells of every dimension), nor reaches into the
+/// region between the two triangulations of a warped quad of the tool's surface (the
+/// warped-quad rule, inside.hpp: each sliver is tested as a tet of the tool's side).
+void check_tool_overlap(const MeshArrays& out, const std::vector<char>& is_tool, const Surface& tool_surface,
+                        Verdict& v) {
+  MeshArrays m;
+  const MeshArrays* tested = &out;
   std::vector<char> side(out.num_cells());
   for (std::size_t c = 0; c < out.num_cells(); ++c) side[c] = is_tool[c] ? 1 : 2;
-  for (const auto& [a, b] : overlapping_pairs(out, &side)) {
-    const std::size_t t = is_tool[a] ? a : b, o = is_tool[a] ? b : a;
+  if (!tool_surface.slivers.empty()) {
+    m.points = out.points;
+    m.cell_types = out.cell_types;
+    m.offsets = out.offsets;
+    m.connectivity = out.connectivity;
+    for (const Sliver& q : tool_surface.slivers) {
+      const index_t b = static_cast<index_t>(m.points.size());
+      for (const auto& p : q.p) m.points.push_back(p);
+      if (cgal_orientation(q.p[0], q.p[1], q.p[2], q.p[3]) > 0) m.add_cell(CellType::tetrahedron, {b, b + 1, b + 2, b + 3});
+      else m.add_cell(CellType::tetrahedron, {b, b + 2, b + 1, b + 3});
+      side.push_back(1);
+    }
+    tested = &m;
+  }
+  for (const auto& [a, b] : overlapping_pairs(*tested, &side)) {
+    const std::size_t t = side[a] == 1 ? a : b, o = side[a] == 1 ? b : a;
     Offender off;
     off.kind = "overlaps_tool";
-    off.cells = {static_cast<index_t>(o), static_cast<index_t>(t)};
+    off.cells = {static_cast<index_t>(o)};
     for (index_t n : out.cell(o)) off.points.push_back(out.points[n]);
-    off.detail = fmt::format("output {} {} (not a tool cell) overlaps tool {} {}", name(out.cell_types[o]), o,
-                             name(out.cell_types[t]), t);
+    if (t < out.num_cells()) {
+      off.cells.push_back(static_cast<index_t>(t));
+      off.detail = fmt::format("output {} {} (not a tool cell) overlaps tool {} {}", name(out.cell_types[o]), o,
+                               name(out.cell_types[t]), t);
+    } else {
+      const Sliver& q = tool_surface.slivers[t - out.num_cells()];
+      off.detail = fmt::format("output {} {} (not a tool cell) reaches between the two triangulations of the warped "
+                               "tool quad ({}, {}, {})-({}, {}, {})-({}, {}, {})-({}, {}, {}) (the warped-quad rule)",
+                               name(out.cell_types[o]), o, q.p[0][0], q.p[0][1], q.p[0][2], q.p[1][0], q.p[1][1],
+                               q.p[1][2], q.p[2][0], q.p[2][1], q.p[2][2], q.p[3][0], q.p[3][1], q.p[3][2]);
+    }
     v.add(std::move(off));
   }
 }
@@ -363,10 +392,10 @@ Verdict check_insertion(const MeshArrays& out, const MeshArrays& target, const M
   for (std::size_t i = 0; i < out.num_points(); ++i) out_node.emplace(out.points[i], static_cast<index_t>(i));
   std::vector<char> is_tool(out.num_cells(), 0);
   check_tool_kept(out, tool, v, out_node, is_tool);
-  check_tool_overlap(out, is_tool, v);
-
-  // Nodes strictly inside the tool.
   const Surface surface = tool_surface(tool);
+  check_tool_overlap(out, is_tool, surface, v);
+
+  // Nodes strictly inside the tool (by the warped-quad rule too).
   const CgalInside inside(surface);
   std::unordered_map<P, char, PointHash> tool_pts;
   for (const auto& p : tool.points) tool_pts.emplace(p, 1);

@@ -11,9 +11,11 @@ namespace nhmd::ref {
 
 /// Violation kinds: tool_cell_missing (no output cell with the same type and node coordinates,
 /// bit for bit, in the same order), node_inside_tool (an output node that is not a tool node
-/// lies strictly inside the tool surface, CGAL Side_of_triangle_mesh), overlaps_tool (an output
-/// cell that is not a tool cell overlaps one, by the overlap oracle's rule: relative interiors
-/// meet, any dimensions; tool cells are the output cells matched to S as above),
+/// lies strictly inside the tool surface, CGAL Side_of_triangle_mesh, or between the two
+/// triangulations of a warped tool quad: the warped-quad rule of inside.hpp), overlaps_tool (an
+/// output cell that is not a tool cell overlaps one, by the overlap oracle's rule: relative
+/// interiors meet, any dimensions; tool cells are the output cells matched to S as above; or it
+/// reaches between the two triangulations of a warped tool quad),
 /// open_surface_edge (surface targets, guarantee 3: an edge used by one 2D cell of O that is
 /// not a boundary edge of T's 2D cells, not an edge of a tool cell, and not an edge of a filler
 /// cell joining a node of T's boundary edges to a tool node, as where the tool crosses T's

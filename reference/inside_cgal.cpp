@@ -10,6 +10,7 @@
 
 #include "mesh/error.hpp"
 #include "reference/inside.hpp"
+#include "reference/validity.hpp"
 
 namespace nhmd::ref {
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -18,10 +19,13 @@ using Mesh = CGAL::Surface_mesh<K::Point_3>;
 
 struct CgalInside::Impl {
   Mesh mesh;
+  Surface surface;  // for the warped-quad rule (its slivers)
   std::unique_ptr<CGAL::Side_of_triangle_mesh<Mesh, K>> side;
 };
 
 CgalInside::CgalInside(const Surface& s) : impl_(std::make_unique<Impl>()) {
+  impl_->surface.slivers = s.slivers;
+  impl_->surface.sliver_max_dx = s.sliver_max_dx;
   std::vector<K::Point_3> pts;
   pts.reserve(s.points.size());
   for (const auto& p : s.points) pts.emplace_back(p[0], p[1], p[2]);
@@ -37,6 +41,7 @@ CgalInside::CgalInside(const Surface& s) : impl_(std::make_unique<Impl>()) {
 CgalInside::~CgalInside() = default;
 
 Side CgalInside::side(const std::array<double, 3>& p) const {
+  if (const auto w = sliver_side(impl_->surface, p, &cgal_orientation)) return *w;
   switch ((*impl_->side)(K::Point_3(p[0], p[1], p[2]))) {
     case CGAL::ON_BOUNDED_SIDE: return Side::inside;
     case CGAL::ON_BOUNDARY: return Side::boundary;

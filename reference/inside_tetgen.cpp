@@ -19,6 +19,12 @@ std::uint64_t face_key(std::array<int, 3> f) {
          static_cast<std::uint64_t>(f[2]);
 }
 int sgn(double x) { return (x > 0) - (x < 0); }
+// The sign of det(b - a, c - a, d - a) by TetGen's (Shewchuk's) exact orient3d, whose sign is
+// the opposite.
+int tetgen_orientation(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c,
+                       const std::array<double, 3>& d) {
+  return -sgn(tetgen::orient3d(a, b, c, d));
+}
 }  // namespace
 
 struct TetgenInside::Impl {
@@ -28,6 +34,7 @@ struct TetgenInside::Impl {
   std::array<double, 3> lo{}, h{};
   std::array<int, 3> n{};
   std::vector<std::vector<int>> buckets;
+  Surface slivers;  // for the warped-quad rule
 
   int index(int axis, double x) const {
     const double t = std::floor((x - lo[axis]) / h[axis]);
@@ -37,6 +44,8 @@ struct TetgenInside::Impl {
 
 TetgenInside::TetgenInside(const Surface& s) : impl_(std::make_unique<Impl>()) {
   if (s.triangles.empty()) throw InputError("empty tool surface");
+  impl_->slivers.slivers = s.slivers;
+  impl_->slivers.sliver_max_dx = s.sliver_max_dx;
   tetgen::Plc plc;
   plc.points = s.points;
   plc.triangles = s.triangles;
@@ -124,6 +133,7 @@ std::size_t TetgenInside::num_tets() const { return impl_->tm.tets.size(); }
 
 Side TetgenInside::side(const std::array<double, 3>& p) const {
   const Impl& I = *impl_;
+  if (const auto w = sliver_side(I.slivers, p, &tetgen_orientation)) return *w;
   for (int k = 0; k < 3; ++k)
     if (!(p[k] > I.lo[k] && p[k] < I.lo[k] + I.n[k] * I.h[k])) return Side::outside;
   const auto& bucket =

@@ -4,6 +4,9 @@
 #include "mesh/error.hpp"
 #include "reference/faces.hpp"
 #include "reference/inside.hpp"
+#include "reference/validity.hpp"
+
+#include <algorithm>
 
 namespace nhmd::ref {
 
@@ -31,6 +34,18 @@ Surface tool_surface(const MeshArrays& tool) {
   }
   if (faces.empty()) throw InputError("tool has no 2D or 3D cells: it has no closed surface");
   Surface s;
+  for (const auto& f : faces) {
+    if (f[3] == invalid_index) continue;
+    Sliver q;
+    for (int k = 0; k < 4; ++k) q.p[k] = tool.points[f[k]];
+    if (cgal_orientation(q.p[0], q.p[1], q.p[2], q.p[3]) == 0) continue;  // planar: no sliver
+    q.lo = q.hi = q.p[0];
+    for (const auto& c : q.p)
+      for (int k = 0; k < 3; ++k) q.lo[k] = std::min(q.lo[k], c[k]), q.hi[k] = std::max(q.hi[k], c[k]);
+    s.sliver_max_dx = std::max(s.sliver_max_dx, q.hi[0] - q.lo[0]);
+    s.slivers.push_back(q);
+  }
+  std::sort(s.slivers.begin(), s.slivers.end(), [](const Sliver& a, const Sliver& b) { return a.lo[0] < b.lo[0]; });
   std::vector<index_t> remap(tool.num_points(), invalid_index);
   for (const auto& t : triangulate(faces)) {
     std::array<index_t, 3> r;
@@ -44,6 +59,31 @@ Surface tool_surface(const MeshArrays& tool) {
     s.triangles.push_back(r);
   }
   return s;
+}
+
+std::optional<Side> sliver_side(const Surface& s, const std::array<double, 3>& p, OrientFn orient) {
+  // Slivers whose lo[0] lies in [p.x - max dx, p.x] are the only ones whose box can hold p.
+  auto first = std::lower_bound(s.slivers.begin(), s.slivers.end(), p[0] - s.sliver_max_dx,
+                                [](const Sliver& q, double x) { return q.lo[0] < x; });
+  bool on = false;
+  for (auto it = first; it != s.slivers.end() && it->lo[0] <= p[0]; ++it) {
+    const Sliver& q = *it;
+    bool in_box = true;
+    for (int k = 0; k < 3; ++k) in_box = in_box && q.lo[k] <= p[k] && p[k] <= q.hi[k];
+    if (!in_box) continue;
+    const auto& [a, b, c, d] = q.p;
+    const int o = orient(a, b, c, d);
+    const int sg[4] = {orient(p, b, c, d), orient(a, p, c, d), orient(a, b, p, d), orient(a, b, c, p)};
+    bool closed = true, open = true;
+    for (int x : sg) {
+      closed = closed && (x == o || x == 0);
+      open = open && x == o;
+    }
+    if (open) return Side::inside;
+    on = on || closed;
+  }
+  if (on) return Side::boundary;
+  return std::nullopt;
 }
 
 Verdict compare_inside(const Surface& s, std::span<const std::array<double, 3>> points) {

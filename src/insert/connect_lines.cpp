@@ -19,8 +19,10 @@ LineConnection connect_lines(const MeshArrays& target, const Detection& det, con
                              const ToolGraph& graph) {
   LineConnection out;
   const Nhmd mesh(target);
+  // The tool's triangles and, by the warped-quad rule, the other triangulation of its warped quads.
+  const std::vector<std::array<index_t, 3>> tool_tris = guard_triangles(surface);
   std::vector<geo::Box3> boxes;
-  for (const auto& t : surface.triangles)
+  for (const auto& t : tool_tris)
     boxes.push_back(geo::bounding_box(surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]));
   const geo::BoxTree tree(boxes);
   const index_t tool_n = static_cast<index_t>(surface.points.size());  // target ids shifted past the tool's
@@ -31,7 +33,7 @@ LineConnection connect_lines(const MeshArrays& target, const Detection& det, con
     bool ok = true;
     tree.for_each_overlap(geo::bounding_box(std::span<const geo::Point3>(seg.p.data(), 2)), [&](index_t i) {
       if (!ok) return;
-      const auto& t = surface.triangles[i];
+      const auto& t = tool_tris[i];
       const geo::IdSimplex tri{3, t, {surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]}};
       if (geo::improper_intersection(seg, tri)) {
         ok = false;

@@ -111,7 +111,7 @@ class FillerGuard {
     std::vector<geo::Box3> boxes;
     for (const auto& k : kept_) boxes.push_back(box_of(k));
     kept_tree_ = geo::BoxTree(boxes);
-    for (const auto& t : w.surface.triangles) tool_.push_back(w.simplex(3, t));
+    for (const auto& t : guard_triangles(w.surface)) tool_.push_back(w.simplex(3, t));  // the warped-quad rule
     boxes.clear();
     for (const auto& t : tool_) boxes.push_back(box_of(t));
     tool_tree_ = geo::BoxTree(boxes);

@@ -43,10 +43,12 @@ void cell_simplices(const MeshArrays& m, index_t c, std::vector<std::array<Point
 
 class ToolTriangles {
  public:
-  explicit ToolTriangles(const ToolSurface& s) : s_(s) {
+  // The surface's triangles and, by the warped-quad rule, the other triangulation of each warped
+  // quad (the region between the two is tool: a cell reaching into it touches one of them).
+  explicit ToolTriangles(const ToolSurface& s) : s_(s), tris_(guard_triangles(s)) {
     std::vector<geo::Box3> boxes;
-    boxes.reserve(s.triangles.size());
-    for (const auto& t : s.triangles) boxes.push_back(geo::bounding_box(s.points[t[0]], s.points[t[1]], s.points[t[2]]));
+    boxes.reserve(tris_.size());
+    for (const auto& t : tris_) boxes.push_back(geo::bounding_box(s.points[t[0]], s.points[t[1]], s.points[t[2]]));
     tree_ = geo::BoxTree(boxes);
   }
   // True if the closed segment or triangle meets any closed tool triangle.
@@ -55,7 +57,7 @@ class ToolTriangles {
     bool hit = false;
     tree_.for_each_overlap(box, [&](index_t i) {
       if (hit) return;
-      const auto& t = s_.triangles[i];
+      const auto& t = tris_[i];
       const Point3 &a = s_.points[t[0]], &b = s_.points[t[1]], &c = s_.points[t[2]];
       hit = simplex.size() == 2 ? geo::segment_intersects_triangle(simplex[0], simplex[1], a, b, c)
                                 : geo::triangles_intersect(simplex[0], simplex[1], simplex[2], a, b, c);
@@ -65,6 +67,7 @@ class ToolTriangles {
 
  private:
   const ToolSurface& s_;
+  std::vector<std::array<index_t, 3>> tris_;
   geo::BoxTree tree_;
 };
 

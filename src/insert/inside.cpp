@@ -144,12 +144,38 @@ std::size_t InsideTest::cell_z(double z) const {
   return f > 0 ? static_cast<std::size_t>(std::min(f, static_cast<double>(nz_ - 1))) : 0;
 }
 
+InsideTest::InsideTest(const ToolSurface& surface) : InsideTest(surface.points, surface.triangles) {
+  std::vector<geo::Box3> boxes;
+  for (const auto& q : surface.warped_quads) {
+    std::array<geo::Point3, 4> t{surface.points[q[0]], surface.points[q[1]], surface.points[q[2]], surface.points[q[3]]};
+    if (geo::orient3d(t[0], t[1], t[2], t[3]) < 0) std::swap(t[1], t[2]);
+    slivers_.push_back(t);
+    boxes.push_back(geo::bounding_box(std::span<const geo::Point3>(t.data(), 4)));
+  }
+  if (!slivers_.empty()) sliver_tree_ = geo::BoxTree(boxes);
+}
+
+Side InsideTest::sliver_side(const geo::Point3& p) const {
+  Side out = Side::outside;
+  sliver_tree_.for_each_overlap(geo::Box3{p, p}, [&](index_t i) {
+    if (out == Side::inside) return;
+    const auto& [a, b, c, d] = slivers_[i];
+    const int s[4] = {geo::orient3d(p, b, c, d), geo::orient3d(a, p, c, d), geo::orient3d(a, b, p, d),
+                      geo::orient3d(a, b, c, p)};
+    if (s[0] < 0 || s[1] < 0 || s[2] < 0 || s[3] < 0) return;
+    out = s[0] > 0 && s[1] > 0 && s[2] > 0 && s[3] > 0 ? Side::inside : Side::boundary;
+  });
+  return out;
+}
+
 Side InsideTest::classify(const geo::Point3& p) const {
   if (!box_.contains(p)) return Side::outside;
   return classify_in_cell(p, cell_y(p[1]) + ny_ * cell_z(p[2]));
 }
 
 Side InsideTest::classify_in_cell(const geo::Point3& p, std::size_t k) const {
+  if (!slivers_.empty())
+    if (const Side w = sliver_side(p); w != Side::outside) return w;
   bool odd = false;
   for (index_t e = cell_begin_[k]; e < cell_begin_[k + 1]; ++e) {
     const Tri& t = tris_[cell_tris_[e]];

@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "geometry/box_tree.hpp"
 #include "geometry/vec3.hpp"
 #include "insert/tool_surface.hpp"
 #include "mesh/index.hpp"
@@ -34,7 +35,10 @@ class InsideTest {
   /// speed/memory trade-off only: answers do not depend on it).
   InsideTest(std::span<const geo::Point3> points, std::span<const std::array<index_t, 3>> triangles,
              double cell_scale = 0.5);
-  explicit InsideTest(const ToolSurface& surface) : InsideTest(surface.points, surface.triangles) {}
+  /// The surface's triangles, and the warped-quad rule (README) for its warped quads: a point
+  /// strictly inside the tet of a warped quad's corners (between its two triangulations) is
+  /// inside, a point on that tet (on either triangulation) is boundary.
+  explicit InsideTest(const ToolSurface& surface);
 
   /// Exact side of p. Thread-safe (const).
   [[nodiscard]] Side classify(const geo::Point3& p) const;
@@ -64,6 +68,11 @@ class InsideTest {
   double inv_dy_ = 0, inv_dz_ = 0;
   std::vector<index_t> cell_begin_;
   std::vector<index_t> cell_tris_;
+  // The warped-quad rule: the tets of the warped quads' corners, positively ordered.
+  std::vector<std::array<geo::Point3, 4>> slivers_;
+  geo::BoxTree sliver_tree_;
+  /// inside / boundary by the rule, or outside if p is in no sliver's closed tet.
+  [[nodiscard]] Side sliver_side(const geo::Point3& p) const;
 };
 
 /// The paper's baseline: the same exact test, looping over all triangles (no grid). For tests.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <tuple>
 
+#include "geometry/predicates.hpp"
 #include "mesh/error.hpp"
 #include "mesh/nhmd.hpp"
 
@@ -26,6 +27,9 @@ void add_polygon(ToolSurface& s, std::span<const index_t> n, index_t cell, std::
     const index_t m0 = n[m], m1 = n[(m + 1) % 4], m2 = n[(m + 2) % 4], m3 = n[(m + 3) % 4];
     add(m0, m1, m2);
     add(m0, m2, m3);
+    const bool distinct = m0 != m1 && m0 != m2 && m0 != m3 && m1 != m2 && m1 != m3 && m2 != m3;
+    if (distinct && geo::orient3d(s.points[m0], s.points[m1], s.points[m2], s.points[m3]) != 0)
+      s.warped_quads.push_back({m0, m1, m2, m3});
   }
 }
 
@@ -109,6 +113,15 @@ ToolSurface build_tool_surface(const MeshArrays& tool, const std::string& source
   ToolSurface s = extract_tool_surface(tool, source);
   validate_tool_surface(s, source);
   return s;
+}
+
+std::vector<std::array<index_t, 3>> guard_triangles(const ToolSurface& s) {
+  std::vector<std::array<index_t, 3>> t = s.triangles;
+  for (const auto& q : s.warped_quads) {
+    t.push_back({q[1], q[2], q[3]});
+    t.push_back({q[1], q[3], q[0]});
+  }
+  return t;
 }
 
 double signed_volume6(const ToolSurface& s) {

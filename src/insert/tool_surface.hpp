@@ -8,6 +8,9 @@
 // - A quad (n0 n1 n2 n3) is split on the diagonal through its smallest node id: rotated so
 //   that node comes first, (m0 m1 m2) and (m0 m2 m3). The choice does not depend on where the
 //   quad's node list starts.
+// - A quad whose four nodes are not coplanar (exact orient3d) is also kept in warped_quads:
+//   the warped-quad rule (README) counts the region between its two triangulations, the tet
+//   of its corners, as tool (InsideTest, detection).
 // - Triangles with a repeated node id (collapsed quads) are dropped: they bound nothing.
 // - Closed means: every edge is used by an even number of triangles (2 for a manifold
 //   surface; 4, 6, ... where closed sheets touch along an edge, e.g. two cubes sharing an
@@ -37,6 +40,9 @@ struct ToolSurface {
   std::vector<index_t> source_cell;
   /// For each triangle, the local face of source_cell (0 for a 2D cell).
   std::vector<std::uint8_t> source_face;
+  /// The warped quads (corners not coplanar), rotated as split: (m0 m1 m2), (m0 m2 m3) are
+  /// their triangles above; the other triangulation is (m1 m2 m3), (m1 m3 m0).
+  std::vector<std::array<index_t, 4>> warped_quads;
   bool from_volume = false;
 };
 
@@ -69,6 +75,10 @@ void validate_tool_surface(const ToolSurface& surface, const std::string& source
 
 /// extract_tool_surface + validate_tool_surface.
 [[nodiscard]] ToolSurface build_tool_surface(const MeshArrays& tool, const std::string& source);
+
+/// The triangles a cell that is not a tool cell must not cross (the warped-quad rule): the
+/// surface's triangles, then the other triangulation (m1 m2 m3), (m1 m3 m0) of each warped quad.
+[[nodiscard]] std::vector<std::array<index_t, 3>> guard_triangles(const ToolSurface& surface);
 
 /// Six times the signed volume enclosed by the triangles (sum of orient determinants with
 /// the origin, in double: a diagnostic, not a predicate). Positive for an outward surface.
