@@ -88,6 +88,20 @@ TEST(InputCheck, InvertedHexIsNamed) {
   EXPECT_TRUE(has(c, ProblemKind::invalid_cell, {5})) << describe(c);
 }
 
+TEST(InputCheck, HexFoldedInsideWithPositiveCornersIsRefused) {
+  // corpus/cases/folded-hex.vtk's cell (tests/geometry/validity_cells.hpp): every corner tet
+  // positive, the Jacobian determinant negative inside.
+  const std::array<std::array<double, 3>, 8> p = {{{0.305, -0.397, 0.352}, {1.247, 0.581, -0.169}, {1.415, 0.827, -0.026},
+                                         {-0.074, 0.626, -0.235}, {0.46, 0.238, 1.706}, {0.7, -0.307, 1.335},
+                                         {1.149, 0.542, 0.929}, {-0.369, 1.02, 0.651}}};
+  MeshArrays tool;
+  tool.points.assign(p.begin(), p.end());
+  tool.add_cell(CellType::hexahedron, {0, 1, 2, 3, 4, 5, 6, 7});
+  const InputCheck c = check_tool(tool, "tool");
+  EXPECT_TRUE(has(c, ProblemKind::invalid_cell, {0})) << describe(c);
+  EXPECT_NE(describe(c).find("corners are positive"), std::string::npos) << describe(c);
+}
+
 TEST(InputCheck, NodeMovedThroughAFaceFoldsTheTool) {
   MeshArrays tool = hex_block({0, 0, 0}, {1, 1, 1}, {3, 3, 3});
   // The interior node (1,1,1) of the 4^3 grid moved across the hexes around it.
