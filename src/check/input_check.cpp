@@ -98,19 +98,19 @@ bool has_repeated_nodes(const InputCheck& c) {
 
 }  // namespace
 
-InputCheck check_target(const MeshArrays& target, const std::string& source) {
+InputCheck check_target(const MeshArrays& target, const std::string& source, unsigned threads) {
   InputCheck out;
   out.source = source;
   check_cells(target, out);
   if (has_repeated_nodes(out)) return out;  // the overlap test's precondition
-  for (const auto& [a, b] : improper_pairs(surface_simplices(target)))
+  for (const auto& [a, b] : improper_pairs(surface_simplices(target), threads))
     out.add({ProblemKind::cells_overlap, {a, b},
              fmt::format("{} and {} meet beyond their shared nodes", name(target.cell_types[a]),
                          name(target.cell_types[b]))});
   return out;
 }
 
-InputCheck check_tool(const MeshArrays& tool, const std::string& source) {
+InputCheck check_tool(const MeshArrays& tool, const std::string& source, unsigned threads) {
   InputCheck out;
   out.source = source;
   check_cells(tool, out);
@@ -157,7 +157,7 @@ InputCheck check_tool(const MeshArrays& tool, const std::string& source) {
     for (int k = 0; k < 3; ++k) s.s.p[k] = surface.points[surface.triangles[t][k]];
     tris.push_back(s);
   }
-  const auto crossings = improper_pairs(tris);
+  const auto crossings = improper_pairs(tris, threads);
   for (const auto& [a, b] : crossings) {
     const index_t ca = surface.source_cell[a], cb = surface.source_cell[b];
     const auto& ta = surface.triangles[a];
@@ -172,9 +172,9 @@ InputCheck check_tool(const MeshArrays& tool, const std::string& source) {
 }
 
 void require_valid_inputs(const MeshArrays& target, const MeshArrays& tool, const std::string& target_name,
-                          const std::string& tool_name) {
-  const InputCheck t = check_tool(tool, tool_name);
-  const InputCheck g = check_target(target, target_name);
+                          const std::string& tool_name, unsigned threads) {
+  const InputCheck t = check_tool(tool, tool_name, threads);
+  const InputCheck g = check_target(target, target_name, threads);
   if (t.ok() && g.ok()) return;
   std::string msg;
   auto part = [&](const InputCheck& c, std::string_view role) {

@@ -60,13 +60,14 @@ struct InputCheck {
 /// One line per stored problem, at most `max_lines`, then "... and N more".
 [[nodiscard]] std::string describe(const InputCheck& c, std::size_t max_lines = 10);
 
-/// The checks of one input in its role (the header's list).
-[[nodiscard]] InputCheck check_target(const MeshArrays& target, const std::string& source);
-[[nodiscard]] InputCheck check_tool(const MeshArrays& tool, const std::string& source);
+/// The checks of one input in its role (the header's list). `threads` (0: the hardware's)
+/// only splits the overlap tests: the result does not depend on it.
+[[nodiscard]] InputCheck check_target(const MeshArrays& target, const std::string& source, unsigned threads = 1);
+[[nodiscard]] InputCheck check_tool(const MeshArrays& tool, const std::string& source, unsigned threads = 1);
 
 /// check_target and check_tool; throws InputError naming the file, the cells and what is wrong
 /// (the tool's problems first when both fail). The arrays must be consistent (validate_arrays).
 void require_valid_inputs(const MeshArrays& target, const MeshArrays& tool, const std::string& target_name,
-                          const std::string& tool_name);
+                          const std::string& tool_name, unsigned threads = 1);
 
 }  // namespace nhmd::check

@@ -1,6 +1,8 @@
 #include "check/self_overlap.hpp"
 
 #include <algorithm>
+#include <functional>
+#include <thread>
 
 #include "geometry/box_tree.hpp"
 #include "geometry/intersect.hpp"
@@ -93,7 +95,7 @@ bool improper(const geo::IdSimplex& s, const geo::IdSimplex& t) {
 
 }  // namespace
 
-std::vector<std::pair<index_t, index_t>> improper_pairs(const std::vector<OwnedSimplex>& simplices) {
+std::vector<std::pair<index_t, index_t>> improper_pairs(const std::vector<OwnedSimplex>& simplices, unsigned threads) {
   const std::size_t n = simplices.size();
   std::vector<char> usable(n, 1);
   std::vector<geo::Box3> boxes(n);
@@ -104,19 +106,30 @@ std::vector<std::pair<index_t, index_t>> improper_pairs(const std::vector<OwnedS
     if (!usable[i]) boxes[i] = geo::Box3{};  // empty: never reported
   }
   const geo::BoxTree tree(boxes);
+  // Simplex i is tested against the j > i whose boxes meet its own, in chunks of i.
+  auto scan = [&](std::size_t begin, std::size_t end, std::vector<std::pair<index_t, index_t>>& out) {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (!usable[i]) continue;
+      const OwnedSimplex& a = simplices[i];
+      tree.for_each_overlap(boxes[i], [&](index_t j) {
+        if (j <= i || !usable[j]) return;
+        const OwnedSimplex& b = simplices[j];
+        if (a.owner == b.owner) return;
+        const std::pair<index_t, index_t> key = std::minmax(a.owner, b.owner);
+        if (!out.empty() && out.back() == key) return;  // cheap repeat filter; sorted below
+        if (improper(a.s, b.s)) out.emplace_back(key);
+      });
+    }
+  };
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, 1 + n / 4096));
+  std::vector<std::vector<std::pair<index_t, index_t>>> parts(threads);
+  std::vector<std::thread> workers;
+  for (unsigned t = 1; t < threads; ++t) workers.emplace_back(scan, n * t / threads, n * (t + 1) / threads, std::ref(parts[t]));
+  scan(0, n / threads, parts[0]);
+  for (auto& w : workers) w.join();
   std::vector<std::pair<index_t, index_t>> out;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!usable[i]) continue;
-    const OwnedSimplex& a = simplices[i];
-    tree.for_each_overlap(boxes[i], [&](index_t j) {
-      if (j <= i || !usable[j]) return;
-      const OwnedSimplex& b = simplices[j];
-      if (a.owner == b.owner) return;
-      const std::pair<index_t, index_t> key = std::minmax(a.owner, b.owner);
-      if (!out.empty() && out.back() == key) return;  // cheap repeat filter; sorted below
-      if (improper(a.s, b.s)) out.emplace_back(key);
-    });
-  }
+  for (const auto& part : parts) out.insert(out.end(), part.begin(), part.end());
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;

@@ -19,6 +19,8 @@ struct OwnedSimplex {
 
 /// The owner pairs (a < b, ascending, each once) with an improper intersection between one of
 /// a's and one of b's simplices. Degenerate simplices are skipped (cell_checks reports them).
-[[nodiscard]] std::vector<std::pair<index_t, index_t>> improper_pairs(const std::vector<OwnedSimplex>& simplices);
+/// `threads` (0: the hardware's) only splits the work: the result does not depend on it.
+[[nodiscard]] std::vector<std::pair<index_t, index_t>> improper_pairs(const std::vector<OwnedSimplex>& simplices,
+                                                                      unsigned threads = 1);
 
 }  // namespace nhmd::check

@@ -89,7 +89,7 @@ Command add_insert(CLI::App& root) {
                   "Where the surface connection finds no valid filler, grow the hole by one local layer "
                   "around the failing nodes and connect again, at most N times (0: report the failure)")
       ->check(CLI::Range(0, 1000));
-  app->add_option("--threads", a->threads, "Threads for the inside classification (0: all cores); "
+  app->add_option("--threads", a->threads, "Threads for the inside classification and the input check (0: all cores); "
                                            "the output does not depend on it")
       ->check(CLI::Range(0u, 1024u));
   app->add_flag("--quiet", a->quiet, "No progress messages on stderr");

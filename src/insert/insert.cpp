@@ -135,7 +135,7 @@ InsertResult insert_mesh(const MeshArrays& target, const MeshArrays& tool, const
   Phases phases(r, options);
   if (!options.trust_inputs) {
     phases.start("input check");
-    check::require_valid_inputs(target, tool, target_name, tool_name);
+    check::require_valid_inputs(target, tool, target_name, tool_name, options.threads);
   }
 
   phases.start("tool surface");

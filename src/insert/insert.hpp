@@ -18,7 +18,7 @@ struct InsertOptions {
   /// How many times the hole may grow by one local layer around the terminal nodes where the
   /// surface connection found no valid filler (0: the paper's connection only, failures reported).
   int room_rounds = 32;
-  unsigned threads = 1;  // for the inside classification only; the output does not depend on it
+  unsigned threads = 1;  // for the inside classification and the input check; the output does not depend on it
   /// Skip the input check (check/input_check.hpp) for inputs checked already.
   bool trust_inputs = false;
   /// Called at the start of each phase with its name (for progress output); may be empty.

@@ -175,6 +175,18 @@ TEST(InputCheck, OverlappingTargetQuadsAreNamed) {
   EXPECT_TRUE(check_target(quad_plane(4), "target").ok());
 }
 
+TEST(InputCheck, ThreadsDoNotChangeTheResult) {
+  MeshArrays target = quad_plane(120);  // 14400 quads: the overlap test runs in chunks
+  std::mt19937_64 rng(11);              // seed of the moved nodes
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 40; ++k) target.points[rng() % target.num_points()] = {u(rng), u(rng), 0.5};
+  const InputCheck one = check_target(target, "target", 1);
+  const InputCheck three = check_target(target, "target", 3);
+  ASSERT_GT(one.total, 0u);
+  ASSERT_EQ(one.total, three.total);
+  EXPECT_EQ(describe(one, 1000), describe(three, 1000));
+}
+
 TEST(InputCheck, DegenerateTargetCellsAreNamed) {
   MeshArrays target = quad_plane(2);
   target.points.push_back({2, 2, 2});
