@@ -12,7 +12,7 @@ target_compile_features(nhmd_core PUBLIC cxx_std_20)
 if(NHMD_INDEX64)
   target_compile_definitions(nhmd_core PUBLIC NHMD_INDEX64=1)
 endif()
-# No OpenMesh here: OpenMesh 9 rounds coordinates to float, so src/io/openmesh_surface.cpp
+# No OpenMesh here: OpenMesh 9 rounds coordinates to float, so src/io (surface_io.cpp, off/obj/stl/ply.cpp)
 # parses the surface formats itself and OpenMesh is the independent reader in the tests.
 target_link_libraries(nhmd_core PUBLIC fmt::fmt PRIVATE ZLIB::ZLIB)
 # GMP rationals: the exact fallback of the geometric predicates (src/geometry/predicates.cpp).

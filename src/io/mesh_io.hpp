@@ -32,9 +32,9 @@ void format_vtu(std::ostream& out, const MeshArrays& mesh, bool binary);
 void format_msh(std::ostream& out, const MeshArrays& mesh, const std::string& version, bool binary);
 [[nodiscard]] MeshArrays parse_medit(std::string_view data, const std::string& name);
 void format_medit(std::ostream& out, const MeshArrays& mesh);
-/// Surfaces (OFF, OBJ, STL ASCII/binary, PLY ASCII/binary), parsed and written by nhmd in
-/// openmesh_surface.cpp (OpenMesh 9 rounds every coordinate to float, so it is only the
-/// tests' independent reader). Triangles and quads are kept; a polygon with more than four
+/// Surfaces (OFF, OBJ, STL ASCII/binary, PLY ASCII/binary), parsed and written by nhmd
+/// (surface_io.cpp, one file per format; OpenMesh 9 rounds every coordinate to float, so it
+/// is only the tests' independent reader). Triangles and quads are kept; a polygon with more than four
 /// sides is fanned from its first vertex if strictly convex in its plane, else ear-clipped,
 /// and rejected (InputError) if degenerate or self-intersecting. Non-manifold and repeated-
 /// vertex faces are kept as in the file; STL vertices are merged by exact coordinates.

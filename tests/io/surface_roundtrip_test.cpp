@@ -1,6 +1,6 @@
 // Surface formats (OFF, OBJ, ASCII STL, PLY ASCII/binary; binary STL stores floats): nhmd writes and reads back
 // the same mesh with bit-identical coordinates, OpenMesh reads what nhmd writes, and polygons
-// with more than four sides are triangulated as documented in src/io/openmesh_surface.cpp.
+// with more than four sides are triangulated as documented in src/io/polygon_triangulate.hpp.
 #include <gtest/gtest.h>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
