@@ -4,7 +4,8 @@
 # Our own checks (always): the generator tests' mesh checks and the insertion tests' guarantee
 # check; the reference oracles too when they are built.
 add_executable(nhmd_corpus_case check_case.cpp ${PROJECT_SOURCE_DIR}/tests/generators/mesh_checks.cpp
-                                ${PROJECT_SOURCE_DIR}/tests/insert/insert_cases.cpp)
+                                ${PROJECT_SOURCE_DIR}/tests/insert/insert_cases.cpp
+                                ${PROJECT_SOURCE_DIR}/tests/insert/own_inside.cpp)
 target_include_directories(nhmd_corpus_case PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(nhmd_corpus_case PRIVATE nhmd::core nhmd::generators fmt::fmt nlohmann_json::nlohmann_json)
 if(TARGET nhmd::reference)

@@ -23,6 +23,9 @@ foreach(area IN LISTS _areas)
   endif()
   set(exe nhmd_${area}_tests)
   add_executable(${exe} ${_src})
+  # The project root: the tests' own checks read the oracles' header-only cell tables
+  # (reference/cell_tables.hpp) even where nhmd::reference is not built.
+  target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${exe} PRIVATE nhmd::core nhmd::generators GTest::gtest_main GTest::gmock
                         rapidcheck rapidcheck_gtest nlohmann_json::nlohmann_json fmt::fmt)
   if(TARGET nhmd::reference)

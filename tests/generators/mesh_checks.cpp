@@ -8,6 +8,8 @@
 #include <set>
 #include <vector>
 
+#include "reference/cell_tables.hpp"
+
 namespace nhmd::gen_test {
 namespace {
 
@@ -47,12 +49,12 @@ struct FaceUse {
 std::map<std::vector<index_t>, std::vector<FaceUse>> volume_faces(const MeshArrays& m) {
   std::map<std::vector<index_t>, std::vector<FaceUse>> faces;
   for (std::size_t c = 0; c < m.num_cells(); ++c) {
-    const CellDescriptor& d = descriptor(m.cell_types[c]);
-    if (d.dimension != 3) continue;
+    const ref::RefCell d = ref::ref_cell(m.cell_types[c]);
+    if (d.dim != 3) continue;
     const auto cell = m.cell(c);
-    for (int f = 0; f < d.num_faces; ++f) {
+    for (const ref::RefFace& f : d.faces) {
       FaceUse u{c, {}};
-      for (int k = 0; k < d.faces[f].size; ++k) u.nodes.push_back(cell[d.faces[f].nodes[k]]);
+      for (int k = 0; k < f.size; ++k) u.nodes.push_back(cell[f.n[k]]);
       auto key = u.nodes;
       std::sort(key.begin(), key.end());
       faces[key].push_back(std::move(u));
@@ -105,7 +107,7 @@ std::string check_directed_edges(const std::vector<std::vector<index_t>>& polys,
 std::vector<std::vector<index_t>> surface_cells(const MeshArrays& m) {
   std::vector<std::vector<index_t>> polys;
   for (std::size_t c = 0; c < m.num_cells(); ++c)
-    if (dimension(m.cell_types[c]) == 2) {
+    if (ref::ref_cell(m.cell_types[c]).dim == 2) {
       const auto cell = m.cell(c);
       polys.emplace_back(cell.begin(), cell.end());
     }
@@ -128,12 +130,11 @@ double fan_volume(const MeshArrays& m, const std::vector<std::vector<index_t>>& 
 std::string check_positive_cells(const MeshArrays& m) {
   for (std::size_t c = 0; c < m.num_cells(); ++c) {
     const CellType t = m.cell_types[c];
-    if (dimension(t) != 3) continue;
+    if (ref::ref_cell(t).dim != 3) continue;
     const auto cell = m.cell(c);
-    const CellDescriptor& d = descriptor(t);
     double longest = 0;
-    for (int e = 0; e < d.num_edges; ++e) {
-      const P v = sub(m.points[cell[d.edges[e][0]]], m.points[cell[d.edges[e][1]]]);
+    for (const auto& e : ref::ref_cell(t).edges) {
+      const P v = sub(m.points[cell[e[0]]], m.points[cell[e[1]]]);
       longest = std::max(longest, std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
     }
     for (const auto& k : corners(t)) {

@@ -1,6 +1,8 @@
 // The generator tests' own checks of validity and conformity, written independently of
-// src/mesh (own corner tables, own face matching by sorted node ids, double arithmetic with
-// a relative threshold). Each returns "" if the mesh passes, else the first problem found.
+// src/mesh (own corner tables; faces and edges from the oracles' tables in
+// reference/cell_tables.hpp, not src/mesh's descriptor(); own face matching by sorted node
+// ids; double arithmetic with a relative threshold). Each returns "" if the mesh passes, else
+// the first problem found.
 #pragma once
 #include <array>
 #include <string>

@@ -10,8 +10,7 @@
 #include "generators/box.hpp"
 #include "geometry/intersect.hpp"
 #include "geometry/overlap.hpp"
-#include "insert/inside.hpp"
-#include "insert/tool_surface.hpp"
+#include "own_inside.hpp"
 #if defined(NHMD_HAVE_REFERENCE)
 #include "reference/check.hpp"
 #endif
@@ -153,12 +152,11 @@ std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArr
     if ((c < ncs) != (origin[c] == 2)) bad.push_back(fmt::format("cell {}: origin {}", c, origin[c]));
 
   // 2a. No non-tool node strictly inside (or on) the tool surface.
-  const insert::ToolSurface surface = insert::build_tool_surface(tool, "tool");
-  const insert::InsideTest inside(surface);
+  const OwnSurface surface = own_tool_surface(tool);
+  const OwnInside inside(surface);
   for (std::size_t v = ns; v < out.num_points(); ++v)
-    if (inside.classify(out.points[v]) != insert::Side::outside)
-      bad.push_back(fmt::format("output node {} {} is {} the tool", v, pstr(out.points[v]),
-                                insert::to_string(inside.classify(out.points[v]))));
+    if (const OwnSide side = inside.side(out.points[v]); side != OwnSide::outside)
+      bad.push_back(fmt::format("output node {} {} is {} the tool", v, pstr(out.points[v]), side_name(side)));
 
   // 2b. No filler or kept target cell overlaps a tool triangle; no filler overlaps a filler or
   // kept target cell (shrunk triangles, exact tests).
@@ -257,12 +255,8 @@ std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArr
   for (const auto& [e, k] : t_uses)
     if (k == 1) t_boundary.insert({e.first, e.second});
   std::set<std::pair<index_t, index_t>> tool_edges;
-  for (std::size_t t = 0; t < surface.triangles.size(); ++t) {
-    const auto& d = descriptor(tool.cell_types[surface.source_cell[t]]);
-    const auto& lf = d.faces[surface.source_face[t]];
-    const auto n = tool.cell(surface.source_cell[t]);
-    for (int i = 0; i < lf.size; ++i) tool_edges.insert(std::minmax(n[lf.nodes[i]], n[lf.nodes[(i + 1) % lf.size]]));
-  }
+  for (const auto& f : surface.faces)
+    for (std::size_t i = 0; i < f.size(); ++i) tool_edges.insert(std::minmax(f[i], f[(i + 1) % f.size()]));
   auto to_target = [&](index_t v) -> index_t {
     auto it = target_id.find(out.points[v]);
     return v < ns || it == target_id.end() ? invalid_index : it->second;

@@ -25,11 +25,15 @@ MeshArrays hex_tool(const std::array<double, 3>& lo, const std::array<double, 3>
                     const std::array<int, 3>& cells);
 
 /// Checks guarantees 1-3 of the architecture guide (plus no degenerate filler triangle) on
-/// output `out` of inserting `tool` into `target`, independently of src/insert: returns one
-/// line per violation. The output layout is nhmd insert's: tool nodes and cells first.
-/// Overlaps are found on triangles shrunk by 2^-16 and confirmed exactly with
-/// geo::improper_intersection (the rule src/insert's guard uses too; reference_check's CGAL
-/// overlap oracle is the independent one).
+/// output `out` of inserting `tool` into `target`, with nothing of src/insert: the tool's
+/// surface and the inside test are the tests' own (own_inside.hpp), the faces and the quad
+/// split the oracles' tables (reference/cell_tables.hpp). Returns one line per violation. The
+/// output layout is nhmd insert's: tool nodes and cells first.
+/// What it borrows from the code under test, said here: src/geometry's exact predicates and
+/// triangle tests. Overlaps are found on triangles shrunk by 2^-16 (geo::triangles_intersect)
+/// and confirmed exactly with geo::improper_intersection, the rule src/insert's filler guard
+/// uses too, so a wrong rule there is not caught here; reference_check's CGAL overlap oracle
+/// is the independent judge of overlaps.
 std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArrays& tool, const MeshArrays& out);
 
 /// The independent oracles of reference/ (CGAL, TetGen: nhmd check --target --tool) on an
