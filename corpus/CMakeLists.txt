@@ -3,7 +3,8 @@
 # corpus.regenerate, which re-runs every provenance command and fails if a committed byte differs.
 # Our own checks (always): the generator tests' mesh checks and the insertion tests' guarantee
 # check; the reference oracles too when they are built.
-add_executable(nhmd_corpus_case check_case.cpp ${PROJECT_SOURCE_DIR}/tests/generators/mesh_checks.cpp
+add_executable(nhmd_corpus_case check_case.cpp manifest.cpp case_paths.cpp run.cpp judge.cpp
+                                ${PROJECT_SOURCE_DIR}/tests/generators/mesh_checks.cpp
                                 ${PROJECT_SOURCE_DIR}/tests/insert/insert_cases.cpp
                                 ${PROJECT_SOURCE_DIR}/tests/insert/own_inside.cpp)
 target_include_directories(nhmd_corpus_case PRIVATE ${PROJECT_SOURCE_DIR})
@@ -36,7 +37,7 @@ foreach(_row IN LISTS _rows)
            COMMAND nhmd_corpus_case --corpus ${CMAKE_CURRENT_SOURCE_DIR} --shared ${NHMD_SHARED_DIR}
                    --nhmd $<TARGET_FILE:nhmd> ${_id})
   set_tests_properties(corpus.${_id} PROPERTIES LABELS "corpus;${_labels}" TIMEOUT 300)
-  # "pending" rows run too: a known failure must be reported and write nothing (check_case.cpp).
+  # "pending" rows run too: a known failure must be reported and write nothing (judge.cpp).
 endforeach()
 endforeach()
 

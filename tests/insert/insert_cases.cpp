@@ -137,26 +137,27 @@ std::array<P, 3> shrink(P a, P b, P c) {
 std::string pstr(const P& p) { return fmt::format("({}, {}, {})", p[0], p[1], p[2]); }
 }  // namespace
 
-std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArrays& tool, const MeshArrays& out) {
-  std::vector<std::string> bad;
+std::vector<Violation> insertion_violations(const MeshArrays& target, const MeshArrays& tool, const MeshArrays& out) {
+  std::vector<Violation> bad;
   const std::size_t ns = tool.num_points(), ncs = tool.num_cells();
   // 1. tool nodes and cells, bit for bit.
-  if (out.num_points() < ns || out.num_cells() < ncs) return {"output smaller than the tool"};
-  if (std::memcmp(out.points.data(), tool.points.data(), ns * sizeof(P)) != 0) bad.push_back("tool points changed");
+  if (out.num_points() < ns || out.num_cells() < ncs) return {{"tool-kept", "output smaller than the tool"}};
+  if (std::memcmp(out.points.data(), tool.points.data(), ns * sizeof(P)) != 0)
+    bad.push_back({"tool-kept", "tool points changed"});
   for (std::size_t c = 0; c < ncs; ++c)
     if (out.cell_types[c] != tool.cell_types[c] ||
         !std::equal(out.cell(c).begin(), out.cell(c).end(), tool.cell(c).begin(), tool.cell(c).end()))
-      bad.push_back(fmt::format("tool cell {} changed", c));
+      bad.push_back({"tool-kept", fmt::format("tool cell {} changed", c)});
   const auto& origin = out.cell_data.at("origin");
   for (std::size_t c = 0; c < out.num_cells(); ++c)
-    if ((c < ncs) != (origin[c] == 2)) bad.push_back(fmt::format("cell {}: origin {}", c, origin[c]));
+    if ((c < ncs) != (origin[c] == 2)) bad.push_back({"tool-kept", fmt::format("cell {}: origin {}", c, origin[c])});
 
   // 2a. No non-tool node strictly inside (or on) the tool surface.
   const OwnSurface surface = own_tool_surface(tool);
   const OwnInside inside(surface);
   for (std::size_t v = ns; v < out.num_points(); ++v)
     if (const OwnSide side = inside.side(out.points[v]); side != OwnSide::outside)
-      bad.push_back(fmt::format("output node {} {} is {} the tool", v, pstr(out.points[v]), side_name(side)));
+      bad.push_back({"outside", fmt::format("output node {} {} is {} the tool", v, pstr(out.points[v]), side_name(side))});
 
   // 2b. No filler or kept target cell overlaps a tool triangle; no filler overlaps a filler or
   // kept target cell (shrunk triangles, exact tests).
@@ -204,13 +205,13 @@ std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArr
       const P r{b[0] + (a[0] - b[0]) * 0x1p-16, b[1] + (a[1] - b[1]) * 0x1p-16, b[2] + (a[2] - b[2]) * 0x1p-16};
       for (const auto& tt : tool_tris)
         if (const auto& t = tt.shrunk; geo::segment_intersects_triangle(q, r, t[0], t[1], t[2]))
-          bad.push_back(fmt::format("line cell {} {}-{} crosses the tool", c, pstr(a), pstr(b)));
+          bad.push_back({"outside", fmt::format("line cell {} {}-{} crosses the tool", c, pstr(a), pstr(b))});
     }
   }
   for (std::size_t i = 0; i < filler.size(); ++i) {
     const auto& f = filler[i].shrunk;
     if (geo::collinear(out.points[filler_ids[i][0]], out.points[filler_ids[i][1]], out.points[filler_ids[i][2]]))
-      bad.push_back(fmt::format("degenerate filler triangle {}", i));
+      bad.push_back({"valid", fmt::format("degenerate filler triangle {}", i)});
     const geo::Box3 fb = geo::bounding_box(f[0], f[1], f[2]);
     auto hits = [&](const Tri& o) {
       const auto& t = o.shrunk;
@@ -219,11 +220,11 @@ std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArr
              geo::improper_intersection(filler[i].exact, o.exact);
     };
     for (const auto& t : tool_tris)
-      if (hits(t)) bad.push_back(fmt::format("filler triangle {} overlaps the tool", i));
+      if (hits(t)) bad.push_back({"outside", fmt::format("filler triangle {} overlaps the tool", i)});
     for (const auto& t : kept)
-      if (hits(t)) bad.push_back(fmt::format("filler triangle {} overlaps a kept target cell", i));
+      if (hits(t)) bad.push_back({"outside", fmt::format("filler triangle {} overlaps a kept target cell", i)});
     for (std::size_t j = i + 1; j < filler.size(); ++j)
-      if (hits(filler[j])) bad.push_back(fmt::format("filler triangles {} and {} overlap", i, j));
+      if (hits(filler[j])) bad.push_back({"outside", fmt::format("filler triangles {} and {} overlap", i, j)});
   }
   for (const auto& kt : kept)
     for (const auto& tt : tool_tris)
@@ -231,7 +232,7 @@ std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArr
           geo::bounding_box(k[0], k[1], k[2]).overlaps(geo::bounding_box(t[0], t[1], t[2])) &&
           geo::triangles_intersect(k[0], k[1], k[2], t[0], t[1], t[2]) &&
           geo::improper_intersection(kt.exact, tt.exact)) {
-        bad.push_back("a kept target cell overlaps the tool");
+        bad.push_back({"outside", "a kept target cell overlaps the tool"});
         break;
       }
 
@@ -281,7 +282,7 @@ std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArr
         t_uses.at(std::minmax(ta, tb)) == 1)
       continue;  // a boundary edge of T
     if (a < ns && tb != invalid_index && t_boundary.count(tb)) continue;  // side edge
-    bad.push_back(fmt::format("open edge {} {} - {} {}", a, pstr(out.points[a]), b, pstr(out.points[b])));
+    bad.push_back({"conforming", fmt::format("open edge {} {} - {} {}", a, pstr(out.points[a]), b, pstr(out.points[b]))});
   }
   for (const auto& [v, k] : o_line_uses) {
     if (k != 1 || v < ns) continue;
@@ -292,10 +293,16 @@ std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArr
       for (const auto& [e, kk] : o_uses) on_surface |= e.first == v || e.second == v;
       if (on_surface) continue;
     }
-    bad.push_back(fmt::format("loose line end {} {} is neither an end of the target nor a tool node", v,
-                              pstr(out.points[v])));
+    bad.push_back({"conforming", fmt::format("loose line end {} {} is neither an end of the target nor a tool node", v,
+                                             pstr(out.points[v]))});
   }
   return bad;
+}
+
+std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArrays& tool, const MeshArrays& out) {
+  std::vector<std::string> lines;
+  for (Violation& v : insertion_violations(target, tool, out)) lines.push_back(std::move(v.text));
+  return lines;
 }
 
 std::vector<std::string> reference_check(const MeshArrays& target, const MeshArrays& tool, const MeshArrays& out) {

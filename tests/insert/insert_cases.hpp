@@ -36,6 +36,15 @@ MeshArrays hex_tool(const std::array<double, 3>& lo, const std::array<double, 3>
 /// is the independent judge of overlaps.
 std::vector<std::string> check_insertion(const MeshArrays& target, const MeshArrays& tool, const MeshArrays& out);
 
+/// One violation found by insertion_violations: the guarantee it breaks, as the corpus
+/// manifest names it ("tool-kept", "outside", "conforming", "valid"), and what was found.
+struct Violation {
+  std::string property;
+  std::string text;
+};
+/// check_insertion's violations with the property each breaks (check_insertion = their texts).
+std::vector<Violation> insertion_violations(const MeshArrays& target, const MeshArrays& tool, const MeshArrays& out);
+
 /// The independent oracles of reference/ (CGAL, TetGen: nhmd check --target --tool) on an
 /// insertion output where they are built (NHMD_HAVE_REFERENCE): empty if they all pass, else
 /// their summary. Always empty without them.

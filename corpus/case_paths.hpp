@@ -1,0 +1,20 @@
+// Where a manifest's file names point: the one place that knows the corpus folder, the
+// shared data folder (--shared) and the scratch folder of generated files. A file name starts
+// with cases/ or regressions/ (in the corpus), gen/ (made by the row's provenance command in
+// the scratch folder) or shared/ (the shared data folder).
+#pragma once
+#include <filesystem>
+#include <string>
+
+namespace nhmd::corpus {
+
+struct CasePaths {
+  std::string corpus;                // corpus/ of the source tree
+  std::string shared;                // --shared: the folder that shared/ names point into
+  std::filesystem::path generated;   // where gen/ files are made (scratch/a)
+};
+
+/// The path of manifest file name `f`. Throws InputError for any other prefix.
+[[nodiscard]] std::string resolve(const std::string& f, const CasePaths& paths);
+
+}  // namespace nhmd::corpus

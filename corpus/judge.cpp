@@ -1,0 +1,255 @@
+#include "judge.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
+
+#include "io/file_util.hpp"
+#include "io/mesh_io.hpp"
+#include "tests/generators/mesh_checks.hpp"
+#include "tests/insert/insert_cases.hpp"
+#if defined(NHMD_HAVE_REFERENCE)
+#include "reference/check.hpp"
+#include "reference/volume.hpp"
+#endif
+
+namespace nhmd::corpus {
+
+namespace fs = std::filesystem;
+
+void Failures::check(bool ok, const std::string& what, const std::string& detail) {
+  std::cout << (ok ? "PASS " : "FAIL ") << what << (detail.empty() ? "" : ": " + detail) << "\n";
+  if (!ok) ++count;
+}
+
+void judge_mesh(Failures& fail, const std::string& role, const MeshArrays& m) {
+#if defined(NHMD_HAVE_REFERENCE)
+  const ref::CheckReport r = ref::check_mesh(m);
+  fail.check(r.passed(), role + ": reference oracles", r.passed() ? "" : ref::summary_text(r));
+#else
+  std::cout << "NOTE " << role << ": reference oracles not built (NHMD_BUILD_REFERENCE=OFF)\n";
+#endif
+  using namespace nhmd::gen_test;
+  if (m.dimension() == 3) {
+    fail.check(check_positive_cells(m).empty(), role + ": positive cells", check_positive_cells(m));
+    fail.check(check_conforming_volume(m).empty(), role + ": conforming faces", check_conforming_volume(m));
+  } else if (m.dimension() == 2) {
+    fail.check(check_surface(m, 4).empty(), role + ": surface edges consistent", check_surface(m, 4));
+  }
+}
+
+bool is_closed(const MeshArrays& m) {
+  using namespace nhmd::gen_test;
+  return m.dimension() == 3 ? check_closed_boundary(m).empty() : check_closed_shell(m).empty();
+}
+
+bool box_inside(const std::array<double, 3>& in_lo, const std::array<double, 3>& in_hi,
+                const std::array<double, 3>& out_lo, const std::array<double, 3>& out_hi) {
+  for (int a = 0; a < 3; ++a)
+    if (in_lo[a] < out_lo[a] || in_hi[a] > out_hi[a]) return false;
+  return true;
+}
+
+namespace {
+
+// Volume targets (3D cells) are refused by `nhmd insert` with exit 3 until "insertion part 2"
+// lands. While this is true, a volume-target row asserts exactly that refusal (exit 3, no
+// output file, no temporary left behind) and prints one SKIP line per listed property. The day
+// part 2 lands, the refusal check fails on purpose ("no longer refuses"): set this to false in
+// the same commit, and every volume row is then checked in full, like the line and surface rows.
+constexpr bool volume_targets_refused = true;
+
+std::string first_lines(const std::string& text, int n = 6) {
+  std::string s;
+  std::istringstream in(text);
+  for (std::string line; n-- > 0 && std::getline(in, line);) s += "\n    " + line;
+  return s;
+}
+
+std::string joined(const std::vector<std::string>& v, std::size_t max = 5) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size() && i < max; ++i) s += "\n    " + v[i];
+  if (v.size() > max) s += fmt::format("\n    ... ({} in all)", v.size());
+  return s;
+}
+
+// Which property a violation of the reference oracles breaks, by oracle and kind (the tests'
+// own checks name theirs: test::Violation::property).
+#if defined(NHMD_HAVE_REFERENCE)
+std::string property_of_reference(const std::string& oracle, const std::string& kind) {
+  if (oracle == "validity") return "valid";
+  if (oracle == "conformity") return "conforming";
+  if (oracle == "overlap") return "outside";
+  if (kind == "tool_cell_missing") return "tool-kept";
+  if (kind == "node_inside_tool" || kind == "overlaps_tool") return "outside";
+  if (kind == "open_surface_edge" || kind == "loose_line_end") return "conforming";
+  if (kind == "volume_mismatch") return "volume";
+  if (kind == "unexpected_boundary_face" || kind == "missing_boundary_face" || kind.rfind("gap_", 0) == 0)
+    return "conforming";
+  return "";
+}
+#endif
+
+struct Evidence {
+  std::map<std::string, std::vector<std::string>> by_property;  // "" = not classified
+  void add(const std::string& property, std::string what) { by_property[property].push_back(std::move(what)); }
+};
+
+// The volume properties (volume targets only), decided exactly by the reference's volume
+// oracle (reference/volume.hpp); without it they are skipped, said so.
+void judge_volumes(Failures& fail, const std::vector<std::string>& props, bool volume_target, const MeshArrays& out,
+                   const MeshArrays& target, const MeshArrays& tool) {
+  for (const std::string& p : props) {
+    if (p.rfind("volume=", 0) != 0) continue;
+    if (!volume_target) {
+      fail.check(false, p, "a volume property on a line or surface target");
+      continue;
+    }
+    std::string why;
+    if (p == "volume=target" && tool.dimension() != 3) why = "the tool is not a volume";
+    if (p == "volume=target-enclosed" && tool.dimension() != 2) why = "the tool is not a closed shell";
+#if defined(NHMD_HAVE_REFERENCE)
+    const ref::VolumeRule rule = p == "volume=target"            ? ref::VolumeRule::target
+                                 : p == "volume=target-enclosed" ? ref::VolumeRule::target_enclosed
+                                                                 : ref::VolumeRule::union_with_tool;
+    const ref::VolumeDecision d = ref::decide_volume(out, target, tool, rule);
+    fail.check(why.empty() && d.decided && d.equal, p, why.empty() ? d.summary() : why);
+#else
+    (void)out, (void)target, (void)tool;
+    std::cout << "SKIP " << p << ": " << (why.empty() ? "" : why + "; ")
+              << "the exact volume oracle is in nhmd::reference (NHMD_BUILD_REFERENCE=OFF)\n";
+#endif
+  }
+}
+
+}  // namespace
+
+void judge_insertion(Failures& fail, const CaseRow& row, const CaseInputs& in, const InsertRun& run,
+                     const std::function<InsertRun()>& again) {
+  const MeshArrays& target = *in.target;
+  const MeshArrays& tool = *in.tool;
+  const std::vector<std::string> props = row.properties();
+  auto no_output = [&](const InsertRun& r, const std::string& why) {
+    fail.check(!fs::exists(r.out), "no output file written (" + why + ")", fs::exists(r.out) ? r.out.string() + " exists" : "");
+    fail.check(r.stray.empty(), "no temporary file left behind", fmt::format("{}", fmt::join(r.stray, " ")));
+  };
+
+  const bool volume_target = target.dimension() == 3;
+  if (volume_target && volume_targets_refused) {
+    // What is true today: the refusal, exactly. The properties wait for insertion part 2.
+    const bool refused = run.exit_code == 3 && run.stderr_text.find("volume targets") != std::string::npos;
+    fail.check(refused, "insertion into a volume target is refused today (exit 3, insertion part 2)",
+               refused ? "" : fmt::format("exit {}: nhmd insert no longer refuses volume targets: if part 2 has "
+                                          "landed, set volume_targets_refused = false in corpus/judge.cpp so "
+                                          "that the row's properties are checked{}",
+                                          run.exit_code, first_lines(run.stderr_text)));
+    no_output(run, "refused");
+    if (row.expects_error())
+      std::cout << "SKIP " << row.expect << ": insertion into a volume target is refused today (exit 3) before "
+                << "the tool is read as a surface; checked when insertion part 2 lands\n";
+    else
+      for (const std::string& p : props)
+        std::cout << "SKIP " << p << ": insertion into a volume target is refused today (exit 3, no output); "
+                  << "checked when insertion part 2 lands\n";
+    return;
+  }
+
+  if (row.expects_error()) {
+    std::istringstream s(row.expect);
+    std::string word, exit_word;
+    s >> word >> exit_word;
+    if (exit_word.rfind("exit=", 0) != 0) {
+      fail.check(false, "manifest: an error expectation names its exit code", row.expect);
+      return;
+    }
+    const int expected = std::stoi(exit_word.substr(5));
+    fail.check(run.exit_code == expected, fmt::format("nhmd insert exits {}", expected),
+               fmt::format("exit {}{}", run.exit_code, first_lines(run.stderr_text)));
+    no_output(run, "error");
+    if (row.expect.find("tool-not-closed") != std::string::npos)
+      fail.check(run.stderr_text.find("open") != std::string::npos, "the message says the tool is open",
+                 first_lines(run.stderr_text, 2));
+    return;
+  }
+
+  for (const std::string& p : props)
+    if (std::find(known_properties().begin(), known_properties().end(), p) == known_properties().end())
+      fail.check(false, "manifest: known property", p);
+  if (row.has_label("pending")) {
+    // A known failure: the row's expect is the correct behaviour, which nhmd does not reach
+    // yet. What must hold today is that the failure is reported and nothing is written; the
+    // day the insertion succeeds this check fails, and the fixing commit drops the label.
+    const bool reported = run.exit_code == 1 && run.stderr_text.find("breaks a guarantee") != std::string::npos;
+    fail.check(reported, "pending (known failure): nhmd insert reports the broken guarantee and exits 1",
+               reported ? std::string()
+                        : fmt::format("exit {}: if the insertion now succeeds, drop 'pending' from this row{}",
+                                      run.exit_code, first_lines(run.stderr_text, 4)));
+    no_output(run, "known failure");
+    for (const std::string& p : props) std::cout << "SKIP " << p << ": pending (known failure, reported, not written)\n";
+    return;
+  }
+  fail.check(run.exit_code == 0, "nhmd insert exits 0",
+             run.exit_code == 0 ? "" : fmt::format("exit {}; evidence:{}", run.exit_code, first_lines(run.stderr_text, 12)));
+  if (run.exit_code != 0) {
+    for (const std::string& p : props) std::cout << "FAIL " << p << ": no output to check (nhmd insert failed)\n";
+    fail.count += static_cast<int>(props.size());
+    return;
+  }
+  fail.check(fs::exists(run.out) && run.stray.empty(), "output written, nothing else left behind",
+             fmt::format("{}", fmt::join(run.stray, " ")));
+  {
+    const auto report = nlohmann::json::parse(io::read_file_bytes(run.report.string()));
+    fail.check(report.at("ok").get<bool>() && report.at("failures").empty(), "report: ok, no failures");
+  }
+  const MeshArrays out = io::read_mesh(run.out.string());
+  std::cout << fmt::format("NOTE output: {} nodes, {} cells (target {}, tool {})\n", out.num_points(), out.num_cells(),
+                           target.num_cells(), tool.num_cells());
+
+  Evidence ev;
+  std::map<std::string, std::string> measured;  // volume numbers, for the volume lines
+#if defined(NHMD_HAVE_REFERENCE)
+  const ref::CheckReport rep = ref::check_insertion_output(out, target, tool);
+  for (const ref::Verdict& v : rep.verdicts)
+    for (const ref::Offender& o : v.offenders) ev.add(property_of_reference(v.oracle, o.kind), v.oracle + ": " + o.detail);
+  std::cout << "NOTE reference oracles:\n" << ref::summary_text(rep);
+#else
+  std::cout << "NOTE reference oracles not built (NHMD_BUILD_REFERENCE=OFF): our own checks only\n";
+#endif
+  for (const test::Violation& v : test::insertion_violations(target, tool, out)) ev.add(v.property, "own: " + v.text);
+  if (out.dimension() == 3) {
+    const std::string pos = gen_test::check_positive_cells(out), conf = gen_test::check_conforming_volume(out);
+    if (!pos.empty()) ev.add("valid", "own: " + pos);
+    if (!conf.empty()) ev.add("conforming", "own: " + conf);
+  }
+
+  judge_volumes(fail, props, volume_target, out, target, tool);
+  ev.by_property.erase("volume");  // the reference's volume_mismatch: judged per expectation above
+
+  for (const std::string& p : std::vector<std::string>{"tool-kept", "outside", "conforming", "valid"}) {
+    const auto it = ev.by_property.find(p);
+    const std::vector<std::string> bad = it == ev.by_property.end() ? std::vector<std::string>{} : it->second;
+    if (std::find(props.begin(), props.end(), p) != props.end())
+      fail.check(bad.empty(), p, bad.empty() ? "" : joined(bad));
+    else if (!bad.empty())
+      std::cout << "INFO " << p << " (not in this row's expect) broken:" << joined(bad) << "\n";
+  }
+  if (ev.by_property.count(""))
+    fail.check(false, "every violation found is one of the listed kinds", joined(ev.by_property.at("")));
+
+  if (std::find(props.begin(), props.end(), "deterministic") != props.end()) {
+    // The same inputs again (with 2 threads: the output must not depend on them), same bytes.
+    const InsertRun second = again();
+    const bool same = second.exit_code == 0 && fs::exists(second.out) &&
+                      io::read_file_bytes(second.out.string()) == io::read_file_bytes(run.out.string());
+    fail.check(same, "deterministic", same ? "second run (--threads 2): byte-identical output"
+                                           : fmt::format("second run: exit {}, output differs", second.exit_code));
+  }
+}
+
+}  // namespace nhmd::corpus

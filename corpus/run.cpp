@@ -1,0 +1,44 @@
+#include "run.hpp"
+
+#include <fmt/format.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <stdexcept>
+
+#include "io/file_util.hpp"
+#include "mesh/error.hpp"
+
+namespace nhmd::corpus {
+
+namespace fs = std::filesystem;
+
+void run_provenance(const CaseRow& row, const std::string& nhmd_bin, const fs::path& dir) {
+  if (row.provenance.rfind("nhmd generate ", 0) != 0)
+    throw InputError(fmt::format("case {}: provenance is not an nhmd generate command", row.id));
+  fs::create_directories(dir);
+  const std::string cmd = fmt::format("cd '{}' && '{}' {} > /dev/null", dir.string(), nhmd_bin, row.provenance.substr(5));
+  if (std::system(cmd.c_str()) != 0) throw std::runtime_error(fmt::format("case {}: command failed: {}", row.id, cmd));
+}
+
+InsertRun run_insert(const std::string& nhmd_bin, const std::string& target, const std::string& tool,
+                     const fs::path& dir, const std::string& extra_args) {
+  fs::create_directories(dir);
+  InsertRun r;
+  r.dir = dir;
+  r.out = dir / "out.vtk";
+  r.report = dir / "report.json";
+  const std::string cmd =
+      fmt::format("'{}' insert '{}' '{}' -o '{}' --report '{}' --quiet{} > '{}' 2> '{}'", nhmd_bin, target, tool,
+                  r.out.string(), r.report.string(), extra_args, (dir / "stdout").string(), (dir / "stderr").string());
+  const int st = std::system(cmd.c_str());
+  r.exit_code = st == -1 ? -1 : WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  r.stderr_text = io::read_file_bytes((dir / "stderr").string());
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (n != "out.vtk" && n != "report.json" && n != "stdout" && n != "stderr") r.stray.push_back(n);
+  }
+  return r;
+}
+
+}  // namespace nhmd::corpus
