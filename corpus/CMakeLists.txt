@@ -3,12 +3,11 @@
 # corpus.regenerate, which re-runs every provenance command and fails if a committed byte differs.
 # Our own checks (always): the generator tests' mesh checks and the insertion tests' guarantee
 # check; the reference oracles too when they are built.
-add_executable(nhmd_corpus_case check_case.cpp manifest.cpp case_paths.cpp run.cpp judge.cpp
-                                ${PROJECT_SOURCE_DIR}/tests/generators/mesh_checks.cpp
-                                ${PROJECT_SOURCE_DIR}/tests/insert/insert_cases.cpp
-                                ${PROJECT_SOURCE_DIR}/tests/insert/own_inside.cpp)
+add_executable(nhmd_corpus_case check_case.cpp manifest.cpp case_paths.cpp run.cpp judge.cpp)
 target_include_directories(nhmd_corpus_case PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(nhmd_corpus_case PRIVATE nhmd::core nhmd::generators fmt::fmt nlohmann_json::nlohmann_json)
+# Our own checks come from the test-support library (tests/support: insert_cases, mesh_checks).
+target_link_libraries(nhmd_corpus_case PRIVATE nhmd::test_support nhmd::core nhmd::generators fmt::fmt
+                      nlohmann_json::nlohmann_json)
 if(TARGET nhmd::reference)
   target_link_libraries(nhmd_corpus_case PRIVATE nhmd::reference)
   target_compile_definitions(nhmd_corpus_case PRIVATE NHMD_HAVE_REFERENCE=1)

@@ -12,8 +12,8 @@
 
 #include "io/file_util.hpp"
 #include "io/mesh_io.hpp"
-#include "tests/generators/mesh_checks.hpp"
-#include "tests/insert/insert_cases.hpp"
+#include "support/mesh_checks.hpp"
+#include "support/insert_cases.hpp"
 #if defined(NHMD_HAVE_REFERENCE)
 #include "reference/check.hpp"
 #include "reference/volume.hpp"

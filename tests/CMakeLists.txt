@@ -9,9 +9,27 @@ set(NHMD_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Path to the sh
 # prints the seed and the shrunk case. Explore other seeds with -DNHMD_RC_SEED=N (or run a test
 # program directly with RC_PARAMS="seed=N").
 set(NHMD_RC_SEED "20261213" CACHE STRING "RapidCheck seed used by CTest")
+
+# The test-support library (tests/support/): what several test programs and the corpus checker
+# share. The tests' own independent checks (insert_cases: insertion guarantees, own_inside: the
+# tool's surface and an exact inside test, mesh_checks: validity and conformity of generated
+# meshes; none of them uses src/insert), temporary folders and commands (files), and the
+# helpers for the oracles' verdicts (verdicts.hpp, header-only, for programs with reference).
+# Included as "support/NAME.hpp"; the project root is on the path for reference/cell_tables.hpp,
+# which the own checks read even where nhmd::reference is not built.
+file(GLOB _support_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(nhmd_test_support STATIC ${_support_src})
+add_library(nhmd::test_support ALIAS nhmd_test_support)
+target_include_directories(nhmd_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+target_link_libraries(nhmd_test_support PUBLIC nhmd::core nhmd::generators GTest::gtest fmt::fmt)
+if(TARGET nhmd::reference)
+  target_link_libraries(nhmd_test_support PUBLIC nhmd::reference)
+  target_compile_definitions(nhmd_test_support PUBLIC NHMD_HAVE_REFERENCE=1)
+endif()
+
 file(GLOB _areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(area IN LISTS _areas)
-  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area})
+  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} OR area STREQUAL "support")
     continue()
   endif()
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
@@ -23,10 +41,7 @@ foreach(area IN LISTS _areas)
   endif()
   set(exe nhmd_${area}_tests)
   add_executable(${exe} ${_src})
-  # The project root: the tests' own checks read the oracles' header-only cell tables
-  # (reference/cell_tables.hpp) even where nhmd::reference is not built.
-  target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${exe} PRIVATE nhmd::core nhmd::generators GTest::gtest_main GTest::gmock
+  target_link_libraries(${exe} PRIVATE nhmd::test_support nhmd::core nhmd::generators GTest::gtest_main GTest::gmock
                         rapidcheck rapidcheck_gtest nlohmann_json::nlohmann_json fmt::fmt)
   if(TARGET nhmd::reference)
     target_link_libraries(${exe} PRIVATE nhmd::reference)

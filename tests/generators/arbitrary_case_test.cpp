@@ -4,7 +4,7 @@
 #include <rapidcheck/gtest.h>
 
 #include "generators/arbitrary_case.hpp"
-#include "mesh_checks.hpp"
+#include "support/mesh_checks.hpp"
 
 namespace nhmd::gen {
 namespace {

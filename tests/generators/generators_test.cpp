@@ -15,7 +15,7 @@
 #include "generators/surfaces.hpp"
 #include "generators/tet_ball.hpp"
 #include "generators/transform.hpp"
-#include "mesh_checks.hpp"
+#include "support/mesh_checks.hpp"
 
 namespace nhmd::gen {
 namespace {

@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "generators/box.hpp"
-#include "mesh_checks.hpp"
+#include "support/mesh_checks.hpp"
 
 namespace nhmd::gen_test {
 namespace {

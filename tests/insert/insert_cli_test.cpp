@@ -12,7 +12,8 @@
 #include <random>
 #include <sstream>
 
-#include "insert_cases.hpp"
+#include "support/files.hpp"
+#include "support/insert_cases.hpp"
 #include "io/mesh_io.hpp"
 
 namespace nhmd::test {
@@ -20,16 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Dir {
-  fs::path path;
-  Dir() {
-    std::random_device rd;
-    path = fs::temp_directory_path() / ("nhmd_insert_cli_" + std::to_string(rd()) + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~Dir() { fs::remove_all(path); }
-  [[nodiscard]] std::string operator/(const std::string& f) const { return (path / f).string(); }
-};
+using Dir = TempDir;  // support/files.hpp
 
 struct CliRun {
   int code = -1;
@@ -43,12 +35,7 @@ CliRun run(const std::string& args, const Dir& d) {
   ss << in.rdbuf();
   return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, ss.str()};
 }
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const std::string& p) { return read_text_file(p); }
 
 TEST(InsertCli, WritesOutputReportAndSameBytesTwice) {
   const Dir d;

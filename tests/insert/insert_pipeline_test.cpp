@@ -9,7 +9,7 @@
 #include <map>
 
 #include "insert/insert.hpp"
-#include "insert_cases.hpp"
+#include "support/insert_cases.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/error.hpp"
 

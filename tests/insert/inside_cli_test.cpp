@@ -14,6 +14,7 @@
 #include "generators/box.hpp"
 #include "inside_shapes_test.hpp"
 #include "io/mesh_io.hpp"
+#include "support/files.hpp"
 
 namespace nhmd {
 namespace {
@@ -21,22 +22,9 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct CliResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
+using CliResult = test::CommandResult;  // support/files.hpp: stdout and stderr (2>&1 below)
 
-CliResult run(const std::string& args) {
-  CliResult r;
-  const std::string cmd = std::string(NHMD_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliResult run(const std::string& args) { return test::run_command(std::string(NHMD_CLI) + " " + args + " 2>&1"); }
 
 class InsideCli : public ::testing::Test {
  protected:

@@ -10,7 +10,7 @@
 #include "insert/detect.hpp"
 #include "insert/inside.hpp"
 #include "insert/tool_surface.hpp"
-#include "insert_cases.hpp"
+#include "support/insert_cases.hpp"
 
 namespace nhmd::test {
 namespace {

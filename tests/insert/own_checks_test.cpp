@@ -11,8 +11,8 @@
 #include <string>
 
 #include "insert/insert.hpp"
-#include "insert_cases.hpp"
-#include "own_inside.hpp"
+#include "support/insert_cases.hpp"
+#include "support/own_inside.hpp"
 
 namespace nhmd::test {
 namespace {

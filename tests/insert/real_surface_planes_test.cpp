@@ -14,7 +14,7 @@
 
 #include "generators/catalog.hpp"
 #include "insert/insert.hpp"
-#include "insert_cases.hpp"
+#include "support/insert_cases.hpp"
 #include "io/mesh_io.hpp"
 
 namespace nhmd {

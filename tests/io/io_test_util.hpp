@@ -1,6 +1,6 @@
 // Shared helpers for the file-format tests (tests/io): a reference mesh with one positive cell of
-// every type, a per-test temporary folder, running external programs (gmsh, meshio) with their
-// stdout captured, and the meshio cross-check (tests/io/meshio_volumes.py) parsed into a struct.
+// every type and the meshio cross-check (tests/io/meshio_volumes.py) parsed into a struct. The
+// temporary folder and the command runner are the test-support library's (support/files.hpp).
 #pragma once
 #include <cstdint>
 #include <filesystem>
@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "mesh/mesh_arrays.hpp"
+#include "support/files.hpp"
 
 namespace nhmd::test {
 
@@ -29,36 +30,6 @@ namespace nhmd::test {
 /// Signed volume of 3D cell `c` in internal order (sum of tets from the cell centroid over the
 /// descriptor's outward faces, fanned from each face's first node); 0 for 2D and 1D cells.
 [[nodiscard]] double signed_volume(const MeshArrays& m, std::size_t c);
-
-/// Fresh empty folder under temp_directory_path(), named after the running test. Removed when
-/// the object dies unless the test failed (then kept and its path printed) or NHMD_KEEP_TMP is set.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-  /// path() / name, as a string.
-  [[nodiscard]] std::string file(const std::string& name) const;
-
- private:
-  std::filesystem::path path_;
-};
-
-/// Writes `content` to `path` byte for byte (binary mode).
-void write_text_file(const std::string& path, const std::string& content);
-
-struct CommandResult {
-  int exit_code = -1;   // the program's exit status (WEXITSTATUS), or -1 if it did not exit normally
-  std::string output;   // everything the command wrote to stdout (append 2>&1 to get stderr too)
-};
-
-/// Runs `command` through /bin/sh (popen) and captures its stdout.
-[[nodiscard]] CommandResult run_command(const std::string& command);
-
-/// Single-quotes `s` for /bin/sh.
-[[nodiscard]] std::string shell_quote(const std::string& s);
 
 /// The interpreter that has meshio (the `python3` on PATH may not).
 inline constexpr const char* meshio_python = "/usr/bin/python3";

@@ -10,16 +10,15 @@
 
 #include "io/mesh_io.hpp"
 #include "mesh_cases.hpp"
+#include "support/files.hpp"
 
 namespace nhmd::test {
 namespace {
 namespace fs = std::filesystem;
 
 struct CliDir {
-  fs::path dir = fs::temp_directory_path() / ("nhmd_ref_cli_" + std::to_string(::getpid()));
-  CliDir() { fs::create_directories(dir); }
-  ~CliDir() { fs::remove_all(dir); }
-  std::string path(const std::string& f) const { return (dir / f).string(); }
+  TempDir dir;  // support/files.hpp
+  std::string path(const std::string& f) const { return dir.file(f); }
   int run(const std::string& args) const {
     const std::string cmd = std::string(NHMD_CLI) + " check " + args + " > '" + path("out.txt") + "' 2>&1";
     const int rc = std::system(cmd.c_str());

@@ -12,6 +12,7 @@
 #include "reference/check.hpp"
 #include "reference/insertion.hpp"
 #include "reference/origin.hpp"
+#include "support/verdicts.hpp"
 
 namespace nhmd::test {
 namespace {
@@ -71,19 +72,6 @@ Case line_case(double first_end = 1) {
   o.copy(k.target, 3, origin::target_kept);
   k.output = o.b.m;
   return k;
-}
-
-std::size_t count(const ref::Verdict& v, const std::string& kind) {
-  const auto it = v.counts.find(kind);
-  return it == v.counts.end() ? 0 : it->second;
-}
-
-std::string why(const ref::CheckReport& r) { return ref::summary_text(r); }
-
-const ref::Verdict& verdict(const ref::CheckReport& r, const std::string& oracle) {
-  for (const auto& v : r.verdicts)
-    if (v.oracle == oracle) return v;
-  throw std::logic_error("no oracle " + oracle);
 }
 
 TEST(InsertionLower, CorrectSurfaceInsertionPasses) {

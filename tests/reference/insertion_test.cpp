@@ -12,6 +12,7 @@
 #include "reference/faces.hpp"
 #include "reference/insertion.hpp"
 #include "reference/origin.hpp"
+#include "support/verdicts.hpp"
 
 namespace nhmd::test {
 namespace {
@@ -84,13 +85,6 @@ Case shell_tool_case(bool keep_inside = false) {
   k.output = b.m;
   return k;
 }
-
-std::size_t count(const ref::Verdict& v, const std::string& kind) {
-  const auto it = v.counts.find(kind);
-  return it == v.counts.end() ? 0 : it->second;
-}
-
-std::string why(const ref::CheckReport& r) { return ref::summary_text(r); }
 
 void expect_others_pass(const ref::CheckReport& r) {
   for (std::size_t i = 0; i < 3; ++i) EXPECT_TRUE(r.verdicts[i].passed()) << why(r);

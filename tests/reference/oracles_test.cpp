@@ -8,6 +8,7 @@
 #include "reference/conformity.hpp"
 #include "reference/overlap.hpp"
 #include "reference/validity.hpp"
+#include "support/verdicts.hpp"
 
 namespace nhmd::test {
 namespace {
@@ -17,17 +18,6 @@ struct Outcome {
   Verdict validity, conformity, overlap;
 };
 Outcome run(const MeshArrays& m) { return {ref::check_validity(m), ref::check_conformity(m), ref::check_overlap(m)}; }
-
-std::size_t count(const Verdict& v, const std::string& kind) {
-  const auto it = v.counts.find(kind);
-  return it == v.counts.end() ? 0 : it->second;
-}
-
-std::string why(const Verdict& v) {
-  std::string s = v.oracle + ":";
-  for (const auto& o : v.offenders) s += " [" + o.detail + "]";
-  return s;
-}
 
 TEST(Oracles, ValidMeshesPassEverything) {
   for (const MeshArrays& m : {unit_hex(), gen::hex_box({{0, 0, 0}, {1, 2, 3}, {3, 4, 5}}), hybrid_box()}) {

@@ -14,22 +14,12 @@
 #include "reference/faces.hpp"
 #include "reference/overlap.hpp"
 #include "reference/validity.hpp"
+#include "support/verdicts.hpp"
 
 namespace nhmd::test {
 namespace {
 using ref::Verdict;
 using P = std::array<double, 3>;
-
-std::size_t count(const Verdict& v, const std::string& kind) {
-  const auto it = v.counts.find(kind);
-  return it == v.counts.end() ? 0 : it->second;
-}
-
-std::string why(const Verdict& v) {
-  std::string s = v.oracle + ":";
-  for (const auto& o : v.offenders) s += " [" + o.detail + "]";
-  return s;
-}
 
 const P t0{0, 0, 0}, t1{1, 0, 0}, t2{0, 1, 0}, t3{0, 0, 1};  // the unit tet, positive
 

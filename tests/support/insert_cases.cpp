@@ -1,4 +1,4 @@
-#include "insert_cases.hpp"
+#include "support/insert_cases.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -10,7 +10,7 @@
 #include "generators/box.hpp"
 #include "geometry/intersect.hpp"
 #include "geometry/overlap.hpp"
-#include "own_inside.hpp"
+#include "support/own_inside.hpp"
 #if defined(NHMD_HAVE_REFERENCE)
 #include "reference/check.hpp"
 #endif

@@ -1,4 +1,4 @@
-#include "own_inside.hpp"
+#include "support/own_inside.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "mesh_checks.hpp"
+#include "support/mesh_checks.hpp"
 
 #include <fmt/format.h>
 
