@@ -10,6 +10,7 @@
 #include "inside_shapes_test.hpp"
 #include "insert/tool_surface.hpp"
 #include "mesh/error.hpp"
+#include "support/input_error.hpp"
 
 namespace nhmd::insert {
 namespace {
@@ -17,12 +18,7 @@ namespace {
 using ::testing::HasSubstr;
 
 std::string error_of(const MeshArrays& m) {
-  try {
-    (void)build_tool_surface(m, "tool.vtk");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::input_error_of([&] { (void)build_tool_surface(m, "tool.vtk"); });
 }
 
 TEST(ToolSurface, QuadBoxSurfaceIsClosedAndOutward) {

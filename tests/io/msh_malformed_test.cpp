@@ -14,6 +14,7 @@
 #include "io/mesh_io.hpp"
 #include "mesh/error.hpp"
 #include "io_test_util.hpp"
+#include "support/input_error.hpp"
 
 namespace nhmd::test {
 namespace {
@@ -36,12 +37,7 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
 }
 
 std::string error_of(const std::string& data) {
-  try {
-    (void)io::parse_msh(data, "bad.msh");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::input_error_of([&] { (void)io::parse_msh(data, "bad.msh"); });
 }
 
 TEST(MshMalformed, BasesAreValid) {

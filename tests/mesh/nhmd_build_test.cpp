@@ -16,6 +16,7 @@
 #include "mesh/divide.hpp"
 #include "mesh/error.hpp"
 #include "mesh/nhmd.hpp"
+#include "support/input_error.hpp"
 
 namespace nhmd {
 namespace {
@@ -123,20 +124,10 @@ TEST(NhmdBuild, BuildIsDeterministic) {
 }
 
 std::string validate_message(const MeshArrays& m) {
-  try {
-    validate_arrays(m, "mesh");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::input_error_of([&] { validate_arrays(m, "mesh"); });
 }
 std::string build_message(const MeshArrays& m) {
-  try {
-    const Nhmd n(m);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::input_error_of([&] { const Nhmd n(m); });
 }
 
 TEST(NhmdBuild, BadInputAnywhereGivesTheValidatorsMessage) {
