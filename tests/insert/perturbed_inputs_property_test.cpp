@@ -21,7 +21,7 @@
 #include "check/input_check.hpp"
 #include "generators/catalog.hpp"
 #include "insert/insert.hpp"
-#include "insert_cases.hpp"
+#include "support/insert_cases.hpp"
 #include "mesh/error.hpp"
 #if defined(NHMD_HAVE_REFERENCE)
 #include "reference/check.hpp"
