@@ -19,19 +19,20 @@ void timed(CheckReport& r, F&& f) {
 }
 }  // namespace
 
-CheckReport check_mesh(const MeshArrays& m) {
+CheckReport check_mesh(const MeshArrays& m, ValidityRule rule) {
   validate_arrays(m, "mesh to check");
   CheckReport r;
-  timed(r, [&] { return check_validity(m); });
+  timed(r, [&] { return check_validity(m, rule); });
   timed(r, [&] { return check_conformity(m); });
   timed(r, [&] { return check_overlap(m); });
   return r;
 }
 
-CheckReport check_insertion_output(const MeshArrays& out, const MeshArrays& target, const MeshArrays& tool) {
+CheckReport check_insertion_output(const MeshArrays& out, const MeshArrays& target, const MeshArrays& tool,
+                                   ValidityRule rule) {
   validate_arrays(target, "target");
   validate_arrays(tool, "tool");
-  CheckReport r = check_mesh(out);
+  CheckReport r = check_mesh(out, rule);
   timed(r, [&] { return check_insertion(out, target, tool); });
   return r;
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mesh/mesh_arrays.hpp"
+#include "reference/validity.hpp"
 #include "reference/verdict.hpp"
 
 namespace nhmd::ref {
@@ -24,11 +25,12 @@ struct CheckReport {
   }
 };
 
-/// Validity, conformity and overlap of one mesh.
-[[nodiscard]] CheckReport check_mesh(const MeshArrays& mesh);
+/// Validity (whole-cell by default, see validity.hpp), conformity and overlap of one mesh.
+[[nodiscard]] CheckReport check_mesh(const MeshArrays& mesh, ValidityRule rule = ValidityRule::whole_cell);
 /// The same plus the insertion oracle for output = insert(target, tool).
 [[nodiscard]] CheckReport check_insertion_output(const MeshArrays& output, const MeshArrays& target,
-                                                 const MeshArrays& tool);
+                                                 const MeshArrays& tool,
+                                                 ValidityRule rule = ValidityRule::whole_cell);
 
 /// One line per oracle: PASS/FAIL, violations by kind, and its measures (min quality per type).
 [[nodiscard]] std::string summary_text(const CheckReport& r);

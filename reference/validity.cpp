@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "reference/cell_tables.hpp"
+#include "reference/whole_cell.hpp"
 
 namespace nhmd::ref {
 namespace {
@@ -42,11 +43,14 @@ int cgal_orientation(const std::array<double, 3>& a, const std::array<double, 3>
   return static_cast<int>(CGAL::orientation(pt(a), pt(b), pt(c), pt(d)));
 }
 
-Verdict check_validity(const MeshArrays& m) {
+Verdict check_validity(const MeshArrays& m, ValidityRule rule) {
   Verdict v;
   v.oracle = "validity";
-  std::array<double, 7> min_q;
+  std::array<double, 7> min_q, min_ratio;
   min_q.fill(std::numeric_limits<double>::infinity());
+  min_ratio.fill(std::numeric_limits<double>::infinity());
+  std::size_t undecided = 0;
+  std::vector<std::array<double, 3>> pts;
   std::array<std::size_t, 7> n_type{};
   for (std::size_t c = 0; c < m.num_cells(); ++c) {
     const CellType t = m.cell_types[c];
@@ -56,9 +60,11 @@ Verdict check_validity(const MeshArrays& m) {
     ++n_type[static_cast<int>(t)];
     if (rc.dim == 3) {
       double q = std::numeric_limits<double>::infinity();
+      bool corners_positive = true;
       for (const CornerTet& ct : rc.corners) {
         const int s = cgal_orientation(P(ct[0]), P(ct[1]), P(ct[2]), P(ct[3]));
         if (s <= 0) {
+          corners_positive = false;
           Offender o;
           o.kind = s == 0 ? "degenerate_corner" : "negative_corner";
           o.cells = {static_cast<index_t>(c)};
@@ -73,6 +79,34 @@ Verdict check_validity(const MeshArrays& m) {
         q = std::min(q, rc.jacobian_scale * scaled_corner(P(ct[0]), P(ct[1]), P(ct[2]), P(ct[3])));
       }
       min_q[static_cast<int>(t)] = std::min(min_q[static_cast<int>(t)], q);
+      if (rule == ValidityRule::whole_cell) {
+        double ratio = corners_positive ? 1.0 : -1.0;
+        if (t != CellType::tetrahedron) {
+          pts.clear();
+          for (index_t n : nodes) pts.push_back(m.points[n]);
+          ratio = jacobian_ratio(t, pts);
+          // Corners already decided a cell with a corner J <= 0; the rest is the inside.
+          const WholeCell w = corners_positive ? whole_cell_validity(t, pts) : WholeCell::invalid;
+          if (corners_positive && w == WholeCell::invalid) {
+            Offender o;
+            o.kind = "negative_jacobian";
+            o.cells = {static_cast<index_t>(c)};
+            for (index_t n : nodes) {
+              o.nodes.push_back(n);
+              o.points.push_back(m.points[n]);
+            }
+            o.detail = fmt::format("{} {}: corners positive, but the Jacobian is negative inside (min/max {:.4g})",
+                                   name(t), c, ratio);
+            v.add(std::move(o));
+          } else if (w == WholeCell::undecided) {
+            if (undecided++ < 5)
+              v.notes.push_back(fmt::format("warning: {} {}: whole-cell validity undecided at depth {} (the "
+                                            "Jacobian comes within rounding of 0 inside; min/max {:.3g})",
+                                            name(t), c, whole_cell_max_depth, ratio));
+          }
+        }
+        min_ratio[static_cast<int>(t)] = std::min(min_ratio[static_cast<int>(t)], ratio);
+      }
     } else {
       // Lower-dimensional cells have no orientation in 3D; they are invalid only if degenerate.
       bool degenerate = false;
@@ -99,6 +133,14 @@ Verdict check_validity(const MeshArrays& m) {
   for (CellType t : all_cell_types)
     if (dimension(t) == 3 && n_type[static_cast<int>(t)] > 0)
       v.measures[fmt::format("min_scaled_jacobian.{}", name(t))] = min_q[static_cast<int>(t)];
+  if (rule == ValidityRule::whole_cell) {
+    for (CellType t : all_cell_types)
+      if (dimension(t) == 3 && n_type[static_cast<int>(t)] > 0)
+        v.measures[fmt::format("min_jacobian_ratio.{}", name(t))] = min_ratio[static_cast<int>(t)];
+    if (undecided > 0) v.measures["undecided_cells"] = static_cast<double>(undecided);
+  } else {
+    v.notes.push_back("rule: corners (Verdict's): the inside of hexes, prisms and pyramids is not checked");
+  }
   return v;
 }
 

@@ -1,4 +1,4 @@
-// nhmd check OUTPUT [--target T --tool S] [--json FILE] [--violations FILE]: runs the
+// nhmd check OUTPUT [--target T --tool S] [--json FILE] [--violations FILE] [--validity RULE]: runs the
 // independent oracles of reference/ (validity, conformity, overlap; insertion with T and S).
 // Built only with the reference library (NHMD_HAVE_REFERENCE).
 #ifdef NHMD_HAVE_REFERENCE
@@ -18,7 +18,7 @@ Command add_check(CLI::App& root) {
       "check", "Check a mesh with the independent oracles (CGAL, TetGen): validity, conformity, overlap; "
                "with --target and --tool also the guarantees of an insertion. Exit 0 pass, 1 violations");
   struct Args {
-    std::string output, target, tool, json, violations;
+    std::string output, target, tool, json, violations, validity = "whole-cell";
   };
   auto a = std::make_shared<Args>();
   app->add_option("OUTPUT", a->output, "Mesh to check (any format nhmd reads)")->required();
@@ -26,16 +26,22 @@ Command add_check(CLI::App& root) {
   app->add_option("--tool", a->tool, "Tool mesh inserted into the target (needs --target)");
   app->add_option("--json", a->json, "Write the full report as JSON to this file");
   app->add_option("--violations", a->violations, "Write the offending cells/faces/nodes to this mesh (.vtu, .vtk)");
+  app->add_option("--validity", a->validity,
+                  "Validity rule: whole-cell (default: the Jacobian positive over each whole cell, exact) or "
+                  "corners (Verdict's rule: every corner tet positive; a hex can fold inside and pass)")
+      ->check(CLI::IsMember({"whole-cell", "corners"}));
   return {app, [a]() {
             if (a->target.empty() != a->tool.empty()) throw UsageError("check: --target and --tool go together");
+            const ref::ValidityRule rule =
+                a->validity == "corners" ? ref::ValidityRule::corners : ref::ValidityRule::whole_cell;
             const MeshArrays out = io::read_mesh(a->output);
             ref::CheckReport r;
             if (a->target.empty()) {
-              r = ref::check_mesh(out);
+              r = ref::check_mesh(out, rule);
             } else {
               const MeshArrays target = io::read_mesh(a->target);
               const MeshArrays tool = io::read_mesh(a->tool);
-              r = ref::check_insertion_output(out, target, tool);
+              r = ref::check_insertion_output(out, target, tool, rule);
             }
             std::cout << "check " << a->output << "\n" << ref::summary_text(r);
             if (!a->json.empty())

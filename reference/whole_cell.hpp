@@ -1,0 +1,30 @@
+// The reference's own whole-cell validity of one hexahedron, prism or pyramid, written without
+// src/geometry: the Jacobian determinant sampled at the Lagrange points of its degree (exactly,
+// from the shape functions' derivatives), turned into Bezier coefficients (as Gmsh's
+// JacobianBasis does), and subdivided by de Casteljau. Certified by CGAL's interval arithmetic
+// first, then exact in CGAL::Exact_rational where the intervals do not decide.
+// Node order: Gmsh's (nhmd's internal order); the pyramid is Gmsh's rational one.
+#pragma once
+#include <array>
+#include <span>
+
+#include "mesh/cell_type.hpp"
+
+namespace nhmd::ref {
+
+enum class WholeCell { valid, invalid, undecided };
+
+/// Depth and box limits of the reference subdivision (deeper than src's, on purpose: the oracle
+/// may decide where the fast check says `undecided`, never the other way round).
+inline constexpr int whole_cell_max_depth = 10;
+inline constexpr int whole_cell_max_boxes = 8192;
+
+/// J > 0 over the whole cell of type hexahedron, prism or pyramid (nodes.size() its node
+/// count). Corners are included: a cell with a corner J <= 0 is invalid.
+[[nodiscard]] WholeCell whole_cell_validity(CellType type, std::span<const std::array<double, 3>> nodes);
+
+/// min J / max J over the cell (lower and upper bounds from the Bezier coefficients, refined
+/// around the extremes to 1e-4 of max |J|), floating point: a measure, Gmsh's minJ/maxJ sense.
+[[nodiscard]] double jacobian_ratio(CellType type, std::span<const std::array<double, 3>> nodes);
+
+}  // namespace nhmd::ref
