@@ -6,7 +6,9 @@
 // validity checks, the tool is closed exactly when the expectation says it must be, and the
 // real `nhmd insert` does what the row's expect says (check_insertion() below): the error exit
 // code and no output, or exit 0 and every listed property of its output. Volume targets are
-// refused today (insertion part 2): see volume_targets_refused.
+// refused today (insertion part 2): see volume_targets_refused. A `check` row (expect "check
+// invalid=KIND ...", tool "-") has no insertion: `nhmd check` must judge its one mesh as the
+// row says (check_check_row()).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -31,6 +33,7 @@
 #include "io/mesh_io.hpp"
 #include "mesh/error.hpp"
 #include "mesh/cell_type.hpp"
+#include "geometry/cell_validity.hpp"
 #include "tests/generators/mesh_checks.hpp"
 #include "tests/insert/insert_cases.hpp"
 #if defined(NHMD_HAVE_REFERENCE)
@@ -537,6 +540,53 @@ void check_insertion(Failures& fail, const CaseRow& row, const std::string& nhmd
   }
 }
 
+
+// A `check` row: a mesh that `nhmd check` must judge as the row says, with no insertion. The
+// expect field is "check invalid=KIND [corners-pass]": the real `nhmd check FILE` exits 1 and
+// names KIND, the reference oracle counts KIND, and src's whole_cell_validity finds an invalid
+// cell; with corners-pass, `nhmd check --validity corners FILE` exits 0 (Verdict's corner rule
+// accepts the mesh) and every cell's corners are positive by src's corner_validity.
+void check_check_row(Failures& fail, const CaseRow& row, const std::string& nhmd_bin, const std::string& file,
+                     const MeshArrays& m, const fs::path& scratch) {
+  std::string kind;
+  std::istringstream words(row.expect);
+  for (std::string w; words >> w;)
+    if (w.rfind("invalid=", 0) == 0) kind = w.substr(8);
+  fail.check(!kind.empty(), "manifest: a check expectation names the violation (invalid=KIND)", row.expect);
+  fs::create_directories(scratch);
+  const auto run = [&](const std::string& args, const std::string& tag) {
+    const fs::path out = scratch / (tag + ".out");
+    const std::string cmd = fmt::format("'{}' check '{}'{} > '{}' 2>&1", nhmd_bin, file, args, out.string());
+    const int st = std::system(cmd.c_str());
+    const int code = st == -1 ? -1 : WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+    return std::pair{code, io::read_file_bytes(out.string())};
+  };
+  const auto [code, text] = run("", "whole");
+  fail.check(code == 1 && text.find(kind) != std::string::npos, "nhmd check exits 1 naming " + kind,
+             fmt::format("exit {}{}", code, first_lines(text)));
+  if (row.expects("corners-pass")) {
+    const auto [ccode, ctext] = run(" --validity corners", "corners");
+    fail.check(ccode == 0, "nhmd check --validity corners exits 0 (Verdict's rule passes it)",
+               fmt::format("exit {}{}", ccode, first_lines(ctext)));
+  }
+#if defined(NHMD_HAVE_REFERENCE)
+  const ref::CheckReport r = ref::check_mesh(m);
+  const auto it = r.verdicts.front().counts.find(kind);
+  fail.check(it != r.verdicts.front().counts.end() && it->second > 0, "reference counts " + kind,
+             ref::summary_text(r));
+#endif
+  std::size_t whole_invalid = 0, corners_invalid = 0;
+  for (std::size_t c = 0; c < m.num_cells(); ++c) {
+    if (dimension(m.cell_types[c]) != 3) continue;
+    std::vector<geo::Vec3> p;
+    for (index_t n : m.cell(c)) p.push_back(m.points[n]);
+    whole_invalid += geo::whole_cell_validity(m.cell_types[c], p) != geo::CellValidity::valid;
+    corners_invalid += geo::corner_validity(m.cell_types[c], p) != geo::CellValidity::valid;
+  }
+  fail.check(whole_invalid > 0, "own: src whole_cell_validity rejects a cell", fmt::format("{} rejected", whole_invalid));
+  if (row.expects("corners-pass"))
+    fail.check(corners_invalid == 0, "own: src corner_validity accepts every cell", fmt::format("{} rejected", corners_invalid));
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -576,6 +626,14 @@ int main(int argc, char** argv) {
           const bool same = io::read_file_bytes((scratch / "a" / name).string()) == io::read_file_bytes((scratch / "b" / name).string());
           fail.check(same, "same command, same bytes: " + name);
         }
+    }
+    if (row.expect.rfind("check", 0) == 0) {
+      const std::string file = resolve(row.target, corpus, shared, scratch);
+      const MeshArrays m = io::read_mesh(file);
+      fail.check(m.num_cells() > 0, "file read back", fmt::format("{} cells", m.num_cells()));
+      check_check_row(fail, row, nhmd_bin, file, m, scratch / "check");
+      std::cout << (fail.count == 0 ? "case passed\n" : fmt::format("case FAILED ({} checks)\n", fail.count));
+      return fail.count == 0 ? 0 : 1;
     }
     const MeshArrays target = io::read_mesh(resolve(row.target, corpus, shared, scratch));
     const MeshArrays tool = io::read_mesh(resolve(row.tool, corpus, shared, scratch));

@@ -5,6 +5,7 @@
 
 #include "generators/box.hpp"
 #include "generators/cylinder.hpp"
+#include "generators/folded_hex.hpp"
 #include "generators/rng.hpp"
 #include "generators/shells.hpp"
 #include "generators/surfaces.hpp"
@@ -70,6 +71,7 @@ Generated make_hex_box(const Params& p) { return one(hex_box(box_of(p, {4, 4, 4}
 Generated make_tet_box(const Params& p) { return one(tet_box(box_of(p, {4, 4, 4}), p.split.value_or(6))); }
 Generated make_prism_box(const Params& p) { return one(prism_box(box_of(p, {4, 4, 4}))); }
 Generated make_hybrid_box(const Params& p) { return one(hybrid_box(box_of(p, {6, 4, 4}))); }
+Generated make_folded_hex(const Params& p) { return one(folded_hex(p.seed)); }
 Generated make_quad_plane(const Params& p) { return one(quad_plane(box_of(p, {8, 8, 8}), p.axis.value_or(2))); }
 Generated make_quad_cross(const Params& p) { return one(quad_cross(box_of(p, {8, 8, 8}))); }
 Generated make_quad_hull(const Params& p) {
@@ -213,6 +215,7 @@ const Kind kKinds[] = {
     {"tet-box", Role::target, "hex grid, each hex split into 5 (parity-mirrored) or 6 (Kuhn) tets", "--lo --hi --cells --jitter --split", make_tet_box},
     {"prism-box", Role::target, "hex grid, each hex split into two prisms along z", kBox, make_prism_box},
     {"hybrid-box", Role::target, "hex | prism columns | seeded hex+pyramid+tet thirds along x (cells x >= 3)", kBox, make_hybrid_box},
+    {"folded-hex", Role::target, "one hex folded inside with all 8 corners positive (seeded search): corners pass, whole cell fails", "", make_folded_hex},
     {"quad-plane", Role::target, "quads of the mid plane normal to --axis", "--lo --hi --cells --axis", make_quad_plane},
     {"quad-cross", Role::target, "planes z=mid and y=mid sharing a line: non-manifold quad surface", "--lo --hi --cells", make_quad_cross},
     {"quad-hull", Role::target, "open curved quad surface shaped like a ship hull, along x", "--length --cells (along, around)", make_quad_hull},

@@ -1,10 +1,13 @@
 // Every generator kind, over many seeds and the three transforms, passes the reference
-// oracles (reference/check.hpp: validity, conformity, overlap). Built only with the reference.
+// oracles (reference/check.hpp: validity, conformity, overlap), except folded-hex, which must
+// fail whole-cell validity alone. Built only with the reference.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #if defined(NHMD_HAVE_REFERENCE)
+#include "../geometry/validity_cells.hpp"
 #include "generators/catalog.hpp"
+#include "generators/folded_hex.hpp"
 #include "reference/check.hpp"
 
 namespace nhmd::gen {
@@ -30,10 +33,23 @@ TEST(GeneratorOracles, EveryKindPassesOverSeeds) {
         p.transform = transform;
         const Generated g = generate(kind, p);
         const std::string where = fmt::format("kind {} seed {} transform {}", kind.name, seed, transform);
+        if (kind.name == "folded-hex") {  // made to fail whole-cell validity, and only that
+          const ref::CheckReport r = ref::check_mesh(g.mesh);
+          EXPECT_EQ(r.verdicts[0].violations, 1u) << where << "\n" << ref::summary_text(r);
+          EXPECT_EQ(r.verdicts[0].counts.count("negative_jacobian"), 1u) << where;
+          for (std::size_t i = 1; i < r.verdicts.size(); ++i) EXPECT_TRUE(r.verdicts[i].passed()) << where;
+          EXPECT_TRUE(ref::check_mesh(g.mesh, ref::ValidityRule::corners).passed()) << where;
+          continue;
+        }
         expect_oracles_pass(g.mesh, where);
         if (g.tool) expect_oracles_pass(*g.tool, where + " (tool)");
       }
   }
+}
+
+TEST(GeneratorOracles, FoldedHexSeed1IsTheCorpusCell) {
+  // corpus/cases/folded-hex.vtk and tests/geometry/validity_cells.hpp hold this cell.
+  EXPECT_EQ(folded_hex(1).points, test::corpus_folded_hex());
 }
 
 TEST(GeneratorOracles, JitteredTargetsPass) {

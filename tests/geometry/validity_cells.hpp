@@ -125,12 +125,12 @@ inline std::vector<std::vector<P3>> folded_hexes(unsigned seed, int trials) {
   return out;
 }
 
-/// The folded hex of corpus/cases/folded-hex.vtk (coordinates rounded to 1/1000 from a hex of
-/// folded_hexes(2026, ...)): every corner positive, the Jacobian negative inside (sampled
-/// minimum -0.055, min/max -0.024).
+/// The folded hex of corpus/cases/folded-hex.vtk (`nhmd generate folded-hex --seed 1`, pinned
+/// by tests/generators): every corner positive (Verdict's minimum scaled Jacobian 0.052), the
+/// Jacobian negative inside (min/max -0.0328).
 inline std::vector<P3> corpus_folded_hex() {
-  return {{0.305, -0.397, 0.352}, {1.247, 0.581, -0.169}, {1.415, 0.827, -0.026}, {-0.074, 0.626, -0.235},
-          {0.46, 0.238, 1.706},    {0.7, -0.307, 1.335},   {1.149, 0.542, 0.929},   {-0.369, 1.02, 0.651}};
+  return {{0.126, -0.241, 0.292},  {1.3, 0.069, 0.278},   {1.061, 1.031, 0.068}, {0.14, 0.906, -0.275},
+          {-0.275, -0.461, 0.667}, {0.798, 0.456, 1.029}, {1.328, 0.528, 0.626}, {-0.044, 0.635, 1.41}};
 }
 
 /// A prism with an equilateral base (circumradius 1) and height 1 whose top triangle is the

@@ -21,7 +21,7 @@ TEST(GmshValidity, FoldedHexAndTurnedPrism) {
   m.add_cell(CellType::quadrilateral, {0, 1, 2, 3});
   const auto r = ref::gmsh_jacobian_ratios(m);
   ASSERT_EQ(r.size(), 3u);
-  EXPECT_NEAR(r[0], -0.0246, 1e-3);  // Gmsh 4.8.4: -0.024636
+  EXPECT_NEAR(r[0], -0.0328, 1e-3);  // Gmsh 4.8.4: -0.0327889
   EXPECT_NEAR(r[1], 0.25, 1e-3);
   EXPECT_TRUE(std::isnan(r[2]));
 }

@@ -23,8 +23,9 @@
 namespace nhmd::test {
 namespace {
 
-// Gmsh refines its bounds to a tolerance of its own: on the corpus's folded hex it gives
-// minJ/maxJ -0.024636 where the exact range is [-0.02434, -0.02424] (3e-4 off).
+// Gmsh refines its bounds to a tolerance of its own: on one folded hex (tests/geometry's
+// folded_hexes(2026, ...), second) it gives minJ/maxJ -0.024636 where sampling and the src bound
+// put it in [-0.02434, -0.02424] (3e-4 off); on the corpus's it gives -0.0327889, as src does.
 constexpr double kGmshResolution = 1e-2;
 
 const char* word(geo::CellValidity v) {
