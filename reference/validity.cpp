@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <tuple>
 
 #include "reference/cell_tables.hpp"
 #include "reference/whole_cell.hpp"
@@ -84,9 +85,15 @@ Verdict check_validity(const MeshArrays& m, ValidityRule rule) {
         if (t != CellType::tetrahedron) {
           pts.clear();
           for (index_t n : nodes) pts.push_back(m.points[n]);
-          ratio = jacobian_ratio(t, pts);
-          // Corners already decided a cell with a corner J <= 0; the rest is the inside.
-          const WholeCell w = corners_positive ? whole_cell_validity(t, pts) : WholeCell::invalid;
+          // Corners already decided a cell with a corner J <= 0; the rest is the inside. Only
+          // the minimum ratio per type is reported: a cell's bound is refined only if it may be
+          // that minimum (or the cell is named as an offender).
+          WholeCell w = WholeCell::invalid;
+          if (corners_positive) {
+            std::tie(w, ratio) = whole_cell_validity_and_ratio(t, pts, min_ratio[static_cast<int>(t)]);
+          } else {
+            ratio = jacobian_ratio(t, pts);
+          }
           if (corners_positive && w == WholeCell::invalid) {
             Offender o;
             o.kind = "negative_jacobian";

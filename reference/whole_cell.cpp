@@ -32,7 +32,10 @@ NT det(const V3<NT>& a, const V3<NT>& b, const V3<NT>& c) {
 
 /// J at one reference point from the derivatives (dN/dr, dN/ds, dN/dt) of every shape function.
 template <class NT>
-NT jacobian(const std::vector<V3<NT>>& p, const std::vector<std::array<NT, 3>>& dN) {
+using Derivatives = std::array<std::array<NT, 3>, 8>;  // dN_i/d(r, s, t) of up to 8 nodes
+
+template <class NT>
+NT jacobian(const std::vector<V3<NT>>& p, const Derivatives<NT>& dN) {
   V3<NT> d[3] = {{NT(0), NT(0), NT(0)}, {NT(0), NT(0), NT(0)}, {NT(0), NT(0), NT(0)}};
   for (std::size_t i = 0; i < p.size(); ++i)
     for (int r = 0; r < 3; ++r)
@@ -51,10 +54,10 @@ struct Grid {
 
 /// Shape-function derivatives at a point, in Gmsh's node order and reference cells.
 template <class NT>
-std::vector<std::array<NT, 3>> hex_dN(const NT& u, const NT& v, const NT& w) {
+Derivatives<NT> hex_dN(const NT& u, const NT& v, const NT& w) {
   static constexpr int corner[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
                                        {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-  std::vector<std::array<NT, 3>> d(8);
+  Derivatives<NT> d;
   for (int i = 0; i < 8; ++i) {
     const NT fu = corner[i][0] ? u : NT(1) - u, fv = corner[i][1] ? v : NT(1) - v, fw = corner[i][2] ? w : NT(1) - w;
     const NT gu(corner[i][0] ? 1 : -1), gv(corner[i][1] ? 1 : -1), gw(corner[i][2] ? 1 : -1);
@@ -63,10 +66,10 @@ std::vector<std::array<NT, 3>> hex_dN(const NT& u, const NT& v, const NT& w) {
   return d;
 }
 template <class NT>
-std::vector<std::array<NT, 3>> prism_dN(const NT& r, const NT& s, const NT& t) {
+Derivatives<NT> prism_dN(const NT& r, const NT& s, const NT& t) {
   const NT lam[3] = {NT(1) - r - s, r, s};
   const int dr[3] = {-1, 1, 0}, ds[3] = {-1, 0, 1};
-  std::vector<std::array<NT, 3>> d(6);
+  Derivatives<NT> d;
   for (int a = 0; a < 3; ++a) {
     d[a] = {NT(dr[a]) * (NT(1) - t), NT(ds[a]) * (NT(1) - t), -lam[a]};
     d[a + 3] = {NT(dr[a]) * t, NT(ds[a]) * t, lam[a]};
@@ -76,9 +79,9 @@ std::vector<std::array<NT, 3>> prism_dN(const NT& r, const NT& s, const NT& t) {
 /// Gmsh's linear pyramid, N_i = (1 + a_i xi - zeta)(1 + b_i eta - zeta) / (4 (1 - zeta)) for
 /// the base, N_4 = zeta, at zeta = 0.
 template <class NT>
-std::vector<std::array<NT, 3>> pyramid_base_dN(const NT& xi, const NT& eta) {
+Derivatives<NT> pyramid_base_dN(const NT& xi, const NT& eta) {
   static constexpr int sg[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-  std::vector<std::array<NT, 3>> d(5);
+  Derivatives<NT> d;
   for (int i = 0; i < 4; ++i) {
     const NT A = NT(1) + NT(sg[i][0]) * xi, B = NT(1) + NT(sg[i][1]) * eta;
     // d/dzeta at zeta = 0 of A' B' / (4 c), A' = A - zeta, B' = B - zeta, c = 1 - zeta: (A B - A - B) / 4.
@@ -255,6 +258,21 @@ double min_lower_bound(const Grid<double>& root, double tol) {
   return lower;
 }
 
+double ratio_of(const Grid<double>& g, double no_refine_above) {
+  Grid<double> neg = g;
+  double scale = 0, lo0 = INFINITY, hi0 = -INFINITY;
+  for (double& x : neg.c) {
+    scale = std::max(scale, std::fabs(x));
+    lo0 = std::min(lo0, x);
+    hi0 = std::max(hi0, x);
+    x = -x;
+  }
+  if (scale == 0) return 0;
+  if (hi0 > 0 && lo0 / hi0 >= no_refine_above) return lo0 / hi0;
+  const double lo = min_lower_bound(g, 1e-4 * scale), hi = -min_lower_bound(neg, 1e-4 * scale);
+  return hi > 0 ? lo / hi : -1.0;
+}
+
 }  // namespace
 
 WholeCell whole_cell_validity(CellType type, std::span<const std::array<double, 3>> nodes) {
@@ -266,17 +284,27 @@ WholeCell whole_cell_validity(CellType type, std::span<const std::array<double, 
   return decide(bezier_grid<Q>(type, nodes));
 }
 
-double jacobian_ratio(CellType type, std::span<const std::array<double, 3>> nodes) {
-  const Grid<double> g = bezier_grid<double>(type, nodes);
-  Grid<double> neg = g;
-  double scale = 0;
-  for (double& x : neg.c) {
-    scale = std::max(scale, std::fabs(x));
-    x = -x;
+double jacobian_ratio(CellType type, std::span<const std::array<double, 3>> nodes, double no_refine_above) {
+  return ratio_of(bezier_grid<double>(type, nodes), no_refine_above);
+}
+
+std::pair<WholeCell, double> whole_cell_validity_and_ratio(CellType type, std::span<const std::array<double, 3>> nodes,
+                                                           double no_refine_above) {
+  WholeCell v;
+  Grid<double> mid;
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    const Grid<I> g = bezier_grid<I>(type, nodes);
+    v = decide(g);
+    mid.c.resize(g.c.size());
+    for (int d = 0; d < 3; ++d) {
+      mid.n[d] = g.n[d];
+      mid.split[d] = g.split[d];
+    }
+    for (std::size_t i = 0; i < g.c.size(); ++i) mid.c[i] = 0.5 * (g.c[i].inf() + g.c[i].sup());
   }
-  if (scale == 0) return 0;
-  const double lo = min_lower_bound(g, 1e-4 * scale), hi = -min_lower_bound(neg, 1e-4 * scale);
-  return hi > 0 ? lo / hi : -1.0;
+  if (v == WholeCell::undecided) v = decide(bezier_grid<Q>(type, nodes));
+  return {v, ratio_of(mid, v == WholeCell::valid ? no_refine_above : INFINITY)};
 }
 
 }  // namespace nhmd::ref

@@ -6,7 +6,9 @@
 // Node order: Gmsh's (nhmd's internal order); the pyramid is Gmsh's rational one.
 #pragma once
 #include <array>
+#include <cmath>
 #include <span>
+#include <utility>
 
 #include "mesh/cell_type.hpp"
 
@@ -25,6 +27,15 @@ inline constexpr int whole_cell_max_boxes = 8192;
 
 /// min J / max J over the cell (lower and upper bounds from the Bezier coefficients, refined
 /// around the extremes to 1e-4 of max |J|), floating point: a measure, Gmsh's minJ/maxJ sense.
-[[nodiscard]] double jacobian_ratio(CellType type, std::span<const std::array<double, 3>> nodes);
+/// Refining only raises the ratio, so when the unrefined ratio is already >= `no_refine_above`
+/// that one is returned: callers that want the minimum over many cells pass the minimum so far.
+[[nodiscard]] double jacobian_ratio(CellType type, std::span<const std::array<double, 3>> nodes,
+                                    double no_refine_above = INFINITY);
+
+/// Both at once, from one interval evaluation (the ratio from the intervals' midpoints): what
+/// check_validity calls. The ratio is refined as jacobian_ratio does, always for a cell that is
+/// not valid.
+[[nodiscard]] std::pair<WholeCell, double> whole_cell_validity_and_ratio(
+    CellType type, std::span<const std::array<double, 3>> nodes, double no_refine_above = INFINITY);
 
 }  // namespace nhmd::ref
