@@ -63,6 +63,23 @@ TEST(CellValidity, FlatCellsAreInvalidNeverValid) {
   EXPECT_NE(whole_cell_validity(CellType::prism, prism), CellValidity::valid);
 }
 
+TEST(CellValidity, JacobianTouchingZeroInsideIsUndecided) {
+  const auto p = test::touching_hex();
+  EXPECT_EQ(corner_validity(CellType::hexahedron, p), CellValidity::valid);
+  EXPECT_EQ(whole_cell_validity(CellType::hexahedron, p), CellValidity::undecided);
+  // A lower bound of min J / max J = 0; here it stops at the box limit, loose but never > 0.
+  EXPECT_LE(scaled_jacobian_bound(CellType::hexahedron, p), 0.0);
+  // Moved a little either way it is decided: lifted off 0 valid, pushed through 0 invalid.
+  auto lifted = p, pushed = p;
+  for (int i = 4; i < 8; ++i) {
+    lifted[i][0] *= -0.5;  // top back above the bottom: a box, J > 0
+    lifted[i][1] *= -0.5;
+  }
+  pushed[4] = {2.2, 2, 1};  // no longer a perfect square: J changes sign near w = 1/3
+  EXPECT_EQ(whole_cell_validity(CellType::hexahedron, lifted), CellValidity::valid);
+  EXPECT_NE(whole_cell_validity(CellType::hexahedron, pushed), CellValidity::valid);
+}
+
 TEST(CellValidity, WrongArgumentsThrow) {
   const auto p = reference_cell(CellType::hexahedron);
   EXPECT_THROW((void)whole_cell_validity(CellType::quadrilateral, std::span(p).first(4)), std::invalid_argument);

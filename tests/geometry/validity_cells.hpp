@@ -133,6 +133,14 @@ inline std::vector<P3> corpus_folded_hex() {
           {-0.275, -0.461, 0.667}, {0.798, 0.456, 1.029}, {1.328, 0.528, 0.626}, {-0.044, 0.635, 1.41}};
 }
 
+/// A hex whose top face is its bottom face turned by 180 degrees and doubled: x = (1 - 3w) B(u, v)
+/// + w h e_z, so J = (1 - 3w)^2 det(B_u, B_v) h >= 0, zero on the whole plane w = 1/3 (not a
+/// dyadic parameter, so no subdivision box corner lands on it). Corners positive; neither
+/// valid nor invalid is provable by bounds: the verdict is `undecided`.
+inline std::vector<P3> touching_hex() {
+  return {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}, {2, 2, 1}, {-2, 2, 1}, {-2, -2, 1}, {2, -2, 1}};
+}
+
 /// A prism with an equilateral base (circumradius 1) and height 1 whose top triangle is the
 /// base turned by `degrees` about the prism's axis.
 inline std::vector<P3> turned_prism(double degrees) {

@@ -52,6 +52,16 @@ TEST(WholeCellOracle, CornersAndWholeCellDisagreeBothWays) {
   EXPECT_NEAR(ref::jacobian_ratio(CellType::prism, turned_prism(120)), 0.25, 1e-3);
 }
 
+TEST(WholeCellOracle, UndecidedIsAWarningNotAViolation) {
+  // J = (1 - 3w)^2 c >= 0, zero on the plane w = 1/3: no bound decides it.
+  EXPECT_EQ(ref::whole_cell_validity(CellType::hexahedron, touching_hex()), ref::WholeCell::undecided);
+  const ref::Verdict v = ref::check_validity(one_cell(CellType::hexahedron, touching_hex()));
+  EXPECT_TRUE(v.passed());
+  EXPECT_EQ(v.measures.at("undecided_cells"), 1.0);
+  ASSERT_EQ(v.notes.size(), 1u);
+  EXPECT_EQ(v.notes[0].rfind("warning: hexahedron 0: whole-cell validity undecided", 0), 0u) << v.notes[0];
+}
+
 TEST(WholeCellOracle, VerdictAgreesWithDenseSampling) {
   std::mt19937_64 rng(17);
   std::normal_distribution<double> noise(0, 0.3);
