@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
@@ -53,6 +55,21 @@ TEST(CheckCli, ExitCodesJsonAndViolations) {
   EXPECT_EQ(d.run(d.path("broken.vtk")), 2);
   EXPECT_EQ(d.run(d.path("good.vtk") + " --target " + d.path("good.vtk")), 3);  // --tool missing
   EXPECT_EQ(d.run("--no-such-option"), 3);
+}
+
+// --validity: the corpus's folded hex fails the default whole-cell rule naming the cell's
+// fault, passes Verdict's corner rule, and an unknown rule is a usage error.
+TEST(CheckCli, ValidityRules) {
+  CliDir d;
+  const std::string hex = std::string(NHMD_SOURCE_DIR) + "/corpus/cases/folded-hex.vtk";
+  const auto out = [&] { return std::string(std::istreambuf_iterator<char>(std::ifstream(d.path("out.txt")).rdbuf()), {}); };
+  EXPECT_EQ(d.run(hex), 1);
+  EXPECT_NE(out().find("negative_jacobian 1"), std::string::npos) << out();
+  EXPECT_NE(out().find("min_jacobian_ratio.hexahedron -0.0327"), std::string::npos) << out();
+  EXPECT_EQ(d.run(hex + " --validity whole-cell"), 1);
+  EXPECT_EQ(d.run(hex + " --validity corners"), 0) << out();
+  EXPECT_EQ(out().find("min_jacobian_ratio"), std::string::npos) << out();
+  EXPECT_EQ(d.run(hex + " --validity sampled"), 3);
 }
 
 // The corpus's line and surface insertions, made by `nhmd insert`, pass `nhmd check` with the
