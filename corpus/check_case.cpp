@@ -484,6 +484,17 @@ void check_insertion(Failures& fail, const CaseRow& row, const std::string& nhmd
     const std::string pos = gen_test::check_positive_cells(out), conf = gen_test::check_conforming_volume(out);
     if (!pos.empty()) ev.add("valid", "own: " + pos);
     if (!conf.empty()) ev.add("conforming", "own: " + conf);
+    // `valid` is whole-cell: src's exact check on every 3D cell (undecided is not valid either:
+    // the insertion's guard treats it as invalid).
+    for (std::size_t c = 0; c < out.num_cells(); ++c) {
+      if (dimension(out.cell_types[c]) != 3) continue;
+      std::vector<geo::Vec3> p;
+      for (index_t n : out.cell(c)) p.push_back(out.points[n]);
+      const geo::CellValidity v = geo::whole_cell_validity(out.cell_types[c], p);
+      if (v != geo::CellValidity::valid)
+        ev.add("valid", fmt::format("own: cell {} ({}) is {} over its whole extent", c, name(out.cell_types[c]),
+                                    v == geo::CellValidity::invalid ? "invalid" : "undecided"));
+    }
   }
 
   // Volume balance (volume targets only).
