@@ -6,7 +6,9 @@
 // validity checks, the tool is closed exactly when the expectation says it must be, and the
 // real `nhmd insert` does what the row's expect says. The jobs, one file each: manifest.*
 // (parsing the rows), case_paths.* (where their file names point), run.* (running nhmd),
-// judge.* (the verdicts; volume balances decided exactly by reference/volume.hpp).
+// judge.* (the verdicts; volume balances decided exactly by reference/volume.hpp). A `check`
+// row (expect "check invalid=KIND ...", tool "-") has no insertion: `nhmd check` must judge its
+// one mesh as the row says (judge_check_row()).
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -65,6 +67,14 @@ int main(int argc, char** argv) {
           const bool same = io::read_file_bytes((scratch / "a" / name).string()) == io::read_file_bytes((scratch / "b" / name).string());
           fail.check(same, "same command, same bytes: " + name);
         }
+    }
+    if (row.expect.rfind("check", 0) == 0) {  // a check row: one mesh, no insertion
+      const std::string file = resolve(row.target, paths);
+      const MeshArrays m = io::read_mesh(file);
+      fail.check(m.num_cells() > 0, "file read back", fmt::format("{} cells", m.num_cells()));
+      judge_check_row(fail, row, nhmd_bin, file, m, scratch / "check");
+      std::cout << (fail.count == 0 ? "case passed\n" : fmt::format("case FAILED ({} checks)\n", fail.count));
+      return fail.count == 0 ? 0 : 1;
     }
     const std::string target_path = resolve(row.target, paths), tool_path = resolve(row.tool, paths);
     const MeshArrays target = io::read_mesh(target_path);

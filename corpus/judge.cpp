@@ -10,6 +10,7 @@
 #include <sstream>
 #include <vector>
 
+#include "geometry/cell_validity.hpp"
 #include "io/file_util.hpp"
 #include "io/mesh_io.hpp"
 #include "support/mesh_checks.hpp"
@@ -70,6 +71,12 @@ std::string first_lines(const std::string& text, int n = 6) {
   std::istringstream in(text);
   for (std::string line; n-- > 0 && std::getline(in, line);) s += "\n    " + line;
   return s;
+}
+
+std::vector<geo::Vec3> cell_points(const MeshArrays& m, std::size_t c) {
+  std::vector<geo::Vec3> p;
+  for (index_t n : m.cell(c)) p.push_back(m.points[n]);
+  return p;
 }
 
 std::string joined(const std::vector<std::string>& v, std::size_t max = 5) {
@@ -226,6 +233,15 @@ void judge_insertion(Failures& fail, const CaseRow& row, const CaseInputs& in, c
     const std::string pos = gen_test::check_positive_cells(out), conf = gen_test::check_conforming_volume(out);
     if (!pos.empty()) ev.add("valid", "own: " + pos);
     if (!conf.empty()) ev.add("conforming", "own: " + conf);
+    // `valid` is whole-cell: src's exact check on every 3D cell (undecided is not valid either:
+    // the insertion's guard treats it as invalid).
+    for (std::size_t c = 0; c < out.num_cells(); ++c) {
+      if (dimension(out.cell_types[c]) != 3) continue;
+      const geo::CellValidity v = geo::whole_cell_validity(out.cell_types[c], cell_points(out, c));
+      if (v != geo::CellValidity::valid)
+        ev.add("valid", fmt::format("own: cell {} ({}) is {} over its whole extent", c, name(out.cell_types[c]),
+                                    v == geo::CellValidity::invalid ? "invalid" : "undecided"));
+    }
   }
 
   judge_volumes(fail, props, volume_target, out, target, tool);
@@ -250,6 +266,40 @@ void judge_insertion(Failures& fail, const CaseRow& row, const CaseInputs& in, c
     fail.check(same, "deterministic", same ? "second run (--threads 2): byte-identical output"
                                            : fmt::format("second run: exit {}, output differs", second.exit_code));
   }
+}
+
+void judge_check_row(Failures& fail, const CaseRow& row, const std::string& nhmd_bin, const std::string& file,
+                     const MeshArrays& m, const std::filesystem::path& scratch) {
+  std::string kind;
+  std::istringstream words(row.expect);
+  for (std::string w; words >> w;)
+    if (w.rfind("invalid=", 0) == 0) kind = w.substr(8);
+  fail.check(!kind.empty(), "manifest: a check expectation names the violation (invalid=KIND)", row.expect);
+  const CheckRun whole = run_check(nhmd_bin, file, scratch, "whole");
+  fail.check(whole.exit_code == 1 && whole.text.find(kind) != std::string::npos, "nhmd check exits 1 naming " + kind,
+             fmt::format("exit {}{}", whole.exit_code, first_lines(whole.text)));
+  if (row.expects("corners-pass")) {
+    const CheckRun corners = run_check(nhmd_bin, file, scratch, "corners", " --validity corners");
+    fail.check(corners.exit_code == 0, "nhmd check --validity corners exits 0 (Verdict's rule passes it)",
+               fmt::format("exit {}{}", corners.exit_code, first_lines(corners.text)));
+  }
+#if defined(NHMD_HAVE_REFERENCE)
+  const ref::CheckReport r = ref::check_mesh(m);
+  const auto it = r.verdicts.front().counts.find(kind);
+  fail.check(it != r.verdicts.front().counts.end() && it->second > 0, "reference counts " + kind,
+             ref::summary_text(r));
+#endif
+  std::size_t whole_invalid = 0, corners_invalid = 0;
+  for (std::size_t c = 0; c < m.num_cells(); ++c) {
+    if (dimension(m.cell_types[c]) != 3) continue;
+    const std::vector<geo::Vec3> p = cell_points(m, c);
+    whole_invalid += geo::whole_cell_validity(m.cell_types[c], p) != geo::CellValidity::valid;
+    corners_invalid += geo::corner_validity(m.cell_types[c], p) != geo::CellValidity::valid;
+  }
+  fail.check(whole_invalid > 0, "own: src whole_cell_validity rejects a cell", fmt::format("{} rejected", whole_invalid));
+  if (row.expects("corners-pass"))
+    fail.check(corners_invalid == 0, "own: src corner_validity accepts every cell",
+               fmt::format("{} rejected", corners_invalid));
 }
 
 }  // namespace nhmd::corpus

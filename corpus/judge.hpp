@@ -3,6 +3,7 @@
 // and no output, or exit 0 and every listed property of its output. Each check prints one
 // PASS/FAIL/SKIP/NOTE line. Volume balances are decided exactly by reference/volume.hpp.
 #pragma once
+#include <filesystem>
 #include <functional>
 #include <string>
 
@@ -38,5 +39,13 @@ struct CaseInputs {
 /// insertion once more with --threads 2, for the "deterministic" property.
 void judge_insertion(Failures& fail, const CaseRow& row, const CaseInputs& in, const InsertRun& run,
                      const std::function<InsertRun()>& again);
+
+/// A `check` row: a mesh that `nhmd check` must judge as the row says, with no insertion. The
+/// expect field is "check invalid=KIND [corners-pass]": the real `nhmd check FILE` exits 1 and
+/// names KIND, the reference oracle counts KIND, and src's whole_cell_validity finds an invalid
+/// cell; with corners-pass, `nhmd check --validity corners FILE` exits 0 (Verdict's corner rule
+/// accepts the mesh) and every cell's corners are positive by src's corner_validity.
+void judge_check_row(Failures& fail, const CaseRow& row, const std::string& nhmd_bin, const std::string& file,
+                     const MeshArrays& m, const std::filesystem::path& scratch);
 
 }  // namespace nhmd::corpus

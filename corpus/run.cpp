@@ -41,4 +41,13 @@ InsertRun run_insert(const std::string& nhmd_bin, const std::string& target, con
   return r;
 }
 
+CheckRun run_check(const std::string& nhmd_bin, const std::string& file, const fs::path& dir, const std::string& tag,
+                   const std::string& extra_args) {
+  fs::create_directories(dir);
+  const fs::path out = dir / (tag + ".out");
+  const std::string cmd = fmt::format("'{}' check '{}'{} > '{}' 2>&1", nhmd_bin, file, extra_args, out.string());
+  const int st = std::system(cmd.c_str());
+  return {st == -1 ? -1 : WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st), io::read_file_bytes(out.string())};
+}
+
 }  // namespace nhmd::corpus

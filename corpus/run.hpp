@@ -25,4 +25,13 @@ struct InsertRun {
 [[nodiscard]] InsertRun run_insert(const std::string& nhmd_bin, const std::string& target, const std::string& tool,
                                    const std::filesystem::path& dir, const std::string& extra_args = "");
 
+struct CheckRun {
+  int exit_code = -1;
+  std::string text;  // stdout and stderr together
+};
+
+/// nhmd check FILE EXTRA in `dir` (created); stdout and stderr go to DIR/TAG.out.
+[[nodiscard]] CheckRun run_check(const std::string& nhmd_bin, const std::string& file, const std::filesystem::path& dir,
+                                 const std::string& tag, const std::string& extra_args = "");
+
 }  // namespace nhmd::corpus
