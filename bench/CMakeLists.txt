@@ -29,3 +29,8 @@ if(CGAL_FOUND)
 else()
   message(STATUS "nhmd bench: CGAL not found, nhmd_inside_bench not built")
 endif()
+
+# nhmd_insert_bench: insert_mesh itself (the main job), by phase, on a quad plane of 62.5k,
+# 250k and 1M cells with a 20k-triangle sphere through it. See bench/README.md.
+add_executable(nhmd_insert_bench insert_bench.cpp)
+target_link_libraries(nhmd_insert_bench PRIVATE nhmd::core nhmd::generators benchmark::benchmark)
