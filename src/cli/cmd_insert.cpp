@@ -64,6 +64,7 @@ nlohmann::json report_json(const InsertArgs& a, const insert::InsertReport& r, d
   for (const auto& p : r.timings) t.push_back({{"phase", p.phase}, {"seconds", p.seconds}});
   if (r.ok()) t.push_back({{"phase", "write"}, {"seconds", write_s}});
   j["timings"] = t;
+  j["structures"] = {{"target_nhmd_builds", r.target_nhmd_builds}, {"nhmd_builds", r.nhmd_builds}};
   j["failures"] = r.failures;
   return j;
 }

@@ -2,9 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "geometry/box_tree.hpp"
 #include "geometry/overlap.hpp"
-#include "mesh/nhmd.hpp"
 
 namespace nhmd::insert {
 
@@ -15,19 +13,18 @@ constexpr std::size_t kCandidates = 64;
 std::string point_str(const geo::Point3& p) { return fmt::format("({}, {}, {})", p[0], p[1], p[2]); }
 }  // namespace
 
-LineConnection connect_lines(const MeshArrays& target, const Detection& det, const ToolSurface& surface,
-                             const ToolGraph& graph) {
+LineConnection connect_lines(const InsertionContext& ctx) {
   LineConnection out;
-  const Nhmd mesh(target);
-  std::vector<geo::Box3> boxes;
-  for (const auto& t : surface.triangles)
-    boxes.push_back(geo::bounding_box(surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]));
-  const geo::BoxTree tree(boxes);
-  const index_t tool_n = static_cast<index_t>(surface.points.size());  // target ids shifted past the tool's
+  const MeshArrays& target = ctx.target;
+  const Detection& det = ctx.detection;
+  const ToolSurface& surface = ctx.surface;
+  const ToolGraph& graph = ctx.graph;
+  const Nhmd& mesh = ctx.target_mesh;
+  const geo::BoxTree& tree = ctx.tool_tree;
 
   // The segment from target node v to tool node q meets the tool surface only at q.
   auto clear_of_tool = [&](index_t v, index_t q, index_t& blocking) {
-    geo::IdSimplex seg{2, {tool_n + v, q, 0}, {target.points[v], surface.points[q], {}}};
+    geo::IdSimplex seg{2, {ctx.work.target(v).value, ctx.work.tool(q).value, 0}, {target.points[v], surface.points[q], {}}};
     bool ok = true;
     tree.for_each_overlap(geo::bounding_box(std::span<const geo::Point3>(seg.p.data(), 2)), [&](index_t i) {
       if (!ok) return;
@@ -46,7 +43,7 @@ LineConnection connect_lines(const MeshArrays& target, const Detection& det, con
     mesh.cells_around_node(NodeId(v), around);
     bool kept_line = false, removed_line = false, kept_surface = false;
     for (CellId c : around) {
-      const bool removed = det.removed(mesh.input_cell(c));
+      const bool removed = det.removed(TargetCell(mesh.input_cell(c)));
       const int dim = dimension(mesh.type(c));
       if (dim == 1) (removed ? removed_line : kept_line) = true;
       if (dim >= 2 && !removed) kept_surface = true;

@@ -7,8 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "insert/detect.hpp"
-#include "insert/tool_graph.hpp"
+#include "insert/context.hpp"
 
 namespace nhmd::insert {
 
@@ -22,8 +21,8 @@ struct LineConnection {
 };
 
 /// Terminal nodes handled here: nodes of a kept and of a removed line cell that no kept 2D
-/// cell uses (those are joined by the surface strip). Deterministic.
-[[nodiscard]] LineConnection connect_lines(const MeshArrays& target, const Detection& detection,
-                                           const ToolSurface& surface, const ToolGraph& graph);
+/// cell uses (those are joined by the surface strip), for the removal in ctx.detection.
+/// Deterministic.
+[[nodiscard]] LineConnection connect_lines(const InsertionContext& ctx);
 
 }  // namespace nhmd::insert

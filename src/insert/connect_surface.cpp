@@ -9,7 +9,6 @@
 #include "geometry/box_tree.hpp"
 #include "geometry/intersect.hpp"
 #include "geometry/overlap.hpp"
-#include "mesh/nhmd.hpp"
 
 namespace nhmd::insert {
 
@@ -19,48 +18,38 @@ constexpr std::size_t kMaxEvidence = 40;
 
 using Tri = std::array<index_t, 3>;
 
+// The work numbering of the insertion context (ids.hpp) on raw values, as the exact overlap
+// test (geo::IdSimplex) takes them: a filler's nodes are tool nodes and target nodes.
 struct Work {
+  const InsertionContext& ctx;
   const MeshArrays& target;
-  const ToolSurface& surface;
-  index_t tool_n;
-  [[nodiscard]] bool is_tool(index_t w) const { return w < tool_n; }
-  [[nodiscard]] const geo::Point3& point(index_t w) const {
-    return w < tool_n ? surface.points[w] : target.points[w - tool_n];
-  }
-  [[nodiscard]] std::string name(index_t w) const {
-    const geo::Point3& p = point(w);
-    return fmt::format("{} {} ({}, {}, {})", is_tool(w) ? "tool node" : "target node",
-                       is_tool(w) ? w : w - tool_n, p[0], p[1], p[2]);
-  }
+  [[nodiscard]] bool is_tool(index_t w) const { return ctx.work.is_tool(ctx.work.from_raw(w)); }
+  /// The work value of target node v.
+  [[nodiscard]] index_t of_target(index_t v) const { return ctx.work.target(v).value; }
+  /// The target node of a target work value.
+  [[nodiscard]] index_t target_id(index_t w) const { return ctx.work.target_id(ctx.work.from_raw(w)); }
+  [[nodiscard]] const geo::Point3& point(index_t w) const { return ctx.point(ctx.work.from_raw(w)); }
+  [[nodiscard]] std::string name(index_t w) const { return ctx.name(ctx.work.from_raw(w)); }
   [[nodiscard]] std::string tri(const Tri& t) const {
     return fmt::format("[{}; {}; {}]", name(t[0]), name(t[1]), name(t[2]));
   }
   /// The segment (size 2) or triangle (size 3) of work ids `ids`, with its points.
   [[nodiscard]] geo::IdSimplex simplex(int size, const std::array<index_t, 3>& ids) const {
-    geo::IdSimplex s{size, ids, {}};
-    for (int i = 0; i < size; ++i) s.p[i] = point(ids[i]);
-    return s;
+    return ctx.simplex(size, ids);
   }
 };
 
 geo::Box3 box_of(const geo::IdSimplex& s) { return geo::bounding_box(std::span<const geo::Point3>(s.p.data(), s.size)); }
 
-// Calls f(c, simplex) for every kept line, triangle and quad of the target (quads as the two
-// triangles (0, 1, 2) and (0, 2, 3)), in work ids.
+// Calls f(c, simplex) for every kept line and triangle of the target (quads as two triangles),
+// whose box overlaps `box`, ascending (the context's target simplices, masked by the removal).
 template <class F>
-void for_each_kept_simplex(const Work& w, const Detection& det, F&& f) {
-  const MeshArrays& m = w.target;
-  for (index_t c = 0; c < m.num_cells(); ++c) {
-    if (det.removed(c) || dimension(m.cell_types[c]) > 2) continue;
-    const auto n = m.cell(c);
-    auto id = [&](int i) { return w.tool_n + n[i]; };
-    if (m.cell_types[c] == CellType::line) f(c, w.simplex(2, {id(0), id(1), 0}));
-    if (m.cell_types[c] == CellType::triangle) f(c, w.simplex(3, {id(0), id(1), id(2)}));
-    if (m.cell_types[c] == CellType::quadrilateral) {
-      f(c, w.simplex(3, {id(0), id(1), id(2)}));
-      f(c, w.simplex(3, {id(0), id(2), id(3)}));
-    }
-  }
+void for_each_kept_simplex_near(const Work& w, const geo::Box3& box, F&& f) {
+  const Detection& det = w.ctx.detection;
+  w.ctx.target_tree.for_each_overlap(box, [&](index_t i) {
+    const TargetSimplex& s = w.ctx.target_simplices[i];
+    if (!det.removed(s.cell)) f(s);
+  });
 }
 
 class Evidence {
@@ -77,7 +66,7 @@ class Evidence {
   /// Names a target node (a work id that is not a tool node is ignored) where the connection
   /// failed: SurfaceConnection::stuck_nodes.
   void blame(const Work& w, index_t id) {
-    if (!w.is_tool(id)) stuck_.insert(id - w.tool_n);
+    if (!w.is_tool(id)) stuck_.insert(w.target_id(id));
   }
   void blame(const Work& w, std::span<const index_t> ids) {
     for (index_t id : ids) blame(w, id);
@@ -103,19 +92,7 @@ constexpr int kFanRetries = 64;
 // a filler can be withdrawn (made inactive) when its strip is repaired.
 class FillerGuard {
  public:
-  FillerGuard(const Work& w, const Detection& det) : w_(w) {
-    for_each_kept_simplex(w, det, [&](index_t, const geo::IdSimplex& s) {
-      if (s.size == 3 && geo::collinear(s.p[0], s.p[1], s.p[2])) return;  // degenerate input cell
-      kept_.push_back(s);
-    });
-    std::vector<geo::Box3> boxes;
-    for (const auto& k : kept_) boxes.push_back(box_of(k));
-    kept_tree_ = geo::BoxTree(boxes);
-    for (const auto& t : w.surface.triangles) tool_.push_back(w.simplex(3, t));
-    boxes.clear();
-    for (const auto& t : tool_) boxes.push_back(box_of(t));
-    tool_tree_ = geo::BoxTree(boxes);
-  }
+  explicit FillerGuard(const Work& w) : w_(w) {}
 
   /// Not degenerate, and meets no kept cell, tool triangle or active filler beyond shared nodes
   /// (an active filler with the same three nodes is not a conflict: duplicates are merged).
@@ -125,8 +102,10 @@ class FillerGuard {
     if (geo::collinear(f.p[0], f.p[1], f.p[2])) return false;
     const geo::Box3 b = box_of(f);
     bool ok = true;
-    kept_tree_.for_each_overlap(b, [&](index_t i) { ok = ok && !geo::improper_intersection(f, kept_[i]); });
-    if (ok) tool_tree_.for_each_overlap(b, [&](index_t i) { ok = ok && !geo::improper_intersection(f, tool_[i]); });
+    for_each_kept_simplex_near(w_, b, [&](const TargetSimplex& k) { ok = ok && !geo::improper_intersection(f, k.simplex); });
+    if (ok)
+      w_.ctx.tool_tree.for_each_overlap(
+          b, [&](index_t i) { ok = ok && !geo::improper_intersection(f, w_.simplex(3, w_.ctx.surface.triangles[i])); });
     const Tri mine = sorted(t);
     auto check = [&](index_t i) {
       ok = ok && (!active_[i] || sorted(fillers_[i].ids) == mine || !geo::improper_intersection(f, fillers_[i]));
@@ -158,10 +137,10 @@ class FillerGuard {
     return t;
   }
   const Work& w_;
-  std::vector<geo::IdSimplex> kept_, tool_, fillers_;
+  std::vector<geo::IdSimplex> fillers_;
   std::vector<geo::Box3> filler_boxes_;
   std::vector<char> active_;
-  geo::BoxTree kept_tree_, tool_tree_, filler_tree_;
+  geo::BoxTree filler_tree_;
   std::size_t in_tree_ = 0;  // fillers [0, in_tree_) are in filler_tree_
 };
 
@@ -174,8 +153,8 @@ class FillerGuard {
 // repair, undone if no candidate works).
 class StripBuilder {
  public:
-  StripBuilder(const Work& w, const Detection& det, const ToolGraph& graph, SurfaceConnection& out, Evidence& ev)
-      : w_(w), edges_(det.terminal_edges), graph_(graph), out_(out), ev_(ev), guard_(w, det) {
+  StripBuilder(const Work& w, SurfaceConnection& out, Evidence& ev)
+      : w_(w), edges_(w.ctx.detection.terminal_edges), graph_(w.ctx.graph), out_(out), ev_(ev), guard_(w) {
     for (std::size_t i = 0; i < edges_.size(); ++i) {
       at_[edges_[i].a].push_back(i);
       at_[edges_[i].b].push_back(i);
@@ -184,20 +163,21 @@ class StripBuilder {
     make_groups();
   }
 
-  void run() {
+  /// Makes the strip and the fans; returns the filler triangles (raw work values).
+  std::vector<Tri> run() {
     choose_apexes();
     for (const auto& [v, list] : at_) fan_at(v);
     for (const auto& [v, list] : at_)
       if (failed_.count(v)) repair(v);
     for (const auto& [v, ends] : failed_) {
       ev_.add("no path along the tool surface from {} to {} whose fan at {} is free of crossings", w_.name(ends.first),
-              w_.name(ends.second), w_.name(w_.tool_n + v));
-      ev_.blame(w_, w_.tool_n + v);
+              w_.name(ends.second), w_.name(w_.of_target(v)));
+      ev_.blame(w_, w_.of_target(v));
     }
     for (std::size_t i = 0; i < edges_.size(); ++i)
       if (!strip_ok_[i]) {
-        ev_.blame(w_, w_.tool_n + edges_[i].a);
-        ev_.blame(w_, w_.tool_n + edges_[i].b);
+        ev_.blame(w_, w_.of_target(edges_[i].a));
+        ev_.blame(w_, w_.of_target(edges_[i].b));
       }
     std::vector<Tri> tris;
     for (std::size_t h : strip_handle_) tris.push_back(guard_.triangle(h));
@@ -210,10 +190,11 @@ class StripBuilder {
       Tri key = t;
       std::sort(key.begin(), key.end());
       if (seen.insert(key).second)
-        out_.triangles.push_back(t);
+        made_.push_back(t);
       else
         ++out_.duplicates_merged;
     }
+    return std::move(made_);
   }
 
  private:
@@ -224,7 +205,7 @@ class StripBuilder {
     index_t apex = invalid_index;
   };
 
-  [[nodiscard]] Tri strip(std::size_t i, index_t t) const { return {w_.tool_n + edges_[i].b, w_.tool_n + edges_[i].a, t}; }
+  [[nodiscard]] Tri strip(std::size_t i, index_t t) const { return {w_.of_target(edges_[i].b), w_.of_target(edges_[i].a), t}; }
   [[nodiscard]] bool non_manifold(index_t v) const { return at_.at(v).size() > 2; }
   [[nodiscard]] index_t apex_of(std::size_t i) const { return groups_[group_of_[i]].apex; }
 
@@ -264,7 +245,7 @@ class StripBuilder {
   [[nodiscard]] std::vector<index_t> candidates(const Group& g) const {
     std::vector<index_t> c = graph_.closest_nodes(g.reference, kApexCandidates);
     if (g.edges.size() != 1) return c;
-    const auto n = w_.target.cell(edges_[g.edges[0]].kept_cell);
+    const auto n = w_.target.cell(edges_[g.edges[0]].kept_cell.value);
     if (n.size() < 3) return c;
     const geo::Point3 &p0 = w_.target.points[n[0]], &p1 = w_.target.points[n[1]], &p2 = w_.target.points[n[2]];
     std::stable_partition(c.begin(), c.end(), [&](index_t t) { return geo::orient3d(p0, p1, p2, w_.point(t)) > 0; });
@@ -347,7 +328,7 @@ class StripBuilder {
   bool fan(index_t v, index_t from, index_t to, std::vector<std::size_t>& made) {
     // First along tool nodes not behind v's kept cell (a fan that stays on the apexes' side
     // does not cross the target), then along any.
-    const auto n = w_.target.cell(edges_[at_.at(v)[0]].kept_cell);
+    const auto n = w_.target.cell(edges_[at_.at(v)[0]].kept_cell.value);
     if (at_.at(v).size() == 2 && n.size() >= 3) {
       const geo::Point3 &p0 = w_.target.points[n[0]], &p1 = w_.target.points[n[1]], &p2 = w_.target.points[n[2]];
       if (fan_along(v, from, to, made, [&](index_t t) { return geo::orient3d(p0, p1, p2, w_.point(t)) >= 0; }))
@@ -358,7 +339,7 @@ class StripBuilder {
 
   template <class NodeOk>
   bool fan_along(index_t v, index_t from, index_t to, std::vector<std::size_t>& made, NodeOk&& node_ok) {
-    const index_t apex = w_.tool_n + v;
+    const index_t apex = w_.of_target(v);
     std::set<std::pair<index_t, index_t>> forbidden;
     for (int attempt = 0; attempt <= kFanRetries; ++attempt) {
       const std::vector<index_t> path = graph_.shortest_path(from, to, [&](index_t p, index_t q) {
@@ -476,6 +457,7 @@ class StripBuilder {
   SurfaceConnection& out_;
   Evidence& ev_;
   FillerGuard guard_;
+  std::vector<Tri> made_;
   std::map<index_t, std::vector<std::size_t>> at_;  // terminal node -> its terminal edges
   std::vector<Group> groups_;
   std::vector<std::size_t> group_of_;            // terminal edge -> its apex group
@@ -486,8 +468,8 @@ class StripBuilder {
   std::map<index_t, std::pair<index_t, index_t>> failed_;  // node -> the fan ends that found no path
 };
 
-void check_degenerate(const Work& w, const SurfaceConnection& out, Evidence& ev) {
-  for (const Tri& t : out.triangles)
+void check_degenerate(const Work& w, const std::vector<Tri>& made, Evidence& ev) {
+  for (const Tri& t : made)
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
         geo::collinear(w.point(t[0]), w.point(t[1]), w.point(t[2]))) {
       ev.add("degenerate filler triangle (collinear corners) {}", w.tri(t));
@@ -497,24 +479,26 @@ void check_degenerate(const Work& w, const SurfaceConnection& out, Evidence& ev)
 
 // Every filler edge is shared by two faces (filler or kept target cells), or is a tool edge,
 // or is the side edge from a terminal node on the target's own boundary to the tool.
-void check_watertight(const Work& w, const Detection& det, const ToolGraph& graph, const SurfaceConnection& out,
-                      Evidence& ev) {
+void check_watertight(const Work& w, const std::vector<Tri>& made, Evidence& ev) {
+  const InsertionContext& ctx = w.ctx;
+  const Detection& det = ctx.detection;
   std::map<std::pair<index_t, index_t>, int> uses;
-  for (const Tri& t : out.triangles)
+  for (const Tri& t : made)
     for (int i = 0; i < 3; ++i) ++uses[std::minmax(t[i], t[(i + 1) % 3])];
-  const MeshArrays& m = w.target;
-  for (index_t c = 0; c < m.num_cells(); ++c) {
-    if (det.removed(c) || dimension(m.cell_types[c]) != 2) continue;
-    const auto nodes = m.cell(c);
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-      auto it = uses.find(std::minmax(w.tool_n + nodes[i], w.tool_n + nodes[(i + 1) % nodes.size()]));
-      if (it != uses.end()) ++it->second;
+  // Kept 2D target cells that have a filler edge between two target nodes as a side.
+  std::vector<CellId> around;
+  for (auto& [e, n] : uses) {
+    if (w.is_tool(e.first) || w.is_tool(e.second)) continue;
+    const index_t a = w.target_id(e.first), b = w.target_id(e.second);
+    ctx.target_mesh.cells_around_node(NodeId(a), around);
+    for (CellId c : around) {
+      const TargetCell tc(ctx.target_mesh.input_cell(c));
+      if (det.removed(tc) || dimension(ctx.target_mesh.type(c)) != 2) continue;
+      const auto nodes = ctx.target.cell(tc.value);
+      for (std::size_t i = 0; i < nodes.size(); ++i)
+        n += std::minmax(nodes[i], nodes[(i + 1) % nodes.size()]) == std::minmax(a, b);
     }
   }
-  std::set<index_t> on_boundary;  // target nodes on a boundary edge of the target
-  const Nhmd tm(m);
-  for (EdgeId e : tm.boundary_edges())
-    for (NodeId n : tm.edge_nodes(e)) on_boundary.insert(n.value);
   std::map<index_t, int> terminal_degree;
   for (const TerminalEdge& e : det.terminal_edges) {
     ++terminal_degree[e.a];
@@ -523,10 +507,10 @@ void check_watertight(const Work& w, const Detection& det, const ToolGraph& grap
   for (const auto& [e, n] : uses) {
     if (n >= 2) continue;
     const auto [a, b] = e;  // a < b: a tool node comes first
-    if (w.is_tool(a) && w.is_tool(b) && graph.is_edge(a, b)) continue;
+    if (w.is_tool(a) && w.is_tool(b) && ctx.graph.is_edge(a, b)) continue;
     if (w.is_tool(a) && !w.is_tool(b)) {
-      const index_t v = b - w.tool_n;
-      if (on_boundary.count(v) && terminal_degree[v] == 1) continue;
+      const index_t v = w.target_id(b);
+      if (ctx.on_target_boundary[v] && terminal_degree[v] == 1) continue;
     }
     ev.add("open filler edge (one face) off the target boundary and the tool: {} - {}", w.name(a), w.name(b));
     ev.blame(w, a);
@@ -535,53 +519,57 @@ void check_watertight(const Work& w, const Detection& det, const ToolGraph& grap
 }
 
 // No filler triangle intersects a tool triangle, a kept target cell or another filler
-// triangle anywhere else than in their shared nodes.
-void check_overlaps(const Work& w, const Detection& det, const SurfaceConnection& out, Evidence& ev) {
-  struct Item {
-    geo::IdSimplex s;
-    int kind;        // 0 filler, 1 tool, 2 kept target
-    index_t source;  // filler index, tool triangle, target cell
-  };
-  std::vector<Item> items;
-  for (std::size_t i = 0; i < out.triangles.size(); ++i)
-    items.push_back({w.simplex(3, out.triangles[i]), 0, static_cast<index_t>(i)});
-  const std::size_t fillers = items.size();
-  for (std::size_t i = 0; i < w.surface.triangles.size(); ++i)
-    items.push_back({w.simplex(3, w.surface.triangles[i]), 1, static_cast<index_t>(i)});
-  for_each_kept_simplex(w, det, [&](index_t c, const geo::IdSimplex& s) { items.push_back({s, 2, c}); });
+// triangle anywhere else than in their shared nodes. Only the structures near each filler are
+// visited: the fillers' own box tree and the context's trees of the tool and the target.
+void check_overlaps(const Work& w, const std::vector<Tri>& made, Evidence& ev) {
+  const InsertionContext& ctx = w.ctx;
+  std::vector<geo::IdSimplex> fillers;
   std::vector<geo::Box3> boxes;
-  for (const Item& it : items) boxes.push_back(box_of(it.s));
+  for (const Tri& t : made) {
+    fillers.push_back(w.simplex(3, t));
+    boxes.push_back(box_of(fillers.back()));
+  }
   const geo::BoxTree tree(boxes);
   std::vector<index_t> near;
   const char* kinds[] = {"filler triangle", "tool triangle", "kept target cell"};
-  for (std::size_t i = 0; i < fillers; ++i) {
-    if (geo::collinear(items[i].s.p[0], items[i].s.p[1], items[i].s.p[2])) continue;  // reported already
-    tree.overlapping(boxes[i], near);
+  for (std::size_t i = 0; i < fillers.size(); ++i) {
+    const geo::IdSimplex& f = fillers[i];
+    if (geo::collinear(f.p[0], f.p[1], f.p[2])) continue;  // reported already
+    auto report = [&](int kind, index_t source, const geo::IdSimplex& o) {
+      if (o.size == 3 && geo::collinear(o.p[0], o.p[1], o.p[2])) return;  // degenerate: reported or input
+      if (!geo::improper_intersection(f, o)) return;
+      ev.add("filler triangle {} {} intersects {} {} {} beyond their shared nodes", i, w.tri(made[i]),
+             kinds[kind], source, o.size == 3 ? w.tri(o.ids) : w.name(o.ids[0]) + " - " + w.name(o.ids[1]));
+      ev.blame(w, made[i]);
+      if (kind != 1) ev.blame(w, std::span<const index_t>(o.ids.data(), static_cast<std::size_t>(o.size)));
+    };
+    tree.overlapping(boxes[i], near);  // each filler pair once, the later one from the earlier
+    for (index_t j : near)
+      if (j > i) report(0, j, fillers[j]);
+    ctx.tool_tree.overlapping(boxes[i], near);
+    for (index_t j : near) report(1, j, w.simplex(3, ctx.surface.triangles[j]));
+    ctx.target_tree.overlapping(boxes[i], near);
     for (index_t j : near) {
-      if (j < fillers && j <= i) continue;  // each filler pair once
-      const Item& o = items[j];
-      if (o.s.size == 3 && geo::collinear(o.s.p[0], o.s.p[1], o.s.p[2])) continue;  // degenerate: reported or input
-      if (!geo::improper_intersection(items[i].s, o.s)) continue;
-      ev.add("filler triangle {} {} intersects {} {} {} beyond their shared nodes", i, w.tri(out.triangles[i]),
-             kinds[o.kind], o.source, o.s.size == 3 ? w.tri(o.s.ids) : w.name(o.s.ids[0]) + " - " + w.name(o.s.ids[1]));
-      ev.blame(w, out.triangles[i]);
-      if (o.kind != 1) ev.blame(w, std::span<const index_t>(o.s.ids.data(), static_cast<std::size_t>(o.s.size)));
+      const TargetSimplex& k = ctx.target_simplices[j];
+      if (!ctx.detection.removed(k.cell)) report(2, k.cell.value, k.simplex);
     }
   }
 }
 
 }  // namespace
 
-SurfaceConnection connect_surface(const MeshArrays& target, const Detection& det, const ToolSurface& surface,
-                                  const ToolGraph& graph) {
+SurfaceConnection connect_surface(const InsertionContext& ctx) {
   SurfaceConnection out;
-  const Work w{target, surface, static_cast<index_t>(surface.points.size())};
+  const Work w{ctx, ctx.target};
   Evidence ev(out.failures);
-  StripBuilder(w, det, graph, out, ev).run();
-  check_degenerate(w, out, ev);
-  check_watertight(w, det, graph, out, ev);
-  check_overlaps(w, det, out, ev);
+  const std::vector<Tri> made = StripBuilder(w, out, ev).run();
+  check_degenerate(w, made, ev);
+  check_watertight(w, made, ev);
+  check_overlaps(w, made, ev);
   ev.close();
+  out.triangles.reserve(made.size());
+  for (const Tri& t : made)
+    out.triangles.push_back({ctx.work.from_raw(t[0]), ctx.work.from_raw(t[1]), ctx.work.from_raw(t[2])});
   out.stuck_nodes = ev.stuck();
   return out;
 }

@@ -16,16 +16,15 @@
 #include <string>
 #include <vector>
 
-#include "insert/detect.hpp"
-#include "insert/tool_graph.hpp"
+#include "insert/context.hpp"
+#include "insert/ids.hpp"
 
 namespace nhmd::insert {
 
 struct SurfaceConnection {
-  /// Filler triangles in "work ids": a tool node t is t, a target node v is tool_nodes + v.
-  /// Oriented to continue the kept cell across each terminal edge where the kept cells are
-  /// consistently oriented.
-  std::vector<std::array<index_t, 3>> triangles;
+  /// Filler triangles in work nodes (ids.hpp). Oriented to continue the kept cell across each
+  /// terminal edge where the kept cells are consistently oriented.
+  std::vector<std::array<WorkNode, 3>> triangles;
   std::size_t strip_triangles = 0;  // one per terminal edge
   std::size_t path_triangles = 0;   // along the shortest paths
   std::size_t apex_not_closest = 0;   // strip triangles whose closest node made an invalid triangle
@@ -42,7 +41,7 @@ struct SurfaceConnection {
   std::vector<index_t> stuck_nodes;
 };
 
-[[nodiscard]] SurfaceConnection connect_surface(const MeshArrays& target, const Detection& detection,
-                                                const ToolSurface& surface, const ToolGraph& graph);
+/// The connection for the removal in ctx.detection.
+[[nodiscard]] SurfaceConnection connect_surface(const InsertionContext& ctx);
 
 }  // namespace nhmd::insert

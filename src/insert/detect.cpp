@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <map>
 
-#include "geometry/box_tree.hpp"
 #include "geometry/intersect.hpp"
-#include "mesh/nhmd.hpp"
+#include "insert/context.hpp"
 
 namespace nhmd::insert {
 
@@ -41,37 +40,24 @@ void cell_simplices(const MeshArrays& m, index_t c, std::vector<std::array<Point
   }
 }
 
-class ToolTriangles {
- public:
-  explicit ToolTriangles(const ToolSurface& s) : s_(s) {
-    std::vector<geo::Box3> boxes;
-    boxes.reserve(s.triangles.size());
-    for (const auto& t : s.triangles) boxes.push_back(geo::bounding_box(s.points[t[0]], s.points[t[1]], s.points[t[2]]));
-    tree_ = geo::BoxTree(boxes);
-  }
-  // True if the closed segment or triangle meets any closed tool triangle.
-  bool touches(std::span<const Point3> simplex) const {
-    geo::Box3 box = geo::bounding_box(simplex);
-    bool hit = false;
-    tree_.for_each_overlap(box, [&](index_t i) {
-      if (hit) return;
-      const auto& t = s_.triangles[i];
-      const Point3 &a = s_.points[t[0]], &b = s_.points[t[1]], &c = s_.points[t[2]];
-      hit = simplex.size() == 2 ? geo::segment_intersects_triangle(simplex[0], simplex[1], a, b, c)
-                                : geo::triangles_intersect(simplex[0], simplex[1], simplex[2], a, b, c);
-    });
-    return hit;
-  }
-
- private:
-  const ToolSurface& s_;
-  geo::BoxTree tree_;
-};
+// True if the closed segment or triangle meets any closed tool triangle.
+bool touches_tool(const InsertionContext& ctx, std::span<const Point3> simplex) {
+  const ToolSurface& s = ctx.surface;
+  bool hit = false;
+  ctx.tool_tree.for_each_overlap(geo::bounding_box(simplex), [&](index_t i) {
+    if (hit) return;
+    const auto& t = s.triangles[i];
+    const Point3 &a = s.points[t[0]], &b = s.points[t[1]], &c = s.points[t[2]];
+    hit = simplex.size() == 2 ? geo::segment_intersects_triangle(simplex[0], simplex[1], a, b, c)
+                              : geo::triangles_intersect(simplex[0], simplex[1], simplex[2], a, b, c);
+  });
+  return hit;
+}
 
 // Counts the removed cells by reason and type, and marks the terminal nodes, edges and faces
 // of the current removal (replacing any earlier marks).
 void mark_terminals(const MeshArrays& target, const Nhmd& mesh, Detection& d) {
-  const std::size_t nc = target.num_cells();
+  const index_t nc = static_cast<index_t>(target.num_cells());
   d.removed_by_type = {};
   d.removed_node_inside = d.removed_touching = d.removed_extra = d.removed_room = 0;
   d.terminal_nodes.clear();
@@ -93,7 +79,7 @@ void mark_terminals(const MeshArrays& target, const Nhmd& mesh, Detection& d) {
   for (index_t v = 0; v < target.num_points(); ++v) {
     mesh.cells_around_node(NodeId(v), around);
     bool kept = false, removed = false;
-    for (CellId c : around) (d.removed(mesh.input_cell(c)) ? removed : kept) = true;
+    for (CellId c : around) (d.removed(TargetCell(mesh.input_cell(c))) ? removed : kept) = true;
     if (kept && removed) d.terminal_nodes.push_back(v);
   }
 
@@ -101,13 +87,13 @@ void mark_terminals(const MeshArrays& target, const Nhmd& mesh, Detection& d) {
   std::map<std::pair<index_t, index_t>, TerminalEdge> edges;
   std::vector<EdgeId> occ;
   for (index_t c = mesh.cell_begin()[4]; c < mesh.cell_begin()[6]; ++c) {
-    if (!d.removed(mesh.input_cell(CellId(c)))) continue;
+    if (!d.removed(TargetCell(mesh.input_cell(CellId(c))))) continue;
     const auto& desc = descriptor(mesh.type(CellId(c)));
     for (int le = 0; le < desc.num_edges; ++le) {
       const auto [a, b] = mesh.edge_nodes({CellId(c), static_cast<std::uint8_t>(le)});
       mesh.edge_occurrences(a, b, occ);
       for (const EdgeId& o : occ) {
-        const index_t kc = mesh.input_cell(o.cell);
+        const TargetCell kc(mesh.input_cell(o.cell));
         if (dimension(mesh.type(o.cell)) != 2 || d.removed(kc)) continue;
         const auto key = std::minmax(a.value, b.value);
         auto it = edges.find(key);
@@ -123,12 +109,12 @@ void mark_terminals(const MeshArrays& target, const Nhmd& mesh, Detection& d) {
   std::map<std::array<index_t, 4>, TerminalFace> faces;
   std::vector<FaceId> across;
   for (index_t c = mesh.cell_begin()[0]; c < mesh.cell_begin()[4]; ++c) {
-    if (!d.removed(mesh.input_cell(CellId(c)))) continue;
+    if (!d.removed(TargetCell(mesh.input_cell(CellId(c))))) continue;
     const auto& desc = descriptor(mesh.type(CellId(c)));
     for (int lf = 0; lf < desc.num_faces; ++lf) {
       mesh.faces_across({CellId(c), static_cast<std::uint8_t>(lf)}, across);
       for (const FaceId& g : across) {
-        const index_t kc = mesh.input_cell(g.cell);
+        const TargetCell kc(mesh.input_cell(g.cell));
         if (d.removed(kc)) continue;
         const LocalNodes fn = mesh.face_nodes(g);
         TerminalFace tf{fn.size, {invalid_index, invalid_index, invalid_index, invalid_index}, kc};
@@ -145,14 +131,13 @@ void mark_terminals(const MeshArrays& target, const Nhmd& mesh, Detection& d) {
 
 }  // namespace
 
-Detection detect_undesired(const MeshArrays& target, const ToolSurface& tool, const InsideTest& inside,
-                           int extra_layers, unsigned threads) {
-  Detection d;
+void detect_undesired(InsertionContext& ctx, int extra_layers, unsigned threads) {
+  const MeshArrays& target = ctx.target;
+  Detection& d = ctx.detection;
+  d = Detection{};
   const std::size_t nc = target.num_cells();
-  d.node_side = inside.classify(target.points, threads);
+  d.node_side = ctx.inside.classify(target.points, threads);
   d.cell_removal.assign(nc, Removal::kept);
-
-  const ToolTriangles near(tool);
   std::vector<std::array<Point3, 3>> tris;
   std::vector<std::array<Point3, 2>> segs;
   for (index_t c = 0; c < nc; ++c) {
@@ -164,12 +149,12 @@ Detection detect_undesired(const MeshArrays& target, const ToolSurface& tool, co
     }
     cell_simplices(target, c, tris, segs);
     bool touch = false;
-    for (const auto& s : segs) touch = touch || near.touches(s);
-    for (const auto& t : tris) touch = touch || near.touches(t);
+    for (const auto& s : segs) touch = touch || touches_tool(ctx, s);
+    for (const auto& t : tris) touch = touch || touches_tool(ctx, t);
     if (touch) d.cell_removal[c] = Removal::touches_tool;
   }
 
-  const Nhmd mesh(target);
+  const Nhmd& mesh = ctx.target_mesh;
   std::vector<CellId> around;
   for (int layer = 0; layer < extra_layers; ++layer) {
     std::vector<index_t> grow;
@@ -187,11 +172,11 @@ Detection detect_undesired(const MeshArrays& target, const ToolSurface& tool, co
   }
 
   mark_terminals(target, mesh, d);
-  return d;
 }
 
-std::size_t make_room(const MeshArrays& target, Detection& d, const std::vector<index_t>& nodes) {
-  const Nhmd mesh(target);
+std::size_t make_room(InsertionContext& ctx, const std::vector<index_t>& nodes) {
+  const Nhmd& mesh = ctx.target_mesh;
+  Detection& d = ctx.detection;
   std::vector<CellId> around;
   std::size_t grown = 0;
   for (index_t v : nodes) {
@@ -203,7 +188,7 @@ std::size_t make_room(const MeshArrays& target, Detection& d, const std::vector<
       ++grown;
     }
   }
-  if (grown) mark_terminals(target, mesh, d);
+  if (grown) mark_terminals(ctx.target, mesh, d);
   return grown;
 }
 

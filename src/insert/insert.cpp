@@ -7,12 +7,11 @@
 
 #include "insert/connect_lines.hpp"
 #include "insert/connect_surface.hpp"
+#include "insert/context.hpp"
 #include "insert/detect.hpp"
-#include "insert/inside.hpp"
 #include "insert/origin.hpp"
-#include "insert/tool_graph.hpp"
-#include "insert/tool_surface.hpp"
 #include "mesh/error.hpp"
+#include "mesh/nhmd.hpp"
 
 namespace nhmd::insert {
 
@@ -49,26 +48,27 @@ class Phases {
   std::chrono::steady_clock::time_point begin_;
 };
 
-MeshArrays assemble(const MeshArrays& target, const MeshArrays& tool, const Detection& det,
-                    const LineConnection& lines, const SurfaceConnection& surface) {
+MeshArrays assemble(const InsertionContext& ctx, const LineConnection& lines, const SurfaceConnection& surface) {
+  const MeshArrays& target = ctx.target;
+  const MeshArrays& tool = ctx.tool;
+  const Detection& det = ctx.detection;
   MeshArrays out;
-  const index_t tool_n = static_cast<index_t>(tool.num_points());
   out.points = tool.points;
   // Kept target nodes: those the kept cells or the new cells use, in target order.
   std::vector<index_t> new_id(target.num_points(), invalid_index);
   for (index_t c = 0; c < target.num_cells(); ++c)
-    if (!det.removed(c))
+    if (!det.removed(TargetCell(c)))
       for (index_t v : target.cell(c)) new_id[v] = 0;
   for (const auto& l : lines.lines) new_id[l[0]] = 0;
   for (const auto& t : surface.triangles)
-    for (index_t w : t)
-      if (w >= tool_n) new_id[w - tool_n] = 0;
+    for (WorkNode w : t)
+      if (!ctx.work.is_tool(w)) new_id[ctx.work.target_id(w)] = 0;
   for (index_t v = 0; v < target.num_points(); ++v)
     if (new_id[v] == 0) {
       new_id[v] = static_cast<index_t>(out.points.size());
       out.points.push_back(target.points[v]);
     }
-  auto work = [&](index_t w) { return w < tool_n ? w : new_id[w - tool_n]; };
+  auto work = [&](WorkNode w) { return ctx.work.is_tool(w) ? ctx.work.tool_id(w) : new_id[ctx.work.target_id(w)]; };
 
   std::set<std::string> keys;
   for (const auto& [k, v] : target.cell_data) keys.insert(k);
@@ -93,7 +93,7 @@ MeshArrays assemble(const MeshArrays& target, const MeshArrays& tool, const Dete
   }
   std::vector<index_t> nodes;
   for (index_t c = 0; c < target.num_cells(); ++c) {
-    if (det.removed(c)) continue;
+    if (det.removed(TargetCell(c))) continue;
     nodes.clear();
     for (index_t v : target.cell(c)) nodes.push_back(new_id[v]);
     out.add_cell(target.cell_types[c], nodes);
@@ -133,32 +133,33 @@ InsertResult insert_mesh(const MeshArrays& target, const MeshArrays& tool, const
   r.tool_cells = tool.count_by_type();
   Phases phases(r, options);
 
-  phases.start("tool surface");
-  const ToolSurface surface = build_tool_surface(tool, tool_name);
-  if (surface.triangles.empty()) throw InputError(fmt::format("{}: the tool's surface has no triangles", tool_name));
-  const InsideTest inside(surface);
-  const ToolGraph graph(tool, surface);
+  const std::size_t builds_before = Nhmd::builds();
+  InsertionContext ctx(target, tool, tool_name, [&](std::string_view name) { phases.start(std::string(name)); });
+  if (ctx.surface.triangles.empty())
+    throw InputError(fmt::format("{}: the tool's surface has no triangles", tool_name));
 
   phases.start("detect");
-  Detection det = detect_undesired(target, surface, inside, options.extra_layers, options.threads);
+  detect_undesired(ctx, options.extra_layers, options.threads);
+  const Detection& det = ctx.detection;
   for (Side s : det.node_side) {
     r.target_nodes_inside += s == Side::inside;
     r.target_nodes_boundary += s == Side::boundary;
   }
 
   // Where the surface connection finds no valid filler, the hole grows by one local layer
-  // around the nodes it names and the connection is made again, up to room_rounds times.
+  // around the nodes it names and the connection is made again, up to room_rounds times. A
+  // round changes only the removal mask of the context; its structures are reused.
   LineConnection lines;
   SurfaceConnection strip;
   for (int round = 0;; ++round) {
     const std::string again = round > 0 ? fmt::format(" (room round {})", round) : "";
     phases.start("connect lines", again.empty() ? "" : "connect lines" + again);
-    lines = connect_lines(target, det, surface, graph);
+    lines = connect_lines(ctx);
     phases.start("connect surface", again.empty() ? "" : "connect surface" + again);
-    strip = connect_surface(target, det, surface, graph);
+    strip = connect_surface(ctx);
     if (strip.failures.empty() || round >= options.room_rounds) break;
     phases.start("make room");
-    if (make_room(target, det, strip.stuck_nodes) == 0) break;
+    if (make_room(ctx, strip.stuck_nodes) == 0) break;
     ++r.room_rounds;
   }
   r.removed = det.removed_by_type;
@@ -181,9 +182,11 @@ InsertResult insert_mesh(const MeshArrays& target, const MeshArrays& tool, const
   r.added[static_cast<int>(CellType::triangle)] = strip.triangles.size();
 
   phases.start("assemble");
-  result.mesh = assemble(target, tool, det, lines, strip);
+  result.mesh = assemble(ctx, lines, strip);
   r.output_nodes = result.mesh.num_points();
   r.output_cells = result.mesh.num_cells();
+  r.target_nhmd_builds = ctx.target_nhmd_builds();
+  r.nhmd_builds = Nhmd::builds() - builds_before;
   phases.stop();
   return result;
 }

@@ -37,6 +37,10 @@ struct InsertReport {
   std::size_t terminal_nodes = 0, terminal_edges = 0, terminal_faces = 0, non_manifold_nodes = 0;
   std::size_t strip_triangles = 0, path_triangles = 0, apex_not_closest = 0, groups_split = 0, lines_not_to_closest = 0;
   std::size_t output_nodes = 0, output_cells = 0;
+  /// NHMD builds of the target by this insertion (the insertion context builds it once), and
+  /// every NHMD built while it ran, of any mesh (Nhmd::builds(): the count is exact when no
+  /// other thread builds one at the same time).
+  std::size_t target_nhmd_builds = 0, nhmd_builds = 0;
   std::vector<PhaseTime> timings;
   /// Evidence of every violated guarantee; non-empty means the insertion failed and `mesh`
   /// must not be written.

@@ -40,6 +40,9 @@ class Nhmd {
   /// Large meshes are built on two threads (the result does not depend on it: both counting
   /// sorts are stable by construction, see nhmd_build.cpp).
   explicit Nhmd(const MeshArrays& mesh);
+  /// How many Nhmd(const MeshArrays&) builds this process has started (all threads): lets a
+  /// caller count the builds a computation makes (insert_mesh reports its own).
+  [[nodiscard]] static std::size_t builds();
 
   // --- the paper's arrays -------------------------------------------------------------------
   [[nodiscard]] std::span<const index_t, 7> num_elements() const { return num_elements_; }

@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -79,7 +80,14 @@ std::pair<std::size_t, std::size_t> part_range(std::size_t n, int parts, int p) 
 
 }  // namespace
 
+namespace {
+std::atomic<std::size_t> g_builds{0};
+}  // namespace
+
+std::size_t Nhmd::builds() { return g_builds.load(std::memory_order_relaxed); }
+
 Nhmd::Nhmd(const MeshArrays& mesh) {
+  g_builds.fetch_add(1, std::memory_order_relaxed);
   const std::size_t n_cells = mesh.num_cells();
   const std::size_t n_nodes = mesh.points.size();
   const std::size_t nnz = mesh.connectivity.size();

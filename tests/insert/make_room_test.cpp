@@ -6,10 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
 
+#include "insert/context.hpp"
 #include "insert/detect.hpp"
-#include "insert/inside.hpp"
-#include "insert/tool_surface.hpp"
 #include "insert_cases.hpp"
 
 namespace nhmd::test {
@@ -18,14 +18,26 @@ namespace {
 using insert::Detection;
 using insert::Removal;
 
+using insert::TargetCell;
+
+// One insertion context per case; detect() replaces its removal (the context's structures
+// are built once and reused, as insert_mesh's room rounds reuse them).
 struct RoomCase {
   MeshArrays target, tool;
-  insert::ToolSurface surface;
+  std::unique_ptr<insert::InsertionContext> ctx;
   RoomCase(MeshArrays t, MeshArrays s)
-      : target(std::move(t)), tool(std::move(s)), surface(insert::build_tool_surface(tool, "tool")) {}
+      : target(std::move(t)), tool(std::move(s)),
+        ctx(std::make_unique<insert::InsertionContext>(target, tool, "tool")) {}
   [[nodiscard]] Detection detect(int layers) const {
-    const insert::InsideTest inside(surface);
-    return insert::detect_undesired(target, surface, inside, layers);
+    insert::detect_undesired(*ctx, layers);
+    return ctx->detection;
+  }
+  // Grows the removal of `d` (set into the context first) and returns how many cells.
+  std::size_t make_room(Detection& d, const std::vector<index_t>& nodes) const {
+    ctx->detection = d;
+    const std::size_t grown = insert::make_room(*ctx, nodes);
+    d = ctx->detection;
+    return grown;
   }
 };
 
@@ -53,7 +65,7 @@ TEST(MakeRoom, AroundEveryTerminalNodeIsOneMoreLayer) {
       const std::size_t before = d.removed_node_inside + d.removed_touching + d.removed_extra;
       const std::vector<index_t> nodes = d.terminal_nodes;
       ASSERT_FALSE(nodes.empty());
-      const std::size_t grown = insert::make_room(s.target, d, nodes);
+      const std::size_t grown = s.make_room(d, nodes);
       const Detection next = s.detect(layers + 1);
       expect_same_removal(d, next);
       EXPECT_EQ(grown, d.removed_room);
@@ -72,14 +84,14 @@ TEST(MakeRoom, AroundOneNodeRemovesExactlyItsKeptCells) {
   std::size_t kept_with_v = 0;
   for (index_t c = 0; c < s.target.num_cells(); ++c) {
     const auto n = s.target.cell(c);
-    kept_with_v += !before.removed(c) && std::find(n.begin(), n.end(), v) != n.end();
+    kept_with_v += !before.removed(TargetCell(c)) && std::find(n.begin(), n.end(), v) != n.end();
   }
   ASSERT_GT(kept_with_v, 0u);
-  EXPECT_EQ(insert::make_room(s.target, d, {v}), kept_with_v);
+  EXPECT_EQ(s.make_room(d, {v}), kept_with_v);
   for (index_t c = 0; c < s.target.num_cells(); ++c) {
     const auto n = s.target.cell(c);
     const bool uses_v = std::find(n.begin(), n.end(), v) != n.end();
-    if (before.removed(c))
+    if (before.removed(TargetCell(c)))
       EXPECT_EQ(d.cell_removal[c], before.cell_removal[c]);
     else
       EXPECT_EQ(d.cell_removal[c], uses_v ? Removal::room : Removal::kept) << "cell " << c;
@@ -87,7 +99,7 @@ TEST(MakeRoom, AroundOneNodeRemovesExactlyItsKeptCells) {
   // v is no longer terminal (all its cells are gone); its kept neighbours are.
   EXPECT_FALSE(std::binary_search(d.terminal_nodes.begin(), d.terminal_nodes.end(), v));
   // Nothing more to remove around v: a second call changes nothing.
-  EXPECT_EQ(insert::make_room(s.target, d, {v}), 0u);
+  EXPECT_EQ(s.make_room(d, {v}), 0u);
 }
 
 }  // namespace

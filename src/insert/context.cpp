@@ -1,0 +1,82 @@
+// Builds the insertion context once (context.hpp).
+#include "insert/context.hpp"
+
+#include "geometry/intersect.hpp"
+
+#include <fmt/format.h>
+
+namespace nhmd::insert {
+
+namespace {
+
+const std::function<void(std::string_view)>& started(const std::function<void(std::string_view)>& phase,
+                                                    std::string_view name) {
+  if (phase) phase(name);
+  return phase;
+}
+
+geo::BoxTree triangle_tree(const ToolSurface& s) {
+  std::vector<geo::Box3> boxes;
+  boxes.reserve(s.triangles.size());
+  for (const auto& t : s.triangles) boxes.push_back(geo::bounding_box(s.points[t[0]], s.points[t[1]], s.points[t[2]]));
+  return geo::BoxTree(boxes);
+}
+
+geo::Box3 box_of(const geo::IdSimplex& s) {
+  return geo::bounding_box(std::span<const geo::Point3>(s.p.data(), static_cast<std::size_t>(s.size)));
+}
+
+}  // namespace
+
+InsertionContext::InsertionContext(const MeshArrays& target_mesh_arrays, const MeshArrays& tool_mesh,
+                                   const std::string& tool_name, const std::function<void(std::string_view)>& phase)
+    : target(target_mesh_arrays),
+      tool(tool_mesh),
+      surface((started(phase, "tool surface"), build_tool_surface(tool_mesh, tool_name))),
+      graph(tool_mesh, surface),
+      inside(surface),
+      tool_tree(triangle_tree(surface)),
+      work(static_cast<index_t>(surface.points.size())),
+      target_mesh((started(phase, "target structures"), Nhmd(target_mesh_arrays))) {
+  ++target_nhmd_builds_;
+  const MeshArrays& m = target;
+  for (index_t c = 0; c < m.num_cells(); ++c) {
+    const CellType t = m.cell_types[c];
+    if (dimension(t) > 2) continue;
+    const auto n = m.cell(c);
+    auto id = [&](int i) { return work.target(n[i]).value; };
+    auto add = [&](int size, std::array<index_t, 3> ids) {
+      const geo::IdSimplex s = simplex(size, ids);
+      if (size == 3 && geo::collinear(s.p[0], s.p[1], s.p[2])) return;  // a degenerate input cell bounds nothing
+      target_simplices.push_back({s, TargetCell(c)});
+    };
+    if (t == CellType::line) add(2, {id(0), id(1), 0});
+    if (t == CellType::triangle) add(3, {id(0), id(1), id(2)});
+    if (t == CellType::quadrilateral) {
+      add(3, {id(0), id(1), id(2)});
+      add(3, {id(0), id(2), id(3)});
+    }
+  }
+  std::vector<geo::Box3> boxes;
+  boxes.reserve(target_simplices.size());
+  for (const TargetSimplex& s : target_simplices) boxes.push_back(box_of(s.simplex));
+  target_tree = geo::BoxTree(boxes);
+  on_target_boundary.assign(m.num_points(), 0);
+  for (EdgeId e : target_mesh.boundary_edges())
+    for (NodeId n : target_mesh.edge_nodes(e)) on_target_boundary[n.value] = 1;
+}
+
+std::string InsertionContext::name(WorkNode w) const {
+  const geo::Point3& p = point(w);
+  const bool t = work.is_tool(w);
+  return fmt::format("{} {} ({}, {}, {})", t ? "tool node" : "target node", t ? work.tool_id(w) : work.target_id(w),
+                     p[0], p[1], p[2]);
+}
+
+geo::IdSimplex InsertionContext::simplex(int size, const std::array<index_t, 3>& raw) const {
+  geo::IdSimplex s{size, raw, {}};
+  for (int i = 0; i < size; ++i) s.p[i] = point(work.from_raw(raw[i]));
+  return s;
+}
+
+}  // namespace nhmd::insert

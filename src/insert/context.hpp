@@ -1,0 +1,81 @@
+// The insertion context: what every step of the pipeline (paper section 3) needs, built once
+// per insertion by insert_mesh and handed to each step. The tool side: its closed surface S
+// (tool_surface.hpp), S's graph for closest nodes and shortest paths (tool_graph.hpp), the
+// inside test and a box tree over S's triangles. The target side: its NHMD (built once: the
+// removal is a mask beside it, detect.hpp's Detection, so NHMD keeps its 2nnz+N+7 storage and
+// is never rebuilt for a changed removal), the target's lines and triangles (quads by the one
+// split rule, mesh/cell_type.hpp) in a box tree, and which target nodes lie on the target's own
+// boundary. The steps change only `detection` (detect, make_room) and their own results.
+#pragma once
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "geometry/box_tree.hpp"
+#include "geometry/overlap.hpp"
+#include "insert/detect.hpp"
+#include "insert/ids.hpp"
+#include "insert/inside.hpp"
+#include "insert/tool_graph.hpp"
+#include "insert/tool_surface.hpp"
+#include "mesh/mesh_arrays.hpp"
+#include "mesh/nhmd.hpp"
+
+namespace nhmd::insert {
+
+/// A line or triangle of a target cell (a quad gives two triangles), in work nodes.
+struct TargetSimplex {
+  geo::IdSimplex simplex;
+  TargetCell cell;
+};
+
+class InsertionContext {
+ public:
+  /// Builds every structure. `phase(name)` is called before the tool side ("tool surface") and
+  /// before the target side ("target structures"), for timing; it may be empty. Throws
+  /// InputError (naming `tool_name`) if the tool has no closed, consistently oriented surface.
+  InsertionContext(const MeshArrays& target, const MeshArrays& tool, const std::string& tool_name,
+                   const std::function<void(std::string_view)>& phase = {});
+  InsertionContext(const InsertionContext&) = delete;
+  InsertionContext& operator=(const InsertionContext&) = delete;
+
+  const MeshArrays& target;
+  const MeshArrays& tool;
+
+  // --- the tool: S and what walks it ---
+  ToolSurface surface;     // S as triangles (tool ids)
+  ToolGraph graph;         // S's faces: closest node, shortest path
+  InsideTest inside;       // paper 3.1
+  geo::BoxTree tool_tree;  // boxes of surface.triangles (ids are triangle indices)
+
+  // --- the target ---
+  WorkNumbering work;   // tool nodes and target nodes in one range (ids.hpp)
+  Nhmd target_mesh;     // the target's NHMD, built once
+  /// Every line and non-degenerate triangle of the target's 1D and 2D cells (quads by the one
+  /// split rule), in cell order, whether kept or removed: the current removal is the mask
+  /// detection.removed(); target_tree holds their boxes.
+  std::vector<TargetSimplex> target_simplices;
+  geo::BoxTree target_tree;
+  /// Per target node: 1 if it lies on a boundary edge of the target's 2D cells.
+  std::vector<char> on_target_boundary;
+
+  /// The removal (mask) and the terminal entities; written by detect_undesired and make_room.
+  Detection detection;
+
+  /// How many times the target's NHMD was built for this insertion (1: the context's).
+  [[nodiscard]] std::size_t target_nhmd_builds() const { return target_nhmd_builds_; }
+
+  /// Work-node helpers.
+  [[nodiscard]] const geo::Point3& point(WorkNode w) const {
+    return work.is_tool(w) ? surface.points[work.tool_id(w)] : target.points[work.target_id(w)];
+  }
+  [[nodiscard]] std::string name(WorkNode w) const;
+  /// The segment (size 2) or triangle (size 3) of these work nodes, with their points.
+  [[nodiscard]] geo::IdSimplex simplex(int size, const std::array<index_t, 3>& raw) const;
+
+ private:
+  std::size_t target_nhmd_builds_ = 0;
+};
+
+}  // namespace nhmd::insert
