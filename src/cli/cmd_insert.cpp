@@ -1,4 +1,4 @@
-// nhmd insert TARGET TOOL -o OUT [--report FILE.json] [--extra-layers N] [--room-rounds N] [--threads N] [--quiet]:
+// nhmd insert TARGET TOOL -o OUT [--report FILE.json] [--extra-layers N] [--room-rounds N] [--paper-only] [--threads N] [--quiet]:
 // the insertion pipeline of insert/insert.hpp for line and surface targets. A failed
 // self-check writes no mesh: it prints the evidence, writes the report, and exits 1.
 #include <fmt/format.h>
@@ -23,6 +23,7 @@ struct InsertArgs {
   int room_rounds = insert::InsertOptions{}.room_rounds;
   unsigned threads = 1;
   bool quiet = false;
+  bool paper_only = false;
 };
 
 nlohmann::json per_type(const std::array<std::size_t, 7>& n) {
@@ -39,6 +40,7 @@ nlohmann::json report_json(const InsertArgs& a, const insert::InsertReport& r, d
   j["tool"] = a.tool;
   j["output"] = r.ok() ? nlohmann::json(a.out) : nlohmann::json(nullptr);
   j["extra_layers"] = a.extra_layers;
+  j["paper_only"] = a.paper_only;
   j["cells"] = {{"target", per_type(r.target_cells)}, {"tool", per_type(r.tool_cells)},
                 {"removed", per_type(r.removed)},     {"modified", per_type(r.modified)},
                 {"added", per_type(r.added)},         {"output", r.output_cells}};
@@ -91,6 +93,10 @@ Command add_insert(CLI::App& root) {
   app->add_option("--threads", a->threads, "Threads for the inside classification (0: all cores); "
                                            "the output does not depend on it")
       ->check(CLI::Range(0u, 1024u));
+  app->add_flag("--paper-only", a->paper_only,
+                "The paper's connection alone, for comparison: closest apexes, plain shortest paths, lines to "
+                "the closest node; no next-closest apex, guarded fan, local repair or room round (the self-check "
+                "still decides whether the output is written)");
   app->add_flag("--quiet", a->quiet, "No progress messages on stderr");
   return {app, [a]() {
             using clock = std::chrono::steady_clock;
@@ -109,6 +115,7 @@ Command add_insert(CLI::App& root) {
             options.extra_layers = a->extra_layers;
             options.room_rounds = a->room_rounds;
             options.threads = a->threads;
+            options.paper_only = a->paper_only;
             options.progress = progress;
             const insert::InsertResult result = insert::insert_mesh(target, tool, options, a->target, a->tool);
             double write_s = 0;

@@ -13,12 +13,12 @@ constexpr std::size_t kCandidates = 64;
 std::string point_str(const geo::Point3& p) { return fmt::format("({}, {}, {})", p[0], p[1], p[2]); }
 }  // namespace
 
-LineConnection connect_lines(const InsertionContext& ctx) {
+LineConnection connect_lines(const InsertionContext& ctx, bool paper_only) {
   LineConnection out;
   const MeshArrays& target = ctx.target;
   const Detection& det = ctx.detection;
   const ToolSurface& surface = ctx.surface;
-  const ToolGraph& graph = ctx.graph;
+  const PolygonSurface& graph = ctx.S;
   const Nhmd& mesh = ctx.target_mesh;
   const geo::BoxTree& tree = ctx.tool_tree;
 
@@ -57,7 +57,7 @@ LineConnection connect_lines(const InsertionContext& ctx) {
     }
     const index_t first = q, first_block = blocking;
     bool found = false;
-    for (index_t c : graph.closest_nodes(p, kCandidates))
+    for (index_t c : paper_only ? std::vector<index_t>{} : graph.closest_nodes(p, kCandidates))
       if (c != first && clear_of_tool(v, c, blocking)) {
         out.lines.push_back({v, c});
         ++out.not_closest;
@@ -66,9 +66,10 @@ LineConnection connect_lines(const InsertionContext& ctx) {
       }
     if (!found)
       out.failures.push_back(fmt::format(
-          "terminal line node {} {}: the segment to its closest tool node {} {} crosses tool triangle {}, "
-          "and so do those to the next {} closest nodes",
-          v, point_str(p), first, point_str(surface.points[first]), first_block, kCandidates - 1));
+          "terminal line node {} {}: the segment to its closest tool node {} {} crosses tool triangle {}{}", v,
+          point_str(p), first, point_str(surface.points[first]), first_block,
+          paper_only ? " (paper only: no other node tried)"
+                     : fmt::format(", and so do those to the next {} closest nodes", kCandidates - 1)));
   }
   return out;
 }

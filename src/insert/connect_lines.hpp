@@ -1,7 +1,8 @@
 // Connection of line targets to the tool (paper 3.2): each terminal node of the kept line
 // cells is joined to its closest tool-surface node by a new line cell. A joining segment that
 // would cross the tool (it may, for a non-convex tool or a node far from the surface) is
-// replaced by the one to the next closest node whose segment meets the tool only at that node.
+// replaced by the one to the next closest node whose segment meets the tool only at that node
+// (beyond the paper: with paper_only such a node is reported as a failure instead).
 #pragma once
 #include <array>
 #include <string>
@@ -23,6 +24,6 @@ struct LineConnection {
 /// Terminal nodes handled here: nodes of a kept and of a removed line cell that no kept 2D
 /// cell uses (those are joined by the surface strip), for the removal in ctx.detection.
 /// Deterministic.
-[[nodiscard]] LineConnection connect_lines(const InsertionContext& ctx);
+[[nodiscard]] LineConnection connect_lines(const InsertionContext& ctx, bool paper_only = false);
 
 }  // namespace nhmd::insert

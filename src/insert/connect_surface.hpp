@@ -3,14 +3,14 @@
 // for an edge with one non-manifold node, the edge centre's otherwise); then at each terminal
 // node N_i whose two neighbouring strip triangles reach tool nodes N_j != N_k, the shortest
 // path N_j..N_k along tool edges and one triangle (N_i, path edge) per path edge.
-// Every filler triangle is checked as it is made (exact): not degenerate, and meeting no kept
-// target cell, tool triangle or earlier filler beyond shared nodes. Where the paper's choice
-// fails that check: a strip apex moves to the next closest valid tool node (nodes in front of
-// the kept cell first), a fan takes the shortest tool path whose triangles are all valid, a
-// node left without a valid fan gets a local repair (the apex of one neighbouring group moved),
-// and a non-manifold node whose sheets see different parts of the tool gets one apex per edge.
-// Deviations are counted (apex_not_closest, groups_split). The result is self-checked again as
-// a whole before it is returned (see SurfaceConnection::failures).
+// The jobs, one file each:
+//   connect_surface.cpp  the paper's strip and fans (surface_strip.hpp: their shared state);
+//   filler_guard.hpp     the exact check of every filler as it is made (kept cells, tool,
+//                        earlier fillers);
+//   surface_repairs.cpp  beyond the paper, where the guard rejects the paper's choice: the next
+//                        closest valid apex, guarded fans, the local repair, split groups
+//                        (counted: apex_not_closest, groups_split); off with paper_only;
+//   surface_check.hpp    the self-check of the whole result (SurfaceConnection::failures).
 #pragma once
 #include <array>
 #include <string>
@@ -41,7 +41,8 @@ struct SurfaceConnection {
   std::vector<index_t> stuck_nodes;
 };
 
-/// The connection for the removal in ctx.detection.
-[[nodiscard]] SurfaceConnection connect_surface(const InsertionContext& ctx);
+/// The connection for the removal in ctx.detection. `paper_only`: the paper's recipe alone
+/// (closest apexes, plain shortest paths, no repair); the self-check runs either way.
+[[nodiscard]] SurfaceConnection connect_surface(const InsertionContext& ctx, bool paper_only = false);
 
 }  // namespace nhmd::insert

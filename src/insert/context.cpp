@@ -15,6 +15,11 @@ const std::function<void(std::string_view)>& started(const std::function<void(st
   return phase;
 }
 
+ToolSurface validated(ToolSurface s, const std::string& tool_name) {
+  validate_tool_surface(s, tool_name);
+  return s;
+}
+
 geo::BoxTree triangle_tree(const ToolSurface& s) {
   std::vector<geo::Box3> boxes;
   boxes.reserve(s.triangles.size());
@@ -32,8 +37,8 @@ InsertionContext::InsertionContext(const MeshArrays& target_mesh_arrays, const M
                                    const std::string& tool_name, const std::function<void(std::string_view)>& phase)
     : target(target_mesh_arrays),
       tool(tool_mesh),
-      surface((started(phase, "tool surface"), build_tool_surface(tool_mesh, tool_name))),
-      graph(tool_mesh, surface),
+      S((started(phase, "tool surface"), PolygonSurface::of_tool(tool_mesh, tool_name))),
+      surface(validated(S.triangles(), tool_name)),
       inside(surface),
       tool_tree(triangle_tree(surface)),
       work(static_cast<index_t>(surface.points.size())),

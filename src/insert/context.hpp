@@ -1,7 +1,7 @@
 // The insertion context: what every step of the pipeline (paper section 3) needs, built once
 // per insertion by insert_mesh and handed to each step. The tool side: its closed surface S
-// (tool_surface.hpp), S's graph for closest nodes and shortest paths (tool_graph.hpp), the
-// inside test and a box tree over S's triangles. The target side: its NHMD (built once: the
+// with its quads (polygon_surface.hpp: closest nodes, shortest paths), S's triangle view
+// (tool_surface.hpp), the inside test and a box tree over S's triangles. The target side: its NHMD (built once: the
 // removal is a mask beside it, detect.hpp's Detection, so NHMD keeps its 2nnz+N+7 storage and
 // is never rebuilt for a changed removal), the target's lines and triangles (quads by the one
 // split rule, mesh/cell_type.hpp) in a box tree, and which target nodes lie on the target's own
@@ -17,7 +17,7 @@
 #include "insert/detect.hpp"
 #include "insert/ids.hpp"
 #include "insert/inside.hpp"
-#include "insert/tool_graph.hpp"
+#include "insert/polygon_surface.hpp"
 #include "insert/tool_surface.hpp"
 #include "mesh/mesh_arrays.hpp"
 #include "mesh/nhmd.hpp"
@@ -44,8 +44,8 @@ class InsertionContext {
   const MeshArrays& tool;
 
   // --- the tool: S and what walks it ---
-  ToolSurface surface;     // S as triangles (tool ids)
-  ToolGraph graph;         // S's faces: closest node, shortest path
+  PolygonSurface S;        // the tool's closed surface, quads kept: closest node, shortest path
+  ToolSurface surface;     // S as triangles (tool ids), validated closed and oriented
   InsideTest inside;       // paper 3.1
   geo::BoxTree tool_tree;  // boxes of surface.triangles (ids are triangle indices)
 

@@ -154,10 +154,10 @@ InsertResult insert_mesh(const MeshArrays& target, const MeshArrays& tool, const
   for (int round = 0;; ++round) {
     const std::string again = round > 0 ? fmt::format(" (room round {})", round) : "";
     phases.start("connect lines", again.empty() ? "" : "connect lines" + again);
-    lines = connect_lines(ctx);
+    lines = connect_lines(ctx, options.paper_only);
     phases.start("connect surface", again.empty() ? "" : "connect surface" + again);
-    strip = connect_surface(ctx);
-    if (strip.failures.empty() || round >= options.room_rounds) break;
+    strip = connect_surface(ctx, options.paper_only);
+    if (strip.failures.empty() || options.paper_only || round >= options.room_rounds) break;
     phases.start("make room");
     if (make_room(ctx, strip.stuck_nodes) == 0) break;
     ++r.room_rounds;

@@ -19,6 +19,12 @@ struct InsertOptions {
   /// surface connection found no valid filler (0: the paper's connection only, failures reported).
   int room_rounds = 32;
   unsigned threads = 1;  // for the inside classification only; the output does not depend on it
+  /// The paper's recipe alone, for comparison (`nhmd insert --paper-only`): strip apexes at the
+  /// closest tool node, fans along the plain shortest tool path, lines to the closest tool node,
+  /// no repair and no room rounds (room_rounds is ignored). What it turns off is what
+  /// surface_repairs.cpp and connect_lines.cpp's next-closest fallback do; detection and the
+  /// self-check are the same (a result that fails the self-check is reported, not written).
+  bool paper_only = false;
   /// Called at the start of each phase with its name (for progress output); may be empty.
   std::function<void(std::string_view)> progress;
 };

@@ -1,4 +1,5 @@
-// Extraction and validation of the tool's closed triangle surface (rules in tool_surface.hpp).
+// Validation of the tool's closed triangle surface (rules in tool_surface.hpp); the surface
+// itself comes from PolygonSurface (polygon_surface.hpp), S with its quads kept.
 #include "insert/tool_surface.hpp"
 
 #include <fmt/format.h>
@@ -6,28 +7,11 @@
 #include <algorithm>
 #include <tuple>
 
+#include "insert/polygon_surface.hpp"
 #include "mesh/error.hpp"
-#include "mesh/nhmd.hpp"
 
 namespace nhmd::insert {
 namespace {
-
-void add_polygon(ToolSurface& s, std::span<const index_t> n, index_t cell, std::uint8_t face) {
-  auto add = [&](index_t a, index_t b, index_t c) {
-    if (a == b || b == c || c == a) return;  // collapsed: bounds nothing
-    s.triangles.push_back({a, b, c});
-    s.source_cell.push_back(cell);
-    s.source_face.push_back(face);
-  };
-  if (n.size() == 3) {
-    add(n[0], n[1], n[2]);
-  } else {  // quad: diagonal through the smallest node id
-    const std::size_t m = static_cast<std::size_t>(std::min_element(n.begin(), n.end()) - n.begin());
-    const index_t m0 = n[m], m1 = n[(m + 1) % 4], m2 = n[(m + 2) % 4], m3 = n[(m + 3) % 4];
-    add(m0, m1, m2);
-    add(m0, m2, m3);
-  }
-}
 
 std::string describe(const ToolSurface& s, const std::vector<EdgeUse>& edges) {
   constexpr std::size_t kShown = 5;
@@ -45,26 +29,7 @@ std::string describe(const ToolSurface& s, const std::vector<EdgeUse>& edges) {
 }  // namespace
 
 ToolSurface extract_tool_surface(const MeshArrays& tool, const std::string& source) {
-  validate_arrays(tool, source);
-  ToolSurface s;
-  s.points = tool.points;
-  const int dim = tool.dimension();
-  if (dim == 3) {
-    s.from_volume = true;
-    const Nhmd nh(tool);
-    for (const FaceId f : nh.boundary_faces()) {
-      const LocalNodes ln = nh.face_nodes(f);
-      std::array<index_t, 4> n{};
-      for (int k = 0; k < ln.size; ++k) n[k] = ln.nodes[k].value;
-      add_polygon(s, std::span<const index_t>(n.data(), ln.size), nh.input_cell(f.cell), f.local);
-    }
-  } else if (dim == 2) {
-    for (std::size_t c = 0; c < tool.num_cells(); ++c)
-      if (dimension(tool.cell_types[c]) == 2) add_polygon(s, tool.cell(c), static_cast<index_t>(c), 0);
-  } else {
-    throw InputError(source + ": the tool has no surface (2D) or volume (3D) cells, so it encloses nothing");
-  }
-  return s;
+  return PolygonSurface::of_tool(tool, source).triangles();
 }
 
 SurfaceDefects find_defects(const ToolSurface& s) {

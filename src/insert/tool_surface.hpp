@@ -1,13 +1,15 @@
 // The tool's closed triangle surface (paper 3.1): the 2D cells of a surface tool, or the
 // boundary faces of a volume tool (faces of 3D cells not shared by another 3D cell, outward),
 // with quads split into two triangles; then validated as closed and consistently oriented.
+// This is the triangle view of S (insert/polygon_surface.hpp keeps S's quads as quads), for the
+// inside test, the filler guard and `nhmd inside`.
 //
 // Rules (README "nhmd inside"):
 // - A tool with any 3D cell is a volume tool: its 2D and 1D cells are ignored. Otherwise its
 //   2D cells are the surface. A tool with neither is rejected.
-// - A quad (n0 n1 n2 n3) is split on the diagonal through its smallest node id: rotated so
-//   that node comes first, (m0 m1 m2) and (m0 m2 m3). The choice does not depend on where the
-//   quad's node list starts.
+// - A quad (n0 n1 n2 n3) is split by the one rule of mesh/cell_type.hpp (quad_split): on the
+//   diagonal through its smallest node id, rotated so that node comes first, (m0 m1 m2) and
+//   (m0 m2 m3). The choice does not depend on where the quad's node list starts.
 // - Triangles with a repeated node id (collapsed quads) are dropped: they bound nothing.
 // - Closed means: every edge is used by an even number of triangles (2 for a manifold
 //   surface; 4, 6, ... where closed sheets touch along an edge, e.g. two cubes sharing an

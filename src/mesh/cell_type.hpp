@@ -95,6 +95,31 @@ inline constexpr CellDescriptor kDescriptors[7] = {
 /// Parses a type name as written by `name()` (also accepts "tetrahedron", "prism", "quadrilateral").
 [[nodiscard]] std::optional<CellType> cell_type_from_name(std::string_view s);
 
+/// The one quad-split rule of nhmd. A quad (n0 n1 n2 n3) whose four nodes are not coplanar has
+/// no flat interior: wherever src/ needs it as triangles (the tool's surface S and its inside
+/// test, the filler guard, the self-check, the tool's faces and the target's quads alike) it is
+/// split along the diagonal through its smallest node id: rotated so that node m0 comes first,
+/// (m0 m1 m2) and (m0 m2 m3). The choice depends on the node ids only, not on where the node
+/// list starts, so two cells sharing a quad split it the same way. Returns local positions
+/// 0..3. reference/cell_tables.hpp restates the rule on its own (an oracle shares no code).
+///
+/// The one exception, where the tool meets the target: a target quad tested against the tool
+/// (detection, paper 3.1) is covered by both of its triangulations (quad_both_splits), so a
+/// warped target quad is removed whichever way a reader splits it. (Issue 11 makes the region
+/// between the two triangulations of a warped *tool* quad count as tool in the same spirit.)
+template <class Id>
+[[nodiscard]] constexpr std::array<std::array<std::uint8_t, 3>, 2> quad_split(std::span<const Id, 4> ids) {
+  std::uint8_t m = 0;
+  for (std::uint8_t i = 1; i < 4; ++i)
+    if (ids[i] < ids[m]) m = i;
+  const auto at = [&](int k) { return static_cast<std::uint8_t>((m + k) % 4); };
+  return {{{at(0), at(1), at(2)}, {at(0), at(2), at(3)}}};
+}
+/// Both triangulations of a quad, local positions: (0 1 2), (0 2 3), (1 2 3), (1 3 0). For the
+/// exception above only.
+inline constexpr std::array<std::array<std::uint8_t, 3>, 4> quad_both_splits = {
+    {{0, 1, 2}, {0, 2, 3}, {1, 2, 3}, {1, 3, 0}}};
+
 /// VTK <-> internal node order. Only the prism differs; the permutation is its own inverse.
 inline constexpr std::array<std::uint8_t, 6> prism_vtk_permutation = {0, 2, 1, 3, 5, 4};
 

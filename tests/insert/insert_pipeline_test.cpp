@@ -306,8 +306,8 @@ TEST(InsertSurface, CrossingPlanesFailingFanGetsRoom) {
 // The insertion context builds the target's NHMD once; the room rounds change only the removal
 // mask beside it. Counted by Nhmd::builds() over the whole insertion, so a step that builds one
 // again (of the target or of anything else) fails this. The tool: a triangle sphere (its
-// surface and graph need no NHMD) and a hex box (its boundary faces come from one NHMD of the
-// tool, and its graph from one more).
+// polygon surface and graph need no NHMD) and a hex box (its boundary faces come from one NHMD
+// of the tool).
 TEST(InsertStructures, TheTargetsNhmdIsBuiltOnceRoomRoundsIncluded) {
   const MeshArrays target = crossing_planes(6);
   const MeshArrays sphere = uv_sphere({0.453125, 0.5859375, 0.3515625}, 0.1640625, 5, 10);
@@ -315,12 +315,12 @@ TEST(InsertStructures, TheTargetsNhmdIsBuiltOnceRoomRoundsIncluded) {
   ASSERT_TRUE(r.report.ok()) << joined(r.report.failures);
   ASSERT_GE(r.report.room_rounds, 1u);  // the case of CrossingPlanesFailingFanGetsRoom
   EXPECT_EQ(r.report.target_nhmd_builds, 1u);
-  EXPECT_EQ(r.report.nhmd_builds, 2u);  // the target's, and the tool graph's
+  EXPECT_EQ(r.report.nhmd_builds, 1u);  // the target's
   const MeshArrays box = hex_tool({0.3, 0.28, 0.29}, {0.72, 0.7, 0.68}, {3, 3, 3});
   const auto v = insert_mesh(target, box, {});
   ASSERT_TRUE(v.report.ok()) << joined(v.report.failures);
   EXPECT_EQ(v.report.target_nhmd_builds, 1u);
-  EXPECT_EQ(v.report.nhmd_builds, 3u);  // the target's, the tool's boundary, the tool graph's
+  EXPECT_EQ(v.report.nhmd_builds, 2u);  // the target's, the tool's boundary faces
 }
 
 // A single plane through a box tool, the paper's first example.
