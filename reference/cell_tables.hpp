@@ -77,6 +77,8 @@ inline constexpr CornerTet tet_corners[] = {{0, 1, 2, 3}, {1, 2, 0, 3}, {2, 0, 1
 
 /// The two triangles of a quad (a,b,c,d) split along the diagonal through its smallest node id,
 /// so that two cells sharing the quad split it the same way. Returns local positions 0..3.
+/// This restates nhmd's one quad-split rule (src/mesh/cell_type.hpp quad_split) on its own: the
+/// oracle does not call src/.
 [[nodiscard]] inline std::array<std::array<std::uint8_t, 3>, 2> quad_split(const std::array<index_t, 4>& ids) {
   std::uint8_t m = 0;
   for (std::uint8_t i = 1; i < 4; ++i)

@@ -57,10 +57,8 @@ InsertionContext::InsertionContext(const MeshArrays& target_mesh_arrays, const M
     };
     if (t == CellType::line) add(2, {id(0), id(1), 0});
     if (t == CellType::triangle) add(3, {id(0), id(1), id(2)});
-    if (t == CellType::quadrilateral) {
-      add(3, {id(0), id(1), id(2)});
-      add(3, {id(0), id(2), id(3)});
-    }
+    if (t == CellType::quadrilateral)  // by the one split rule (mesh/cell_type.hpp)
+      for (const auto& q : quad_split(std::span<const index_t, 4>(n.data(), 4))) add(3, {id(q[0]), id(q[1]), id(q[2])});
   }
   std::vector<geo::Box3> boxes;
   boxes.reserve(target_simplices.size());

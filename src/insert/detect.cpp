@@ -12,9 +12,10 @@ namespace {
 
 using geo::Point3;
 
-// The triangles (or the segment) a target cell is tested with. A quad is split along both
-// diagonals, so a non-planar quad is covered whichever way a reader splits it; a 3D cell is
-// tested through its faces.
+// The triangles (or the segment) a target cell is tested with. A quad is covered by both of
+// its triangulations (mesh/cell_type.hpp quad_both_splits: the one exception to the split rule),
+// so a non-planar quad is removed whichever way a reader splits it; a 3D cell is tested through
+// its faces.
 void cell_simplices(const MeshArrays& m, index_t c, std::vector<std::array<Point3, 3>>& tris,
                     std::vector<std::array<Point3, 2>>& segs) {
   tris.clear();
@@ -31,11 +32,8 @@ void cell_simplices(const MeshArrays& m, index_t c, std::vector<std::array<Point
     if (lf.size == 3) {
       tris.push_back({p(lf.nodes[0]), p(lf.nodes[1]), p(lf.nodes[2])});
     } else {
-      const Point3 q0 = p(lf.nodes[0]), q1 = p(lf.nodes[1]), q2 = p(lf.nodes[2]), q3 = p(lf.nodes[3]);
-      tris.push_back({q0, q1, q2});
-      tris.push_back({q0, q2, q3});
-      tris.push_back({q1, q2, q3});
-      tris.push_back({q1, q3, q0});
+      for (const auto& t : quad_both_splits)
+        tris.push_back({p(lf.nodes[t[0]]), p(lf.nodes[t[1]]), p(lf.nodes[t[2]])});
     }
   }
 }

@@ -303,6 +303,36 @@ TEST(InsertSurface, CrossingPlanesFailingFanGetsRoom) {
   EXPECT_TRUE(oracles.empty()) << joined(oracles);
 }
 
+// --paper-only runs the paper's recipe alone: no apex other than the closest, no split group,
+// no room round. Where the plain recipe works (a plane through a hex box) it succeeds; on the
+// case above, which needs the repairs and the room, it fails and says where, while the default
+// succeeds.
+TEST(InsertSurface, PaperOnlyTurnsOffWhatGoesBeyondThePaper) {
+  InsertOptions paper;
+  paper.paper_only = true;
+  const MeshArrays plane = plane_grid(20, 0, 1, 0.5);
+  const MeshArrays box = hex_tool({0.33, 0.31, 0.2}, {0.71, 0.68, 0.8}, {4, 4, 3});
+  const auto p = insert_mesh(plane, box, paper);
+  ASSERT_TRUE(p.report.ok()) << joined(p.report.failures);
+  EXPECT_EQ(p.report.apex_not_closest, 0u);
+  EXPECT_EQ(p.report.room_rounds, 0u);
+  EXPECT_EQ(p.report.strip_triangles, p.report.terminal_edges);
+  const auto bad = check_insertion(plane, box, p.mesh);
+  EXPECT_TRUE(bad.empty()) << joined(bad);
+
+  const MeshArrays target = crossing_planes(6);
+  const MeshArrays tool = uv_sphere({0.453125, 0.5859375, 0.3515625}, 0.1640625, 5, 10);
+  const auto f = insert_mesh(target, tool, paper);
+  EXPECT_FALSE(f.report.ok());
+  EXPECT_EQ(f.report.apex_not_closest, 0u);
+  EXPECT_EQ(f.report.groups_split, 0u);
+  EXPECT_EQ(f.report.room_rounds, 0u);
+  EXPECT_EQ(f.report.removed_room, 0u);
+  const auto r = insert_mesh(target, tool, {});
+  EXPECT_TRUE(r.report.ok()) << joined(r.report.failures);
+  EXPECT_GT(r.report.apex_not_closest + r.report.room_rounds, 0u);
+}
+
 // The insertion context builds the target's NHMD once; the room rounds change only the removal
 // mask beside it. Counted by Nhmd::builds() over the whole insertion, so a step that builds one
 // again (of the target or of anything else) fails this. The tool: a triangle sphere (its

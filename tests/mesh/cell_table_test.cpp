@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mesh/cell_type.hpp"
+#include "mesh/index.hpp"
 
 namespace nhmd {
 namespace {
@@ -288,6 +289,31 @@ TEST(CellTables, PrismVtkPermutationGivesVtkConvention) {
   for (const auto& f : vtk_faces) EXPECT_GT(dot(newell(vtk, f), sub(centroid(vtk, f), cc)), 0.0);
   // And ours is the other convention: (0,1,2)'s normal points towards (3,4,5).
   EXPECT_GT(dot(newell(ours, {0, 1, 2}), sub(centroid(ours, {3, 4, 5}), centroid(ours, {0, 1, 2}))), 0.0);
+}
+
+// The one quad-split rule: the diagonal through the smallest node id, whatever the rotation of
+// the node list, both triangles keeping the quad's orientation (each side once, in order).
+TEST(QuadSplit, DiagonalThroughTheSmallestIdWhateverTheRotation) {
+  const std::array<index_t, 4> base = {17, 5, 42, 9};
+  std::set<std::set<index_t>> first;
+  for (int r = 0; r < 4; ++r) {
+    std::array<index_t, 4> q{};
+    for (int k = 0; k < 4; ++k) q[k] = base[(k + r) % 4];
+    const auto t = quad_split(std::span<const index_t, 4>(q));
+    std::set<std::set<index_t>> tris;
+    std::map<std::pair<index_t, index_t>, int> directed;
+    for (const auto& tri : t) {
+      tris.insert({q[tri[0]], q[tri[1]], q[tri[2]]});
+      for (int k = 0; k < 3; ++k) ++directed[{q[tri[k]], q[tri[(k + 1) % 3]]}];
+      EXPECT_EQ(q[tri[0]], 5u) << "rotation " << r;  // both triangles start at the smallest id
+    }
+    EXPECT_TRUE(tris.count({5, 42, 9}) && tris.count({5, 9, 17})) << "rotation " << r;  // diagonal 5-9
+    for (int k = 0; k < 4; ++k) EXPECT_EQ((directed[{q[k], q[(k + 1) % 4]}]), 1) << "side " << k;
+    EXPECT_EQ((directed[{5, 9}]), 1);  // the diagonal (5 and 9 are opposite), once each way
+    EXPECT_EQ((directed[{9, 5}]), 1);
+    if (r == 0) first = tris;
+    EXPECT_EQ(tris, first);
+  }
 }
 
 }  // namespace
