@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace nhmd::insert {
 
 namespace {
@@ -44,11 +46,25 @@ InsertionContext::InsertionContext(const MeshArrays& target_mesh_arrays, const M
       work(static_cast<index_t>(surface.points.size())),
       target_mesh((started(phase, "target structures"), Nhmd(target_mesh_arrays))) {
   ++target_nhmd_builds_;
+}
+
+bool InsertionContext::index_work_region() {
   const MeshArrays& m = target;
+  geo::Box3 region = geo::bounding_box(std::span<const geo::Point3>(surface.points));
+  for (index_t c = 0; c < m.num_cells(); ++c)
+    if (detection.removed(TargetCell(c)))
+      for (index_t v : m.cell(c)) region.extend(m.points[v]);
+  if (indexed_ && indexed_region_.contains(region.lo) && indexed_region_.contains(region.hi)) return false;
+  indexed_ = true;
+  indexed_region_ = region;
+  target_simplices.clear();
   for (index_t c = 0; c < m.num_cells(); ++c) {
     const CellType t = m.cell_types[c];
-    if (dimension(t) > 2) continue;
+    if (dimension(t) > 2 || detection.removed(TargetCell(c))) continue;
     const auto n = m.cell(c);
+    geo::Box3 cb;
+    for (index_t v : n) cb.extend(m.points[v]);
+    if (!cb.overlaps(region)) continue;
     auto id = [&](int i) { return work.target(n[i]).value; };
     auto add = [&](int size, std::array<index_t, 3> ids) {
       const geo::IdSimplex s = simplex(size, ids);
@@ -64,9 +80,25 @@ InsertionContext::InsertionContext(const MeshArrays& target_mesh_arrays, const M
   boxes.reserve(target_simplices.size());
   for (const TargetSimplex& s : target_simplices) boxes.push_back(box_of(s.simplex));
   target_tree = geo::BoxTree(boxes);
-  on_target_boundary.assign(m.num_points(), 0);
-  for (EdgeId e : target_mesh.boundary_edges())
-    for (NodeId n : target_mesh.edge_nodes(e)) on_target_boundary[n.value] = 1;
+  return true;
+}
+
+bool InsertionContext::on_target_boundary(index_t v) const {
+  std::vector<EdgeId> occ;
+  for (CellId c : target_mesh.node_cells(NodeId(v))) {
+    if (dimension(target_mesh.type(c)) != 2) continue;
+    const CellDescriptor& d = descriptor(target_mesh.type(c));
+    for (int le = 0; le < d.num_edges; ++le) {
+      const auto [a, b] = target_mesh.edge_nodes({c, static_cast<std::uint8_t>(le)});
+      if (a.value != v && b.value != v) continue;
+      target_mesh.edge_occurrences(a, b, occ);
+      const auto in_2d = std::count_if(occ.begin(), occ.end(), [&](const EdgeId& o) {
+        return dimension(target_mesh.type(o.cell)) == 2;
+      });
+      if (in_2d == 1) return true;
+    }
+  }
+  return false;
 }
 
 std::string InsertionContext::name(WorkNode w) const {

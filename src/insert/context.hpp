@@ -3,9 +3,10 @@
 // with its quads (polygon_surface.hpp: closest nodes, shortest paths), S's triangle view
 // (tool_surface.hpp), the inside test and a box tree over S's triangles. The target side: its NHMD (built once: the
 // removal is a mask beside it, detect.hpp's Detection, so NHMD keeps its 2nnz+N+7 storage and
-// is never rebuilt for a changed removal), the target's lines and triangles (quads by the one
-// split rule, mesh/cell_type.hpp) in a box tree, and which target nodes lie on the target's own
-// boundary. The steps change only `detection` (detect, make_room) and their own results.
+// is never rebuilt for a changed removal), and the kept lines and triangles near the work (quads
+// by the one split rule, mesh/cell_type.hpp) in a box tree. The steps change only `detection`
+// (detect, make_room) and their own results. What the connection reads of the target follows
+// the hole, not the whole target: the box tree holds only the cells near the tool and the hole.
 #pragma once
 #include <functional>
 #include <string>
@@ -52,13 +53,21 @@ class InsertionContext {
   // --- the target ---
   WorkNumbering work;   // tool nodes and target nodes in one range (ids.hpp)
   Nhmd target_mesh;     // the target's NHMD, built once
-  /// Every line and non-degenerate triangle of the target's 1D and 2D cells (quads by the one
-  /// split rule), in cell order, whether kept or removed: the current removal is the mask
-  /// detection.removed(); target_tree holds their boxes.
+  /// The lines and non-degenerate triangles (quads by the one split rule) of the target's 1D and
+  /// 2D cells that were kept when index_work_region() last ran and whose box meets its work
+  /// region, in cell order; target_tree holds their boxes. A cell removed since is masked by
+  /// detection.removed(). Every filler lies in the work region (its nodes are tool nodes and
+  /// nodes of removed cells), so no kept cell a filler can meet is left out.
   std::vector<TargetSimplex> target_simplices;
   geo::BoxTree target_tree;
-  /// Per target node: 1 if it lies on a boundary edge of the target's 2D cells.
-  std::vector<char> on_target_boundary;
+  /// Makes target_simplices cover the current work region: the box of S and of every node of a
+  /// removed cell. Rebuilds them only if the region has grown out of the one they were made for
+  /// (a room round that stays inside costs one pass over the cells' removal flags). Call after
+  /// detect_undesired and make_room. Returns true if it rebuilt.
+  bool index_work_region();
+  /// True if target node v lies on a boundary edge of the target's 2D cells (an edge that one
+  /// 2D cell alone has); answered from the NHMD around v.
+  [[nodiscard]] bool on_target_boundary(index_t v) const;
 
   /// The removal (mask) and the terminal entities; written by detect_undesired and make_room.
   Detection detection;
@@ -76,6 +85,8 @@ class InsertionContext {
 
  private:
   std::size_t target_nhmd_builds_ = 0;
+  geo::Box3 indexed_region_{};  // the work region target_simplices were made for
+  bool indexed_ = false;
 };
 
 }  // namespace nhmd::insert

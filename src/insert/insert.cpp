@@ -154,6 +154,7 @@ InsertResult insert_mesh(const MeshArrays& target, const MeshArrays& tool, const
   for (int round = 0;; ++round) {
     const std::string again = round > 0 ? fmt::format(" (room round {})", round) : "";
     phases.start("connect lines", again.empty() ? "" : "connect lines" + again);
+    ctx.index_work_region();
     lines = connect_lines(ctx, options.paper_only);
     phases.start("connect surface", again.empty() ? "" : "connect surface" + again);
     strip = connect_surface(ctx, options.paper_only);

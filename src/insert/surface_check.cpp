@@ -68,7 +68,7 @@ void check_watertight(const InsertionContext& ctx, const std::vector<Tri>& made,
     if (work.is_tool(a) && work.is_tool(b) && ctx.S.is_edge(work.tool_id(a), work.tool_id(b))) continue;
     if (work.is_tool(a) && !work.is_tool(b)) {
       const index_t v = work.target_id(b);
-      if (ctx.on_target_boundary[v] && terminal_degree[v] == 1) continue;
+      if (ctx.on_target_boundary(v) && terminal_degree[v] == 1) continue;
     }
     ev.add("open filler edge (one face) off the target boundary and the tool: {} - {}", ctx.name(a), ctx.name(b));
     ev.blame(a);

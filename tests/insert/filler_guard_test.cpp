@@ -4,7 +4,9 @@
 // tree) and just accepted (in the tail it scans one by one), and withdrawn fillers no longer
 // count. The scene: one kept target quad in z = 0 over [0, 1]^2, a tool tet far away at
 // x in [5, 6], and isolated target nodes placed where each candidate needs its corners (the
-// guard checks geometry; the nodes need not belong to a cell).
+// guard checks geometry; the nodes need not belong to a cell). A removed target line spans the
+// scene, so that the context's work region (S and the nodes of removed cells, where every
+// filler of an insertion lies) covers every candidate.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -24,6 +26,9 @@ class GuardScene {
   GuardScene() {
     for (const auto& p : {geo::Point3{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}) target_.points.push_back(p);
     target_.add_cell(CellType::quadrilateral, {0, 1, 2, 3});
+    target_.points.push_back({-1, -2, -2});
+    target_.points.push_back({700, 2, 4});
+    target_.add_cell(CellType::line, {4, 5});
     tool_.points = {{5, 0, 0}, {6, 0, 0}, {5, 1, 0}, {5, 0, 1}};
     tool_.add_cell(CellType::tetrahedron, {0, 1, 2, 3});
   }
@@ -40,6 +45,8 @@ class GuardScene {
     ctx_ = std::make_unique<insert::InsertionContext>(target_, tool_, "tool");
     insert::detect_undesired(*ctx_, 0);
     EXPECT_FALSE(ctx_->detection.removed(insert::TargetCell(0)));
+    ctx_->detection.cell_removal[1] = insert::Removal::room;  // the line spanning the scene
+    EXPECT_TRUE(ctx_->index_work_region());
     guard_ = std::make_unique<FillerGuard>(*ctx_);
     return *guard_;
   }
