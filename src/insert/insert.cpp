@@ -153,8 +153,9 @@ InsertResult insert_mesh(const MeshArrays& target, const MeshArrays& tool, const
   SurfaceConnection strip;
   for (int round = 0;; ++round) {
     const std::string again = round > 0 ? fmt::format(" (room round {})", round) : "";
-    phases.start("connect lines", again.empty() ? "" : "connect lines" + again);
+    phases.start("work region", again.empty() ? "" : "work region" + again);
     ctx.index_work_region();
+    phases.start("connect lines", again.empty() ? "" : "connect lines" + again);
     lines = connect_lines(ctx, options.paper_only);
     phases.start("connect surface", again.empty() ? "" : "connect surface" + again);
     strip = connect_surface(ctx, options.paper_only);
