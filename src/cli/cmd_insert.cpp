@@ -1,5 +1,5 @@
-// nhmd insert TARGET TOOL -o OUT [--report FILE.json] [--extra-layers N] [--room-rounds N] [--threads N] [--quiet]
-// [--trust-inputs]: both inputs are checked first (check/input_check.hpp; invalid: exit 2);
+// nhmd insert TARGET TOOL -o OUT [--report FILE.json] [--extra-layers N] [--room-rounds N] [--paper-only] [--threads N]
+// [--quiet] [--trust-inputs]: both inputs are checked first (check/input_check.hpp; invalid: exit 2);
 // the insertion pipeline of insert/insert.hpp for line and surface targets. A failed
 // self-check writes no mesh: it prints the evidence, writes the report, and exits 1.
 #include <fmt/format.h>
@@ -25,6 +25,7 @@ struct InsertArgs {
   unsigned threads = 1;
   bool quiet = false;
   bool trust_inputs = false;
+  bool paper_only = false;
 };
 
 nlohmann::json per_type(const std::array<std::size_t, 7>& n) {
@@ -41,6 +42,7 @@ nlohmann::json report_json(const InsertArgs& a, const insert::InsertReport& r, d
   j["tool"] = a.tool;
   j["output"] = r.ok() ? nlohmann::json(a.out) : nlohmann::json(nullptr);
   j["extra_layers"] = a.extra_layers;
+  j["paper_only"] = a.paper_only;
   j["cells"] = {{"target", per_type(r.target_cells)}, {"tool", per_type(r.tool_cells)},
                 {"removed", per_type(r.removed)},     {"modified", per_type(r.modified)},
                 {"added", per_type(r.added)},         {"output", r.output_cells}};
@@ -66,6 +68,7 @@ nlohmann::json report_json(const InsertArgs& a, const insert::InsertReport& r, d
   for (const auto& p : r.timings) t.push_back({{"phase", p.phase}, {"seconds", p.seconds}});
   if (r.ok()) t.push_back({{"phase", "write"}, {"seconds", write_s}});
   j["timings"] = t;
+  j["structures"] = {{"target_nhmd_builds", r.target_nhmd_builds}, {"nhmd_builds", r.nhmd_builds}};
   j["failures"] = r.failures;
   return j;
 }
@@ -92,6 +95,10 @@ Command add_insert(CLI::App& root) {
   app->add_option("--threads", a->threads, "Threads for the inside classification and the input check (0: all cores); "
                                            "the output does not depend on it")
       ->check(CLI::Range(0u, 1024u));
+  app->add_flag("--paper-only", a->paper_only,
+                "The paper's connection alone, for comparison: closest apexes, plain shortest paths, lines to "
+                "the closest node; no next-closest apex, guarded fan, local repair or room round (the self-check "
+                "still decides whether the output is written)");
   app->add_flag("--quiet", a->quiet, "No progress messages on stderr");
   app->add_flag("--trust-inputs", a->trust_inputs,
                 "Skip the check of both inputs (valid cells, a conforming tool with a closed, oriented, "
@@ -114,6 +121,7 @@ Command add_insert(CLI::App& root) {
             options.room_rounds = a->room_rounds;
             options.threads = a->threads;
             options.trust_inputs = a->trust_inputs;
+            options.paper_only = a->paper_only;
             options.progress = progress;
             const insert::InsertResult result = insert::insert_mesh(target, tool, options, a->target, a->tool);
             double write_s = 0;

@@ -16,6 +16,7 @@
 #include "generators/box.hpp"
 #include "generators/catalog.hpp"
 #include "geometry/predicates.hpp"
+#include "insert/context.hpp"
 #include "insert/detect.hpp"
 #include "insert/inside.hpp"
 #include "insert/tool_surface.hpp"
@@ -95,22 +96,27 @@ TEST(WarpedQuadInside, TwistedHexBoxAndJitteredCylinder) {
 }
 
 TEST(WarpedQuadInside, DetectionRemovesALineWithANodeBetweenTheTriangulations) {
-  const ToolSurface s = build_tool_surface(twisted_corner_hex(true), "tool");
-  const InsideTest in(s);
+  const MeshArrays tool = twisted_corner_hex(true);
   MeshArrays target;
   target.points = {{0.5, 0.5, 1.0625}, {0.5, 0.5, 2}, {0.5, 0.5, 3}};
   target.add_cell(CellType::line, {0, 1});
   target.add_cell(CellType::line, {1, 2});
-  const Detection d = detect_undesired(target, s, in, 0);
+  InsertionContext ctx(target, tool, "tool");
+  ASSERT_EQ(ctx.surface.warped_quads.size(), 1u);
+  ASSERT_EQ(ctx.guard.size(), ctx.surface.triangles.size() + 2);  // the other triangulation
+  detect_undesired(ctx, 0);
+  const Detection& d = ctx.detection;
   EXPECT_EQ(d.node_side[0], Side::inside);
-  EXPECT_TRUE(d.removed(0));
-  EXPECT_FALSE(d.removed(1));
+  EXPECT_TRUE(d.removed(TargetCell(0)));
+  EXPECT_FALSE(d.removed(TargetCell(1)));
   // A line from the lower triangulation to the upper one: no node strictly inside, yet it
   // reaches between them and touches the other triangulation: removed as touching.
   MeshArrays t2;
   t2.points = {{0.25, 0.25, 1.0}, {0.25, 0.75, 1.0625}};
   t2.add_cell(CellType::line, {0, 1});
-  EXPECT_TRUE(detect_undesired(t2, s, in, 0).removed(0));
+  InsertionContext ctx2(t2, tool, "tool");
+  detect_undesired(ctx2, 0);
+  EXPECT_TRUE(ctx2.detection.removed(TargetCell(0)));
 }
 
 TEST(WarpedQuadInside, InsideCommandAnswersByTheRule) {
