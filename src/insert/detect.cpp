@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <map>
 
-#include "geometry/box_tree.hpp"
 #include "geometry/intersect.hpp"
-#include "mesh/nhmd.hpp"
+#include "insert/context.hpp"
 
 namespace nhmd::insert {
 
@@ -13,9 +12,10 @@ namespace {
 
 using geo::Point3;
 
-// The triangles (or the segment) a target cell is tested with. A quad is split along both
-// diagonals, so a non-planar quad is covered whichever way a reader splits it; a 3D cell is
-// tested through its faces.
+// The triangles (or the segment) a target cell is tested with. A quad is covered by both of
+// its triangulations (mesh/cell_type.hpp quad_both_splits: the one exception to the split rule),
+// so a non-planar quad is removed whichever way a reader splits it; a 3D cell is tested through
+// its faces.
 void cell_simplices(const MeshArrays& m, index_t c, std::vector<std::array<Point3, 3>>& tris,
                     std::vector<std::array<Point3, 2>>& segs) {
   tris.clear();
@@ -32,49 +32,32 @@ void cell_simplices(const MeshArrays& m, index_t c, std::vector<std::array<Point
     if (lf.size == 3) {
       tris.push_back({p(lf.nodes[0]), p(lf.nodes[1]), p(lf.nodes[2])});
     } else {
-      const Point3 q0 = p(lf.nodes[0]), q1 = p(lf.nodes[1]), q2 = p(lf.nodes[2]), q3 = p(lf.nodes[3]);
-      tris.push_back({q0, q1, q2});
-      tris.push_back({q0, q2, q3});
-      tris.push_back({q1, q2, q3});
-      tris.push_back({q1, q3, q0});
+      for (const auto& t : quad_both_splits)
+        tris.push_back({p(lf.nodes[t[0]]), p(lf.nodes[t[1]]), p(lf.nodes[t[2]])});
     }
   }
 }
 
-class ToolTriangles {
- public:
-  // The surface's triangles and, by the warped-quad rule, the other triangulation of each warped
-  // quad (the region between the two is tool: a cell reaching into it touches one of them).
-  explicit ToolTriangles(const ToolSurface& s) : s_(s), tris_(guard_triangles(s)) {
-    std::vector<geo::Box3> boxes;
-    boxes.reserve(tris_.size());
-    for (const auto& t : tris_) boxes.push_back(geo::bounding_box(s.points[t[0]], s.points[t[1]], s.points[t[2]]));
-    tree_ = geo::BoxTree(boxes);
-  }
-  // True if the closed segment or triangle meets any closed tool triangle.
-  bool touches(std::span<const Point3> simplex) const {
-    geo::Box3 box = geo::bounding_box(simplex);
-    bool hit = false;
-    tree_.for_each_overlap(box, [&](index_t i) {
-      if (hit) return;
-      const auto& t = tris_[i];
-      const Point3 &a = s_.points[t[0]], &b = s_.points[t[1]], &c = s_.points[t[2]];
-      hit = simplex.size() == 2 ? geo::segment_intersects_triangle(simplex[0], simplex[1], a, b, c)
-                                : geo::triangles_intersect(simplex[0], simplex[1], simplex[2], a, b, c);
-    });
-    return hit;
-  }
-
- private:
-  const ToolSurface& s_;
-  std::vector<std::array<index_t, 3>> tris_;
-  geo::BoxTree tree_;
-};
+// True if the closed segment or triangle meets any closed tool triangle or, by the warped-quad
+// rule, the other triangulation of a warped tool quad (the region between the two is tool: a
+// cell reaching into it touches one of them): the context's guard triangles.
+bool touches_tool(const InsertionContext& ctx, std::span<const Point3> simplex) {
+  const ToolSurface& s = ctx.surface;
+  bool hit = false;
+  ctx.tool_tree.for_each_overlap(geo::bounding_box(simplex), [&](index_t i) {
+    if (hit) return;
+    const auto& t = ctx.guard[i];
+    const Point3 &a = s.points[t[0]], &b = s.points[t[1]], &c = s.points[t[2]];
+    hit = simplex.size() == 2 ? geo::segment_intersects_triangle(simplex[0], simplex[1], a, b, c)
+                              : geo::triangles_intersect(simplex[0], simplex[1], simplex[2], a, b, c);
+  });
+  return hit;
+}
 
 // Counts the removed cells by reason and type, and marks the terminal nodes, edges and faces
 // of the current removal (replacing any earlier marks).
 void mark_terminals(const MeshArrays& target, const Nhmd& mesh, Detection& d) {
-  const std::size_t nc = target.num_cells();
+  const index_t nc = static_cast<index_t>(target.num_cells());
   d.removed_by_type = {};
   d.removed_node_inside = d.removed_touching = d.removed_extra = d.removed_room = 0;
   d.terminal_nodes.clear();
@@ -96,7 +79,7 @@ void mark_terminals(const MeshArrays& target, const Nhmd& mesh, Detection& d) {
   for (index_t v = 0; v < target.num_points(); ++v) {
     mesh.cells_around_node(NodeId(v), around);
     bool kept = false, removed = false;
-    for (CellId c : around) (d.removed(mesh.input_cell(c)) ? removed : kept) = true;
+    for (CellId c : around) (d.removed(TargetCell(mesh.input_cell(c))) ? removed : kept) = true;
     if (kept && removed) d.terminal_nodes.push_back(v);
   }
 
@@ -104,13 +87,13 @@ void mark_terminals(const MeshArrays& target, const Nhmd& mesh, Detection& d) {
   std::map<std::pair<index_t, index_t>, TerminalEdge> edges;
   std::vector<EdgeId> occ;
   for (index_t c = mesh.cell_begin()[4]; c < mesh.cell_begin()[6]; ++c) {
-    if (!d.removed(mesh.input_cell(CellId(c)))) continue;
+    if (!d.removed(TargetCell(mesh.input_cell(CellId(c))))) continue;
     const auto& desc = descriptor(mesh.type(CellId(c)));
     for (int le = 0; le < desc.num_edges; ++le) {
       const auto [a, b] = mesh.edge_nodes({CellId(c), static_cast<std::uint8_t>(le)});
       mesh.edge_occurrences(a, b, occ);
       for (const EdgeId& o : occ) {
-        const index_t kc = mesh.input_cell(o.cell);
+        const TargetCell kc(mesh.input_cell(o.cell));
         if (dimension(mesh.type(o.cell)) != 2 || d.removed(kc)) continue;
         const auto key = std::minmax(a.value, b.value);
         auto it = edges.find(key);
@@ -126,12 +109,12 @@ void mark_terminals(const MeshArrays& target, const Nhmd& mesh, Detection& d) {
   std::map<std::array<index_t, 4>, TerminalFace> faces;
   std::vector<FaceId> across;
   for (index_t c = mesh.cell_begin()[0]; c < mesh.cell_begin()[4]; ++c) {
-    if (!d.removed(mesh.input_cell(CellId(c)))) continue;
+    if (!d.removed(TargetCell(mesh.input_cell(CellId(c))))) continue;
     const auto& desc = descriptor(mesh.type(CellId(c)));
     for (int lf = 0; lf < desc.num_faces; ++lf) {
       mesh.faces_across({CellId(c), static_cast<std::uint8_t>(lf)}, across);
       for (const FaceId& g : across) {
-        const index_t kc = mesh.input_cell(g.cell);
+        const TargetCell kc(mesh.input_cell(g.cell));
         if (d.removed(kc)) continue;
         const LocalNodes fn = mesh.face_nodes(g);
         TerminalFace tf{fn.size, {invalid_index, invalid_index, invalid_index, invalid_index}, kc};
@@ -148,14 +131,13 @@ void mark_terminals(const MeshArrays& target, const Nhmd& mesh, Detection& d) {
 
 }  // namespace
 
-Detection detect_undesired(const MeshArrays& target, const ToolSurface& tool, const InsideTest& inside,
-                           int extra_layers, unsigned threads) {
-  Detection d;
+void detect_undesired(InsertionContext& ctx, int extra_layers, unsigned threads) {
+  const MeshArrays& target = ctx.target;
+  Detection& d = ctx.detection;
+  d = Detection{};
   const std::size_t nc = target.num_cells();
-  d.node_side = inside.classify(target.points, threads);
+  d.node_side = ctx.inside.classify(target.points, threads);
   d.cell_removal.assign(nc, Removal::kept);
-
-  const ToolTriangles near(tool);
   std::vector<std::array<Point3, 3>> tris;
   std::vector<std::array<Point3, 2>> segs;
   for (index_t c = 0; c < nc; ++c) {
@@ -167,12 +149,12 @@ Detection detect_undesired(const MeshArrays& target, const ToolSurface& tool, co
     }
     cell_simplices(target, c, tris, segs);
     bool touch = false;
-    for (const auto& s : segs) touch = touch || near.touches(s);
-    for (const auto& t : tris) touch = touch || near.touches(t);
+    for (const auto& s : segs) touch = touch || touches_tool(ctx, s);
+    for (const auto& t : tris) touch = touch || touches_tool(ctx, t);
     if (touch) d.cell_removal[c] = Removal::touches_tool;
   }
 
-  const Nhmd mesh(target);
+  const Nhmd& mesh = ctx.target_mesh;
   std::vector<CellId> around;
   for (int layer = 0; layer < extra_layers; ++layer) {
     std::vector<index_t> grow;
@@ -190,11 +172,11 @@ Detection detect_undesired(const MeshArrays& target, const ToolSurface& tool, co
   }
 
   mark_terminals(target, mesh, d);
-  return d;
 }
 
-std::size_t make_room(const MeshArrays& target, Detection& d, const std::vector<index_t>& nodes) {
-  const Nhmd mesh(target);
+std::size_t make_room(InsertionContext& ctx, const std::vector<index_t>& nodes) {
+  const Nhmd& mesh = ctx.target_mesh;
+  Detection& d = ctx.detection;
   std::vector<CellId> around;
   std::size_t grown = 0;
   for (index_t v : nodes) {
@@ -206,7 +188,7 @@ std::size_t make_room(const MeshArrays& target, Detection& d, const std::vector<
       ++grown;
     }
   }
-  if (grown) mark_terminals(target, mesh, d);
+  if (grown) mark_terminals(ctx.target, mesh, d);
   return grown;
 }
 

@@ -21,6 +21,12 @@ struct InsertOptions {
   unsigned threads = 1;  // for the inside classification and the input check; the output does not depend on it
   /// Skip the input check (check/input_check.hpp) for inputs checked already.
   bool trust_inputs = false;
+  /// The paper's recipe alone, for comparison (`nhmd insert --paper-only`): strip apexes at the
+  /// closest tool node, fans along the plain shortest tool path, lines to the closest tool node,
+  /// no repair and no room rounds (room_rounds is ignored). What it turns off is what
+  /// surface_repairs.cpp and connect_lines.cpp's next-closest fallback do; detection and the
+  /// self-check are the same (a result that fails the self-check is reported, not written).
+  bool paper_only = false;
   /// Called at the start of each phase with its name (for progress output); may be empty.
   std::function<void(std::string_view)> progress;
 };
@@ -39,6 +45,10 @@ struct InsertReport {
   std::size_t terminal_nodes = 0, terminal_edges = 0, terminal_faces = 0, non_manifold_nodes = 0;
   std::size_t strip_triangles = 0, path_triangles = 0, apex_not_closest = 0, groups_split = 0, lines_not_to_closest = 0;
   std::size_t output_nodes = 0, output_cells = 0;
+  /// NHMD builds of the target by this insertion (the insertion context builds it once), and
+  /// every NHMD built while it ran after the input check, of any mesh (Nhmd::builds(): the
+  /// count is exact when no other thread builds one at the same time).
+  std::size_t target_nhmd_builds = 0, nhmd_builds = 0;
   std::vector<PhaseTime> timings;
   /// Evidence of every violated guarantee; non-empty means the insertion failed and `mesh`
   /// must not be written.
