@@ -1,5 +1,5 @@
 # nhmd: a verification-focused reference implementation of hybrid mesh insertion
-# (Ebeida, Mestreau, Zhang, Dey). See README.md and ../shared/guide/architecture.md.
+# (Ebeida, Mestreau, Zhang, Dey). See README.md.
 cmake_minimum_required(VERSION 3.25)
 project(nhmd VERSION 0.1.0 LANGUAGES CXX)
 

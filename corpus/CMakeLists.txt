@@ -32,7 +32,7 @@ foreach(_row IN LISTS _rows)
     message(FATAL_ERROR "corpus/${_manifest}: case id '${_id}' is used twice")
   endif()
   add_test(NAME corpus.${_id}
-           COMMAND nhmd_corpus_case --corpus ${CMAKE_CURRENT_SOURCE_DIR} --shared ${NHMD_SHARED_DIR}
+           COMMAND nhmd_corpus_case --corpus ${CMAKE_CURRENT_SOURCE_DIR} --data ${PROJECT_SOURCE_DIR}/data
                    --nhmd $<TARGET_FILE:nhmd> ${_id})
   set_tests_properties(corpus.${_id} PROPERTIES LABELS "corpus;${_labels}" TIMEOUT 300)
   # "pending" rows run too: a known failure must be reported and write nothing (check_case.cpp).

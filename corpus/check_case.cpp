@@ -1,6 +1,7 @@
 // nhmd_corpus_case: checks one corpus case (one row of corpus/manifest or of
 // corpus/regressions/manifest) and exits 0 if it passes.
-//   nhmd_corpus_case --corpus DIR --shared DIR --nhmd BINARY ID
+//   nhmd_corpus_case --corpus DIR --data DIR --nhmd BINARY ID
+// (--data: the repository's data/ folder, where rows' data/... files live)
 // A case passes when its files exist (gen/ files are made twice by the provenance command and
 // must be byte-identical), read back, pass the reference oracles (when built) and our own
 // validity checks, the tool is closed exactly when the expectation says it must be, and the
@@ -112,11 +113,11 @@ void run_provenance(const CaseRow& row, const std::string& nhmd_bin, const fs::p
 }
 
 // Where a manifest file name points; gen/ files come from the scratch folder.
-std::string resolve(const std::string& f, const std::string& corpus, const std::string& shared, const fs::path& scratch) {
+std::string resolve(const std::string& f, const std::string& corpus, const std::string& data, const fs::path& scratch) {
   if (f.rfind("cases/", 0) == 0 || f.rfind("regressions/", 0) == 0) return (fs::path(corpus) / f).string();
   if (f.rfind("gen/", 0) == 0) return (scratch / "a" / f.substr(4)).string();
-  if (f.rfind("shared/", 0) == 0) return (fs::path(shared) / f.substr(7)).string();
-  throw InputError("manifest file '" + f + "' must start with cases/, regressions/, gen/ or shared/");
+  if (f.rfind("data/", 0) == 0) return (fs::path(data) / f.substr(5)).string();
+  throw InputError("manifest file '" + f + "' must start with cases/, regressions/, gen/ or data/");
 }
 
 // The mesh checks of today: the reference oracles (when built) and our own.
@@ -540,7 +541,7 @@ void check_insertion(Failures& fail, const CaseRow& row, const std::string& nhmd
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string corpus, shared, nhmd_bin, id;
+  std::string corpus, data, nhmd_bin, id;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -548,13 +549,13 @@ int main(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "--corpus") corpus = next();
-    else if (a == "--shared") shared = next();
+    else if (a == "--data") data = next();
     else if (a == "--nhmd") nhmd_bin = fs::absolute(next()).string();
     else id = a;
   }
   try {
-    if (corpus.empty() || shared.empty() || nhmd_bin.empty() || id.empty())
-      throw UsageError("usage: nhmd_corpus_case --corpus DIR --shared DIR --nhmd BINARY ID");
+    if (corpus.empty() || data.empty() || nhmd_bin.empty() || id.empty())
+      throw UsageError("usage: nhmd_corpus_case --corpus DIR --data DIR --nhmd BINARY ID");
     const CaseRow row = find_row(corpus, id);
     std::cout << "case " << row.id << " [" << row.labels << "]: " << row.expect << "\n";
     const fs::path scratch = fs::temp_directory_path() / fmt::format("nhmd-corpus-{}-{}", row.id, ::getpid());
@@ -577,8 +578,8 @@ int main(int argc, char** argv) {
           fail.check(same, "same command, same bytes: " + name);
         }
     }
-    const MeshArrays target = io::read_mesh(resolve(row.target, corpus, shared, scratch));
-    const MeshArrays tool = io::read_mesh(resolve(row.tool, corpus, shared, scratch));
+    const MeshArrays target = io::read_mesh(resolve(row.target, corpus, data, scratch));
+    const MeshArrays tool = io::read_mesh(resolve(row.tool, corpus, data, scratch));
     fail.check(target.num_cells() > 0 && tool.num_cells() > 0, "files read back",
                fmt::format("target {} cells, tool {} cells", target.num_cells(), tool.num_cells()));
     check_mesh(fail, "target", target);
@@ -596,8 +597,8 @@ int main(int argc, char** argv) {
         fail.check(!box_inside(tb, Tb), "tool reaches outside the target's box");
     }
     CaseFiles files;
-    files.target_path = resolve(row.target, corpus, shared, scratch);
-    files.tool_path = resolve(row.tool, corpus, shared, scratch);
+    files.target_path = resolve(row.target, corpus, data, scratch);
+    files.tool_path = resolve(row.tool, corpus, data, scratch);
     files.target = &target;
     files.tool = &tool;
     check_insertion(fail, row, nhmd_bin, files, scratch);

@@ -4,7 +4,11 @@ find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 include(GoogleTest)
 
-set(NHMD_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Path to the shared/ folder (data, guide)")
+# The tests read the surfaces of data/surfaces (in the repository). Tests that need the original
+# libigl-tutorial-data files whose licence keeps them out of the repository read them from
+# NHMD_TEST_DATA (a folder holding 3holes.off, camelhead.off, ...; scripts/fetch-test-data.sh
+# fetches it) and skip, naming the missing file, where it is not set.
+set(NHMD_TEST_DATA "" CACHE PATH "Folder of the original libigl-tutorial-data surfaces (optional)")
 # RapidCheck properties run from an explicit seed under CTest, so CI is reproducible; a failure
 # prints the seed and the shrunk case. Explore other seeds with -DNHMD_RC_SEED=N (or run a test
 # program directly with RC_PARAMS="seed=N").
@@ -23,6 +27,7 @@ foreach(area IN LISTS _areas)
   endif()
   set(exe nhmd_${area}_tests)
   add_executable(${exe} ${_src})
+  target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # test_data.hpp
   target_link_libraries(${exe} PRIVATE nhmd::core nhmd::generators GTest::gtest_main GTest::gmock
                         rapidcheck rapidcheck_gtest nlohmann_json::nlohmann_json fmt::fmt)
   if(TARGET nhmd::reference)
@@ -33,7 +38,7 @@ foreach(area IN LISTS _areas)
     target_link_libraries(${exe} PRIVATE OpenMeshCore)
   endif()
   target_compile_definitions(${exe} PRIVATE
-    NHMD_SHARED_DIR="${NHMD_SHARED_DIR}"
+    NHMD_TEST_DATA="${NHMD_TEST_DATA}"
     NHMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     NHMD_CLI="$<TARGET_FILE:nhmd>")
   add_dependencies(${exe} nhmd)

@@ -14,6 +14,7 @@
 
 #include "insert_cases.hpp"
 #include "io/mesh_io.hpp"
+#include "test_data.hpp"
 
 namespace nhmd::test {
 namespace {
@@ -89,10 +90,10 @@ TEST(InsertCli, VolumeTargetIsAUsageError) {
 TEST(InsertCli, OpenToolIsBadInput) {
   const Dir d;
   io::write_mesh(d / "plane.vtk", plane_grid(4, 0, 1, 0.5));
-  const std::string camel = std::string(NHMD_SHARED_DIR) + "/data/surfaces/camelhead.off";
+  const std::string camel = test::data_surface("camelhead-standin.off");
   const CliRun r = run(fmt::format("insert {} {} -o {}", d / "plane.vtk", camel, d / "o.vtk"), d);
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("camelhead.off"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("camelhead-standin.off"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("open"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "o.vtk"));
 }

@@ -12,6 +12,7 @@
 #include "insert_cases.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/error.hpp"
+#include "test_data.hpp"
 
 namespace nhmd::test {
 namespace {
@@ -148,17 +149,25 @@ TEST(InsertLines, LineNetworkWithHexBox) {
   EXPECT_TRUE(bad.empty()) << joined(bad);
 }
 
-// A real tool (libigl's sphere.obj, 760 triangles, radius 0.7) through a quad plane at its
-// equator: there the closest node of some terminal edges lies in the plane beside the edge,
-// where the paper's triangle would fold over the kept quad; the next closest valid node is used.
-TEST(InsertSurface, SphereObjAtItsEquatorUsesTheNextClosestNodeWhereNeeded) {
-  const MeshArrays tool = io::read_mesh(std::string(NHMD_SHARED_DIR) + "/data/surfaces/sphere.obj");
+// A real tool (libigl's sphere.obj, 760 triangles, radius 0.7; its stand-in, the same UV sphere
+// to 1e-6) through a quad plane at its equator: there the closest node of some terminal edges
+// lies in the plane beside the edge, where the paper's triangle would fold over the kept quad;
+// the next closest valid node is used.
+void expect_equator_uses_next_closest(const std::string& sphere) {
+  const MeshArrays tool = io::read_mesh(sphere);
   MeshArrays target = plane_grid(40, -1.12, 1.12, 0.0);
   const auto r = insert_mesh(target, tool, {});
-  ASSERT_TRUE(r.report.ok()) << joined(r.report.failures);
-  EXPECT_GT(r.report.apex_not_closest, 0u);
+  ASSERT_TRUE(r.report.ok()) << sphere << "\n" << joined(r.report.failures);
+  EXPECT_GT(r.report.apex_not_closest, 0u) << sphere;
   const auto bad = check_insertion(target, tool, r.mesh);
-  EXPECT_TRUE(bad.empty()) << joined(bad);
+  EXPECT_TRUE(bad.empty()) << sphere << "\n" << joined(bad);
+}
+TEST(InsertSurface, SphereStandinAtItsEquatorUsesTheNextClosestNodeWhereNeeded) {
+  expect_equator_uses_next_closest(test::data_surface("sphere-standin.obj"));
+}
+TEST(InsertSurface, SphereObjAtItsEquatorUsesTheNextClosestNodeWhereNeeded) {
+  NHMD_ORIGINAL_SURFACE_OR_SKIP(sphere, "sphere.obj");
+  expect_equator_uses_next_closest(sphere);
 }
 
 TEST(Insert, VolumeTargetIsRefused) {

@@ -14,6 +14,7 @@
 #include "generators/box.hpp"
 #include "inside_shapes_test.hpp"
 #include "io/mesh_io.hpp"
+#include "test_data.hpp"
 
 namespace nhmd {
 namespace {
@@ -85,7 +86,8 @@ TEST_F(InsideCli, BadPointLinesExitWith2AndFileLine) {
 }
 
 TEST_F(InsideCli, OpenSurfaceExitsWith2NamingTheOpenEdges) {
-  const std::string camel = std::string(NHMD_SHARED_DIR) + "/data/surfaces/camelhead.off";
+  // The stand-in has 56 open edges, as the original camelhead.off has.
+  const std::string camel = test::data_surface("camelhead-standin.off");
   const CliResult r = run("inside " + camel + " " + file("p.txt", "0 0 0\n"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr("not closed: 56 open edges"));

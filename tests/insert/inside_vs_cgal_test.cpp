@@ -14,6 +14,7 @@
 #include "insert/tool_surface.hpp"
 #include "io/mesh_io.hpp"
 #include "reference/inside.hpp"
+#include "test_data.hpp"
 
 namespace nhmd::insert {
 namespace {
@@ -103,13 +104,24 @@ TEST(InsideVsCgal, AxisAlignedQuadCubesOnTheirGrid) {
   }
 }
 
-TEST(InsideVsCgal, SharedDataSurfaces) {
-  // Real closed surfaces made by other tools (../shared/data/surfaces), through nhmd's reader.
+void expect_agreement_on_file(const std::string& path) {
+  const ToolSurface ts = build_tool_surface(io::read_mesh(path), path);
+  const TriSurface s{ts.points, ts.triangles};
+  expect_agreement(s, probes(s, 5, 300), path.c_str());
+}
+
+TEST(InsideVsCgal, DataSurfaces) {
+  // Closed surfaces of data/surfaces: stand-ins made by Gmsh and parametric.py, libigl's cube.
+  for (const char* name : {"3holes-standin.off", "bumpy-standin.off", "screwdriver-standin.off",
+                           "decimated-max-standin.obj", "sphere-standin.obj", "cube.off", "cylinder-standin.obj"})
+    expect_agreement_on_file(test::data_surface(name));
+}
+
+TEST(InsideVsCgal, OriginalSurfaces) {
+  // Real closed surfaces made by other tools (libigl-tutorial-data, NHMD_TEST_DATA).
   for (const char* name : {"3holes.off", "bumpy.off", "screwdriver.off", "sphere.obj", "cube.off", "cylinder.obj"}) {
-    const std::string path = std::string(NHMD_SHARED_DIR) + "/data/surfaces/" + name;
-    const ToolSurface ts = build_tool_surface(io::read_mesh(path), path);
-    const TriSurface s{ts.points, ts.triangles};
-    expect_agreement(s, probes(s, 5, 300), name);
+    NHMD_ORIGINAL_SURFACE_OR_SKIP(path, name);
+    expect_agreement_on_file(path);
   }
 }
 

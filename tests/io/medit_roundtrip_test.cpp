@@ -216,9 +216,9 @@ TEST(MeditCrossCheck, MeshioReadsEveryTypePositive) {
             expected);
 }
 
-// Known faults, pinned (see ../shared/guide/dependencies.md): Gmsh 4.8's MEDIT reader drops
+// Known faults, pinned (README.md, "Independent readers"): Gmsh 4.8's MEDIT reader drops
 // prisms and pyramids; meshio 5.0 refuses MeshVersionFormatted 3 (which nhmd reads). If either
-// test starts failing, the fault is gone: update the guide and the cross-checks.
+// test starts failing, the fault is gone: update README.md and the cross-checks.
 TEST(MeditKnownFaults, GmshDropsPrismsAndPyramidsMeshioRefusesVersion3) {
   TempDir tmp;
   const MeshArrays m = with_refs(one_cell_of_each_type());

@@ -1,6 +1,9 @@
-// The real surfaces of shared/data/surfaces read correctly: vertex and cell counts against an
-// independent count of the file's own lines, closedness and boundary edge counts as the data
-// README states (through the Nhmd boundary_edges query), and coordinates against OpenMesh.
+// The surfaces of data/surfaces (libigl's cube.off and the stand-ins made with Gmsh and
+// parametric.py), and the original libigl-tutorial-data files where NHMD_TEST_DATA is set
+// (tests/test_data.hpp; skipped, naming the file, otherwise), read correctly: vertex and cell
+// counts against an independent count of the file's own lines, closedness and boundary edge
+// counts as the data READMEs state (through the Nhmd boundary_edges query), and coordinates
+// against OpenMesh.
 #include <gtest/gtest.h>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -14,11 +17,11 @@
 
 #include "io/mesh_io.hpp"
 #include "mesh/nhmd.hpp"
+#include "test_data.hpp"
 
 namespace nhmd {
 namespace {
 
-std::string surface(const std::string& f) { return std::string(NHMD_SHARED_DIR) + "/data/surfaces/" + f; }
 
 struct Counts {
   std::size_t vertices = 0, polygons = 0, triangles = 0, quads = 0, big_polygon_triangles = 0;
@@ -69,6 +72,7 @@ Counts count_lines(const std::string& path) {
 struct Expected {
   const char* file;
   std::size_t boundary_edges;  // 0: closed
+  bool original = false;       // in NHMD_TEST_DATA, not in the repository
 };
 // Names the case in test listings (otherwise gtest prints the struct's bytes, a pointer among them).
 void PrintTo(const Expected& e, std::ostream* os) { *os << e.file << " (" << e.boundary_edges << " boundary edges)"; }
@@ -76,8 +80,9 @@ void PrintTo(const Expected& e, std::ostream* os) { *os << e.file << " (" << e.b
 class RealSurface : public ::testing::TestWithParam<Expected> {};
 
 TEST_P(RealSurface, CountsClosednessAndCoordinates) {
-  const auto [file, boundary] = GetParam();
-  const std::string path = surface(file);
+  const auto [file, boundary, original] = GetParam();
+  const std::string path = original ? test::original_surface(file) : test::data_surface(file);
+  if (path.empty()) GTEST_SKIP() << test::missing_original(file);
   const Counts c = count_lines(path);
   ASSERT_GT(c.polygons, 0u) << path;
   const MeshArrays m = io::read_mesh(path);
@@ -108,37 +113,77 @@ TEST_P(RealSurface, CountsClosednessAndCoordinates) {
   EXPECT_EQ(mismatches, 0u);
 }
 
-// Boundary edge counts from shared/data/README.md (camelhead 56, lion 36); halftunnel is an
-// open quad surface of 784 quads whose boundary has 96 edges (by the same count
-// done with a plain std::map in HalftunnelBoundaryByHand below).
-INSTANTIATE_TEST_SUITE_P(SharedData, RealSurface,
-                         ::testing::Values(Expected{"3holes.off", 0}, Expected{"bumpy.off", 0},
-                                           Expected{"screwdriver.off", 0}, Expected{"decimated-max.obj", 0},
-                                           Expected{"sphere.obj", 0}, Expected{"cube.off", 0},
-                                           Expected{"cylinder.obj", 0}, Expected{"camelhead.off", 56},
-                                           Expected{"lion.off", 36}, Expected{"halftunnel.off", 96}),
-                         [](const auto& info) {
-                           std::string s = info.param.file;
-                           for (char& ch : s)
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return s;
-                         });
+std::string param_name(const ::testing::TestParamInfo<Expected>& info) {
+  std::string s = info.param.file;
+  for (char& ch : s)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return s;
+}
+
+// The repository's files: boundary edge counts from data/README.md (the stand-in open shells
+// have 56 and 36 open edges like the originals; the stand-in half tunnel is a 28 x 28 grid of
+// quads, boundary 4 * 28).
+INSTANTIATE_TEST_SUITE_P(Data, RealSurface,
+                         ::testing::Values(Expected{"3holes-standin.off", 0}, Expected{"bumpy-standin.off", 0},
+                                           Expected{"screwdriver-standin.off", 0},
+                                           Expected{"decimated-max-standin.obj", 0}, Expected{"sphere-standin.obj", 0},
+                                           Expected{"cube.off", 0}, Expected{"cylinder-standin.obj", 0},
+                                           Expected{"camelhead-standin.off", 56}, Expected{"lion-standin.off", 36},
+                                           Expected{"halftunnel-standin.off", 112}),
+                         param_name);
+
+// The originals (NHMD_TEST_DATA). Boundary edge counts from libigl-tutorial-data as
+// data/README.md gives them (camelhead 56, lion 36); halftunnel is an open quad surface of 784
+// quads whose boundary has 96 edges (by the same count done with a plain std::map in
+// HalftunnelBoundaryByHand below).
+INSTANTIATE_TEST_SUITE_P(Original, RealSurface,
+                         ::testing::Values(Expected{"3holes.off", 0, true}, Expected{"bumpy.off", 0, true},
+                                           Expected{"screwdriver.off", 0, true}, Expected{"decimated-max.obj", 0, true},
+                                           Expected{"sphere.obj", 0, true}, Expected{"cube.off", 0, true},
+                                           Expected{"cylinder.obj", 0, true}, Expected{"camelhead.off", 56, true},
+                                           Expected{"lion.off", 36, true}, Expected{"halftunnel.off", 96, true}),
+                         param_name);
 
 TEST(RealSurfaceFacts, ReadmeFaceCounts) {
-  EXPECT_EQ(count_lines(surface("3holes.off")).triangles, 7200u);
-  EXPECT_EQ(count_lines(surface("camelhead.off")).triangles, 22704u);
-  EXPECT_EQ(count_lines(surface("lion.off")).triangles, 16674u);
-  EXPECT_EQ(count_lines(surface("halftunnel.off")).quads, 784u);
-  EXPECT_EQ(count_lines(surface("cube.off")).quads, 6u);
-  const Counts cyl = count_lines(surface("cylinder.obj"));
+  NHMD_ORIGINAL_SURFACE_OR_SKIP(holes, "3holes.off");
+  NHMD_ORIGINAL_SURFACE_OR_SKIP(camel, "camelhead.off");
+  NHMD_ORIGINAL_SURFACE_OR_SKIP(lion, "lion.off");
+  NHMD_ORIGINAL_SURFACE_OR_SKIP(tunnel, "halftunnel.off");
+  NHMD_ORIGINAL_SURFACE_OR_SKIP(cube, "cube.off");
+  NHMD_ORIGINAL_SURFACE_OR_SKIP(cylinder, "cylinder.obj");
+  EXPECT_EQ(count_lines(holes).triangles, 7200u);
+  EXPECT_EQ(count_lines(camel).triangles, 22704u);
+  EXPECT_EQ(count_lines(lion).triangles, 16674u);
+  EXPECT_EQ(count_lines(tunnel).quads, 784u);
+  EXPECT_EQ(count_lines(cube).quads, 6u);
+  const Counts cyl = count_lines(cylinder);
   EXPECT_EQ(cyl.quads, 200u);
   EXPECT_EQ(cyl.by_size.at(20), 2u);
   EXPECT_EQ(cyl.big_polygon_triangles, 36u);
 }
 
-TEST(RealSurfaceFacts, HalftunnelBoundaryByHand) {
-  // Boundary edges counted with a map over the file's own face lines, independent of Nhmd.
-  std::ifstream in(surface("halftunnel.off"));
+// The roles data/README.md gives the stand-ins, counted from their own lines.
+TEST(RealSurfaceFacts, StandinFaceCounts) {
+  EXPECT_EQ(count_lines(test::data_surface("sphere-standin.obj")).triangles, 760u);
+  EXPECT_EQ(count_lines(test::data_surface("halftunnel-standin.off")).quads, 784u);
+  EXPECT_EQ(count_lines(test::data_surface("cube.off")).quads, 6u);
+  const Counts cyl = count_lines(test::data_surface("cylinder-standin.obj"));
+  EXPECT_EQ(cyl.quads, 200u);
+  EXPECT_EQ(cyl.by_size.at(20), 2u);
+  EXPECT_EQ(cyl.big_polygon_triangles, 36u);
+  for (const char* f : {"3holes-standin.off", "bumpy-standin.off", "screwdriver-standin.off",
+                        "decimated-max-standin.obj", "camelhead-standin.off", "lion-standin.off"}) {
+    const Counts c = count_lines(test::data_surface(f));
+    EXPECT_EQ(c.triangles, c.polygons) << f << ": triangles only";
+  }
+  // Genus 3: V - E + F = 2 - 2g = -4 for a closed triangle surface (E = 3F/2).
+  const Counts holes = count_lines(test::data_surface("3holes-standin.off"));
+  EXPECT_EQ(static_cast<long>(holes.vertices) - static_cast<long>(holes.triangles) / 2, -4);
+}
+
+// Boundary edges counted with a map over the file's own face lines, independent of Nhmd.
+std::size_t off_boundary_by_hand(const std::string& path) {
+  std::ifstream in(path);
   std::string head, line;
   std::size_t nv = 0, nf = 0, ne = 0;
   in >> head >> nv >> nf >> ne;
@@ -154,13 +199,19 @@ TEST(RealSurfaceFacts, HalftunnelBoundaryByHand) {
   }
   std::size_t boundary = 0;
   for (auto [e, u] : uses) boundary += u == 1;
-  EXPECT_EQ(boundary, 96u);
+  return boundary;
 }
 
-TEST(RealSurfaceFacts, CylinderCapsAreFannedFromTheirFirstVertex) {
-  // The 20-gon caps are convex: 18 triangles each, all with the cap's first vertex.
-  const MeshArrays m = io::read_mesh(surface("cylinder.obj"));
-  std::ifstream in(surface("cylinder.obj"));
+TEST(RealSurfaceFacts, HalftunnelBoundaryByHand) {
+  EXPECT_EQ(off_boundary_by_hand(test::data_surface("halftunnel-standin.off")), 112u);
+  NHMD_ORIGINAL_SURFACE_OR_SKIP(tunnel, "halftunnel.off");
+  EXPECT_EQ(off_boundary_by_hand(tunnel), 96u);
+}
+
+// The 20-gon caps are convex: 18 triangles each, all with the cap's first vertex.
+void expect_caps_fanned_from_first_vertex(const std::string& path) {
+  const MeshArrays m = io::read_mesh(path);
+  std::ifstream in(path);
   std::vector<std::size_t> first_of_caps;
   for (std::string line; std::getline(in, line);) {
     std::istringstream ss(line);
@@ -178,6 +229,12 @@ TEST(RealSurfaceFacts, CylinderCapsAreFannedFromTheirFirstVertex) {
       if (m.cell_types[c] == CellType::triangle && m.cell(c)[0] == cap) ++fan;
     EXPECT_EQ(fan, 18u);
   }
+}
+
+TEST(RealSurfaceFacts, CylinderCapsAreFannedFromTheirFirstVertex) {
+  expect_caps_fanned_from_first_vertex(test::data_surface("cylinder-standin.obj"));
+  NHMD_ORIGINAL_SURFACE_OR_SKIP(cylinder, "cylinder.obj");
+  expect_caps_fanned_from_first_vertex(cylinder);
 }
 
 }  // namespace

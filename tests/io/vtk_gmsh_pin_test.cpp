@@ -1,4 +1,4 @@
-// Pins two known faults of Gmsh 4.8's legacy VTK reader (../shared/guide/dependencies.md), so a
+// Pins two known faults of Gmsh 4.8's legacy VTK reader (README.md, "Independent readers"), so a
 // Gmsh upgrade that fixes them shows up here instead of silently changing what tests mean:
 // it does not undo the VTK wedge permutation (a correct VTK wedge comes back mirrored), and it
 // cannot read version 5.1 (it prints an error, still exits 0 and writes a mesh without cells).

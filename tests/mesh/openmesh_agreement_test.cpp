@@ -14,6 +14,7 @@
 
 #include "io/mesh_io.hpp"
 #include "mesh/nhmd.hpp"
+#include "test_data.hpp"
 
 namespace nhmd {
 namespace {
@@ -150,10 +151,20 @@ RC_GTEST_PROP(OpenMeshAgreement, ClosedCubeSurfaces, ()) {
   RC_ASSERT(m.num_points() == static_cast<std::size_t>(6 * k * k + 2));  // V = 6k^2 + 2 for a subdivided cube
 }
 
-TEST(OpenMeshAgreement, RealSurfaces) {
+TEST(OpenMeshAgreement, DataSurfaces) {
+  for (const char* f : {"3holes-standin.off", "bumpy-standin.off", "screwdriver-standin.off", "decimated-max-standin.obj",
+                        "sphere-standin.obj", "cube.off", "cylinder-standin.obj", "camelhead-standin.off",
+                        "lion-standin.off", "halftunnel-standin.off"}) {
+    const MeshArrays m = io::read_surface(test::data_surface(f));
+    EXPECT_EQ(compare_with_openmesh(m), "") << f;
+  }
+}
+
+TEST(OpenMeshAgreement, OriginalSurfaces) {
   for (const char* f : {"3holes.off", "bumpy.off", "screwdriver.off", "decimated-max.obj", "sphere.obj", "cube.off",
                         "cylinder.obj", "camelhead.off", "lion.off", "halftunnel.off"}) {
-    const MeshArrays m = io::read_surface(std::string(NHMD_SHARED_DIR) + "/data/surfaces/" + f);
+    NHMD_ORIGINAL_SURFACE_OR_SKIP(path, f);
+    const MeshArrays m = io::read_surface(path);
     EXPECT_EQ(compare_with_openmesh(m), "") << f;
   }
 }
