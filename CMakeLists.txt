@@ -36,6 +36,7 @@ if(NHMD_BUILD_REFERENCE)
 endif()
 add_subdirectory(generators)
 add_subdirectory(src/cli)
+include(cmake/install.cmake)
 
 if(NHMD_BUILD_TESTS)
   enable_testing()

@@ -7,7 +7,8 @@ file(GLOB NHMD_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/insert/*.cpp)
 add_library(nhmd_core STATIC ${NHMD_CORE_SOURCES})
 add_library(nhmd::core ALIAS nhmd_core)
-target_include_directories(nhmd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(nhmd_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                            $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/nhmd>)
 target_compile_features(nhmd_core PUBLIC cxx_std_20)
 if(NHMD_INDEX64)
   target_compile_definitions(nhmd_core PUBLIC NHMD_INDEX64=1)

@@ -45,3 +45,13 @@ foreach(area IN LISTS _areas)
   gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS "${area}" ENVIRONMENT "RC_PARAMS=seed=${NHMD_RC_SEED}")
 endforeach()
+
+# The installed package as a consumer sees it: examples/check_mesh built against
+# `cmake --install` into a temporary prefix (examples/test_package.cmake).
+if(TARGET nhmd::reference)
+  add_test(NAME package.example
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package-example -DCXX=${CMAKE_CXX_COMPILER}
+                   -P ${PROJECT_SOURCE_DIR}/examples/test_package.cmake)
+  set_tests_properties(package.example PROPERTIES LABELS "package;smoke" TIMEOUT 600)
+endif()

@@ -1,0 +1,45 @@
+# CTest `package.example`: installs this build into a temporary prefix, builds
+# examples/check_mesh against the installed package (find_package(nhmd)), and runs it on a
+# valid mesh (exit 0, every oracle PASS), an inverted tet (exit 1) and a missing file (exit 2).
+# Also fails if nhmd::core's installed link interface names CGAL or TetGen.
+#   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DCXX=... -P test_package.cmake
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+endfunction()
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
+file(GLOB core_targets ${WORK_DIR}/prefix/lib*/cmake/nhmd/nhmdCoreTargets*.cmake)
+foreach(f IN LISTS core_targets)
+  file(READ ${f} text)
+  if(text MATCHES "CGAL|tetgen|libtet")
+    message(FATAL_ERROR "${f}: nhmd::core's link interface names CGAL or TetGen")
+  endif()
+endforeach()
+if(NOT EXISTS ${WORK_DIR}/prefix/include/nhmd/mesh/nhmd.hpp OR NOT EXISTS ${WORK_DIR}/prefix/include/nhmd/api.hpp)
+  message(FATAL_ERROR "headers not installed under include/nhmd/")
+endif()
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/check_mesh -B ${WORK_DIR}/build -G Ninja
+    -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+
+set(exe ${WORK_DIR}/build/check_mesh)
+execute_process(COMMAND ${exe} ${SOURCE_DIR}/corpus/cases/real-cube.target.vtk RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+message(STATUS "valid mesh, exit ${rc}:\n${out}")
+if(NOT rc EQUAL 0 OR NOT out MATCHES "validity" OR out MATCHES "FAIL")
+  message(FATAL_ERROR "check_mesh on a valid hex box: exit ${rc}, expected 0 and every oracle PASS")
+endif()
+file(WRITE ${WORK_DIR}/inverted.vtk "# vtk DataFile Version 4.2\ninverted tet\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+     "POINTS 4 double\n0 0 0\n0 1 0\n1 0 0\n0 0 1\nCELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n10\n")
+execute_process(COMMAND ${exe} ${WORK_DIR}/inverted.vtk RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+message(STATUS "inverted tet, exit ${rc}:\n${out}")
+if(NOT rc EQUAL 1 OR NOT out MATCHES "FAIL")
+  message(FATAL_ERROR "check_mesh on an inverted tet: exit ${rc}, expected 1 and a FAIL")
+endif()
+execute_process(COMMAND ${exe} ${WORK_DIR}/none.vtk RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "none.vtk")
+  message(FATAL_ERROR "check_mesh on a missing file: exit ${rc} (${err}), expected 2 naming the file")
+endif()
