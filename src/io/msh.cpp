@@ -8,11 +8,19 @@
 // - Tags: cell data "gmsh:geometrical" (the elementary entity) and "gmsh:physical" (2.x: the
 //   element's first two tags; 4.1: the entity tag of the block and the first physical tag of that
 //   entity in $Entities; 0 where there is none).
-// - Every other section ($PhysicalNames, $Periodic, $NodeData, $Comments, ...) is skipped.
+// - $PhysicalNames: kept (MeshArrays::physical_names).
+// - $NodeData, $ElementData (2.2 and 4.1, ASCII and binary): point_data / cell_fields under the
+//   view's name (its first string tag), one tuple of `components` values per node or element
+//   (0 where the section has no entry; a later section of the same name, e.g. a later time
+//   step, replaces an earlier one). $ElementNodeData: a cell field of components x nodes per
+//   element values when every entry has the same node count, else parsed and dropped. Entries
+//   of dropped point elements are dropped with them.
+// - Every other section ($Periodic, $InterpolationScheme, $Comments, ...) is skipped.
 // Counts are checked against the bytes left before anything is allocated, node references are
 // resolved and range-checked, non-finite coordinates are rejected.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -60,8 +68,10 @@ class MshReader {
   std::uint64_t positive_tag(std::int64_t v, std::string_view what, std::size_t byte = at_cursor) const;
   void finish_nodes(const std::vector<std::uint64_t>& tags);
   index_t node_index(std::uint64_t tag, std::int64_t element, std::size_t byte) const;
-  void add_cell(int gmsh_type, std::span<const index_t> nodes, std::int64_t geometrical,
+  void add_cell(std::int64_t tag, int gmsh_type, std::span<const index_t> nodes, std::int64_t geometrical,
                 std::int64_t physical, int entity_dim, std::size_t byte);
+  void read_physical_names();
+  void read_data(std::string_view section);
 
   std::string_view data_;
   std::string name_;
@@ -76,6 +86,8 @@ class MshReader {
   msh::NodeTagMap tags_;
   MeshArrays mesh_;
   std::vector<std::int64_t> physical_;
+  std::vector<std::uint64_t> element_tags_;  // of the kept cells, in cell order
+  std::uint64_t dropped_points_ = 0;
   std::vector<std::int64_t> geometrical_;
   std::vector<std::int8_t> entity_dim_;                          // 4.1: dimension of the block's entity
   std::map<std::pair<int, std::int64_t>, std::int64_t> entity_physical_;  // 4.1: (dim, tag) -> physical
@@ -181,9 +193,13 @@ index_t MshReader::node_index(std::uint64_t tag, std::int64_t element, std::size
   return i;
 }
 
-void MshReader::add_cell(int gmsh_type, std::span<const index_t> nodes, std::int64_t geometrical,
+void MshReader::add_cell(std::int64_t tag, int gmsh_type, std::span<const index_t> nodes, std::int64_t geometrical,
                          std::int64_t physical, int entity_dim, std::size_t byte) {
-  if (gmsh_type == msh::gmsh_point_type) return;  // points are dropped (documented above)
+  if (gmsh_type == msh::gmsh_point_type) {  // points are dropped (documented above)
+    ++dropped_points_;
+    return;
+  }
+  element_tags_.push_back(static_cast<std::uint64_t>(tag));
   if (mesh_.connectivity.size() + nodes.size() >= invalid_index)
     fail("too many cell nodes for 32-bit indices (build with NHMD_INDEX64)", byte);
   mesh_.add_cell(*cell_type_from_gmsh(gmsh_type), nodes);
@@ -241,7 +257,7 @@ void MshReader::read_elements_v2() {
         if (t <= 0) fail(fmt::format("element {} refers to node {}, which is not a positive tag", tag, t));
         nodes[j] = node_index(static_cast<std::uint64_t>(t), tag, at_cursor);
       }
-      add_cell(static_cast<int>(type), std::span<const index_t>(nodes.data(), nn), geometrical, physical, 0,
+      add_cell(tag, static_cast<int>(type), std::span<const index_t>(nodes.data(), nn), geometrical, physical, 0,
                at_cursor);
     }
     return;
@@ -273,7 +289,7 @@ void MshReader::read_elements_v2() {
         if (t <= 0) fail(fmt::format("element {} refers to node {}, which is not a positive tag", tag, t), eat);
         nodes[j] = node_index(static_cast<std::uint64_t>(t), tag, eat);
       }
-      add_cell(type, std::span<const index_t>(nodes.data(), nn), geometrical, physical, 0, eat);
+      add_cell(tag, type, std::span<const index_t>(nodes.data(), nn), geometrical, physical, 0, eat);
     }
     done += static_cast<std::uint64_t>(count);
   }
@@ -429,7 +445,7 @@ void MshReader::read_elements_v4() {
           if (t <= 0) fail(fmt::format("element {} refers to node {}, which is not a positive tag", tag, t));
           nodes[j] = node_index(static_cast<std::uint64_t>(t), tag, at_cursor);
         }
-        add_cell(static_cast<int>(type), std::span<const index_t>(nodes.data(), nn), entity, 0, dim, at_cursor);
+        add_cell(tag, static_cast<int>(type), std::span<const index_t>(nodes.data(), nn), entity, 0, dim, at_cursor);
       }
       done += n;
     }
@@ -460,13 +476,112 @@ void MshReader::read_elements_v4() {
           const std::uint64_t t = size_value(bc);
           nodes[j] = node_index(t, static_cast<std::int64_t>(tag), eat);
         }
-        add_cell(type, std::span<const index_t>(nodes.data(), nn), entity, 0, dim, eat);
+        add_cell(static_cast<std::int64_t>(tag), type, std::span<const index_t>(nodes.data(), nn), entity, 0, dim, eat);
       }
       done += n;
     }
     tc_.seek(bc.offset());
   }
   if (done != total) fail(fmt::format("the $Elements header declares {} elements, its blocks hold {}", total, done));
+}
+
+// ---- $PhysicalNames and the data sections (same layout in 2.2 and 4.1) ------------------
+
+// A string tag or physical name: the quoted text (quotes removed), or the bare token.
+std::string unquoted(std::string_view line) {
+  const std::size_t a = line.find('"'), b = line.rfind('"');
+  if (a != std::string_view::npos && b > a) return std::string(line.substr(a + 1, b - a - 1));
+  while (!line.empty() && std::isspace(static_cast<unsigned char>(line.front()))) line.remove_prefix(1);
+  return std::string(line);
+}
+
+void MshReader::read_physical_names() {
+  const std::uint64_t n = text_count(6, "physical names");
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const int dim = static_cast<int>(tc_.integer_in(0, 3, "physical name dimension"));
+    const std::int64_t tag = tc_.integer();
+    mesh_.physical_names[{dim, tag}] = unquoted(tc_.rest_of_line());
+  }
+}
+
+void MshReader::read_data(std::string_view section) {
+  const bool on_nodes = section == "NodeData", per_node = section == "ElementNodeData";
+  const std::uint64_t nstrings = text_count(2, "string tags");
+  (void)tc_.rest_of_line();
+  std::string name;
+  for (std::uint64_t k = 0; k < nstrings; ++k) {
+    std::string s = unquoted(tc_.rest_of_line());
+    if (k == 0) name = std::move(s);
+  }
+  const std::uint64_t nreals = text_count(2, "real tags");
+  for (std::uint64_t k = 0; k < nreals; ++k) (void)tc_.real();
+  const std::uint64_t nints = text_count(2, "integer tags");
+  if (nints < 3) fail(fmt::format("${} has {} integer tags; needs 3 (time step, components, entries)", section, nints));
+  std::array<std::int64_t, 3> ints{};
+  for (std::uint64_t k = 0; k < nints; ++k) {
+    const std::int64_t v = tc_.integer();
+    if (k < 3) ints[k] = v;
+  }
+  const std::int64_t components = ints[1], entries = ints[2];
+  if (components < 1 || components > 1024)
+    fail(fmt::format("${}: {} components per entry (expected 1 to 1024)", section, components));
+  if (entries < 0) fail(fmt::format("${}: negative number of entries {}", section, entries));
+  if (name.empty()) name = fmt::format("{}{}", section, on_nodes ? mesh_.point_data.size() : mesh_.cell_fields.size());
+  const auto nc = static_cast<std::size_t>(components);
+  const std::size_t min_entry = binary_ ? 4 + 8 * nc : 2 * (1 + nc);
+  if (static_cast<std::uint64_t>(entries) > tc_.remaining() / min_entry)
+    fail(fmt::format("${} declares {} entries, which cannot fit in the {} bytes that remain", section, entries,
+                     tc_.remaining()));
+
+  msh::NodeTagMap cells;  // element tag -> cell index
+  if (!on_nodes && cells.build(element_tags_)) fail("an element tag is defined twice in $Elements");
+  const std::size_t count = on_nodes ? mesh_.points.size() : mesh_.num_cells();
+  std::vector<double> values;
+  std::vector<double> entry;
+  std::int64_t width = per_node ? -1 : 1;  // nodes per element of every entry; -1 not yet known
+  bool uniform = true;
+  ByteCursor bc(data_, name_, 0, swap_);
+  if (binary_) bc = binary_block();
+  for (std::int64_t e = 0; e < entries; ++e) {
+    const std::size_t at = binary_ ? bc.offset() : tc_.offset();
+    const std::int64_t tag = binary_ ? bc.read<std::int32_t>() : tc_.integer();
+    std::int64_t nn = 1;
+    if (per_node) {
+      nn = binary_ ? bc.read<std::int32_t>() : tc_.integer();
+      if (nn < 1 || nn > 1000) fail(fmt::format("${} entry {}: {} nodes per element", section, e, nn), binary_ ? at : at_cursor);
+      if (width == -1) width = nn;
+      uniform = uniform && nn == width;
+    }
+    const std::size_t n = nc * static_cast<std::size_t>(nn);
+    if (binary_) bc.check_count(n, 8, "values");
+    entry.resize(n);
+    for (double& v : entry) v = binary_ ? bc.read<double>() : tc_.real();
+    index_t i = invalid_index;
+    if (tag > 0) i = on_nodes ? tags_.find(static_cast<std::uint64_t>(tag)) : cells.find(static_cast<std::uint64_t>(tag));
+    if (i == invalid_index) {
+      if (!on_nodes && dropped_points_ > 0 && tag > 0) continue;  // the entry of a dropped point element
+      fail(fmt::format("${} entry {} refers to {} {}, which the mesh does not define", section, e,
+                       on_nodes ? "node" : "element", tag), binary_ ? at : at_cursor);
+    }
+    if (!uniform) continue;
+    if (values.empty()) values.assign(count * n, 0.0);
+    std::copy(entry.begin(), entry.end(), values.begin() + static_cast<std::ptrdiff_t>(i * n));
+  }
+  if (binary_) tc_.seek(bc.offset());
+  if (!uniform) return;  // $ElementNodeData over cells of different node counts: dropped (above)
+  const int comps = static_cast<int>(nc * static_cast<std::size_t>(width < 1 ? 1 : width));
+  if (values.empty()) values.assign(count * static_cast<std::size_t>(comps), 0.0);
+  // One integral component per element (what nhmd writes for "origin" and other integer cell
+  // data): back into cell_data, so an integer array survives a round trip as one.
+  const auto integral = [](double v) { return v == std::floor(v) && std::fabs(v) < 9.0e15; };
+  if (section == "ElementData" && comps == 1 && std::all_of(values.begin(), values.end(), integral)) {
+    std::vector<std::int64_t> ints(values.begin(), values.end());
+    mesh_.cell_fields.erase(name);
+    mesh_.cell_data[name] = std::move(ints);
+    return;
+  }
+  if (!on_nodes) mesh_.cell_data.erase(name);
+  (on_nodes ? mesh_.point_data : mesh_.cell_fields)[name] = DataArray{comps, std::move(values)};
 }
 
 MeshArrays MshReader::read() {
@@ -494,6 +609,13 @@ MeshArrays MshReader::read() {
     } else if (section == "Entities" && major_ == 4) {
       if (have_entities_) fail("second $Entities section");
       read_entities_v4();
+      expect_end(section);
+    } else if (section == "PhysicalNames") {
+      read_physical_names();
+      expect_end(section);
+    } else if (section == "NodeData" || section == "ElementData" || section == "ElementNodeData") {
+      if (!have_elements_) fail(fmt::format("${} before $Nodes and $Elements", section));
+      read_data(section);
       expect_end(section);
     } else {
       skip_section(section);

@@ -7,6 +7,9 @@
 // cell's "gmsh:geometrical" value when that is a positive int not already taken in its dimension
 // by another physical tag, else a fresh tag above the largest one used. Without any cell data
 // there is one entity per dimension (tag 1) and no physical group.
+// Data: $PhysicalNames from MeshArrays::physical_names; after $Elements, one $NodeData per
+// point_data array, one $ElementData per cell_fields array and per integer cell_data array other
+// than the two Gmsh tags (e.g. "origin", "medit:ref"), named after the array (one time step, 0).
 // 4.1 element blocks are the runs of consecutive cells with the same type and entity, so cell
 // order survives a round trip exactly. In 2.2 each element carries its own (physical, elementary)
 // pair, so both tags survive as they are.
@@ -123,9 +126,59 @@ void write_format(Out& o, const char* version, bool binary) {
   o.text("$EndMeshFormat\n");
 }
 
+// A name as a Gmsh string tag (double quotes would end it early).
+std::string quoted(const std::string& name) {
+  std::string s = name;
+  std::replace(s.begin(), s.end(), '"', '\'');
+  return "\"" + s + "\"";
+}
+
+void write_physical_names(Out& o, const MeshArrays& m) {
+  if (m.physical_names.empty()) return;
+  o.text("$PhysicalNames\n{}\n", m.physical_names.size());
+  for (const auto& [key, name] : m.physical_names) o.text("{} {} {}\n", key.first, key.second, quoted(name));
+  o.text("$EndPhysicalNames\n");
+}
+
+// One data section: `n` entries (tags 1..n), `components` values each from value(i, k).
+template <class Value>
+void write_data(Out& o, const char* section, const std::string& name, std::size_t n, int components, bool binary,
+                Value value) {
+  o.text("${}\n1\n{}\n1\n0\n3\n0\n{}\n{}\n", section, quoted(name), components, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (binary) {
+      o.raw(static_cast<std::int32_t>(i + 1));
+      for (int k = 0; k < components; ++k) o.raw(value(i, k));
+    } else {
+      o.text("{}", i + 1);
+      for (int k = 0; k < components; ++k) o.text(" {}", value(i, k));
+      o.text("\n");
+    }
+  }
+  if (binary) o.text("\n");
+  o.text("$End{}\n", section);
+}
+
+void write_all_data(Out& o, const MeshArrays& m, bool binary) {
+  if (binary && (m.num_points() > static_cast<std::size_t>(INT_MAX) || m.num_cells() > static_cast<std::size_t>(INT_MAX)))
+    throw InputError("MSH data sections store tags as 32-bit ints: mesh too large for its point or cell data");
+  for (const auto& [name, a] : m.point_data)
+    write_data(o, "NodeData", name, m.num_points(), a.components, binary,
+               [&a = a](std::size_t i, int k) { return a.values[i * static_cast<std::size_t>(a.components) + k]; });
+  for (const auto& [name, a] : m.cell_fields)
+    write_data(o, "ElementData", name, m.num_cells(), a.components, binary,
+               [&a = a](std::size_t i, int k) { return a.values[i * static_cast<std::size_t>(a.components) + k]; });
+  for (const auto& [name, v] : m.cell_data) {
+    if (name == "gmsh:physical" || name == "gmsh:geometrical") continue;
+    write_data(o, "ElementData", name, m.num_cells(), 1, binary,
+               [&v = v](std::size_t i, int) { return static_cast<double>(v[i]); });
+  }
+}
+
 void write_v41(Out& o, const MeshArrays& m, bool binary) {
   const Tagging t = assign_tags(m);
   write_format(o, "4.1", binary);
+  write_physical_names(o, m);
 
   // $Entities, with each entity's bounding box over its cells' nodes.
   using Box = std::array<double, 6>;
@@ -238,6 +291,7 @@ void write_v41(Out& o, const MeshArrays& m, bool binary) {
   }
   if (binary) o.text("\n");
   o.text("$EndElements\n");
+  write_all_data(o, m, binary);
 }
 
 void write_v22(Out& o, const MeshArrays& m, bool binary) {
@@ -249,6 +303,7 @@ void write_v22(Out& o, const MeshArrays& m, bool binary) {
   if (const auto* geo = find_data(m, "gmsh:geometrical"))
     for (std::size_t c = 0; c < m.num_cells(); ++c) elementary[c] = checked_tag((*geo)[c], "gmsh:geometrical", c);
   write_format(o, "2.2", binary);
+  write_physical_names(o, m);
   o.text("$Nodes\n{}\n", m.num_points());
   for (std::size_t i = 0; i < m.num_points(); ++i) {
     const auto& p = m.points[i];
@@ -286,6 +341,7 @@ void write_v22(Out& o, const MeshArrays& m, bool binary) {
   }
   if (binary) o.text("\n");
   o.text("$EndElements\n");
+  write_all_data(o, m, binary);
 }
 
 }  // namespace

@@ -53,6 +53,14 @@ void validate_arrays(const MeshArrays& m, const std::string& source) {
     if (values.size() != m.cell_types.size())
       throw InputError(fmt::format("{}: cell data '{}' has {} values for {} cells", source, key,
                                    values.size(), m.cell_types.size()));
+  auto check_fields = [&](const std::map<std::string, DataArray>& fields, std::size_t n, const char* what) {
+    for (const auto& [key, a] : fields)
+      if (a.components < 1 || a.values.size() != n * static_cast<std::size_t>(a.components))
+        throw InputError(fmt::format("{}: {} data '{}' has {} values for {} {}s of {} component(s)", source, what,
+                                     key, a.values.size(), n, what, a.components));
+  };
+  check_fields(m.point_data, m.points.size(), "point");
+  check_fields(m.cell_fields, m.cell_types.size(), "cell");
 }
 
 }  // namespace nhmd

@@ -14,6 +14,14 @@
 
 namespace nhmd {
 
+/// A named numeric array over the points or the cells of a mesh: `components` values per
+/// entity, entity after entity (values[e * components + k]). Readers fill it from MSH
+/// $NodeData/$ElementData and VTK/VTU point and cell data; writers that can hold it write it.
+struct DataArray {
+  int components = 1;
+  std::vector<double> values;
+};
+
 struct MeshArrays {
   std::vector<std::array<double, 3>> points;
   std::vector<CellType> cell_types;
@@ -22,6 +30,12 @@ struct MeshArrays {
   std::vector<index_t> connectivity;
   /// Integer cell data by name (e.g. "gmsh:physical", "gmsh:geometrical", "medit:ref", "origin").
   std::map<std::string, std::vector<std::int64_t>> cell_data;
+  /// Real-valued (or multi-component) data by name: one tuple per point, one per cell. Integer
+  /// single-component cell arrays (tags, references, origin) live in cell_data instead.
+  std::map<std::string, DataArray> point_data;
+  std::map<std::string, DataArray> cell_fields;
+  /// Names of physical groups (MSH $PhysicalNames): (dimension, tag) -> name.
+  std::map<std::pair<int, std::int64_t>, std::string> physical_names;
 
   [[nodiscard]] std::size_t num_points() const { return points.size(); }
   [[nodiscard]] std::size_t num_cells() const { return cell_types.size(); }
