@@ -1,7 +1,7 @@
 // Where a manifest's file names point: the one place that knows the corpus folder, the
-// shared data folder (--shared) and the scratch folder of generated files. A file name starts
-// with cases/ or regressions/ (in the corpus), gen/ (made by the row's provenance command in
-// the scratch folder) or shared/ (the shared data folder).
+// repository's data folder (--data) and the scratch folder of generated files. A file name
+// starts with cases/ or regressions/ (in the corpus), gen/ (made by the row's provenance
+// command in the scratch folder) or data/ (the repository's data/ folder).
 #pragma once
 #include <filesystem>
 #include <string>
@@ -10,7 +10,7 @@ namespace nhmd::corpus {
 
 struct CasePaths {
   std::string corpus;                // corpus/ of the source tree
-  std::string shared;                // --shared: the folder that shared/ names point into
+  std::string data;                  // --data: the folder that data/ names point into
   std::filesystem::path generated;   // where gen/ files are made (scratch/a)
 };
 

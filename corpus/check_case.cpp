@@ -1,6 +1,7 @@
 // nhmd_corpus_case: checks one corpus case (one row of corpus/manifest or of
 // corpus/regressions/manifest) and exits 0 if it passes.
-//   nhmd_corpus_case --corpus DIR --shared DIR --nhmd BINARY ID
+//   nhmd_corpus_case --corpus DIR --data DIR --nhmd BINARY ID
+// (--data: the repository's data/ folder, where rows' data/... files live)
 // A case passes when its files exist (gen/ files are made twice by the provenance command and
 // must be byte-identical), read back, pass the reference oracles (when built) and our own
 // validity checks, the tool is closed exactly when the expectation says it must be, and the
@@ -30,7 +31,7 @@ using namespace nhmd;
 using namespace nhmd::corpus;
 
 int main(int argc, char** argv) {
-  std::string corpus, shared, nhmd_bin, id;
+  std::string corpus, data, nhmd_bin, id;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -38,13 +39,13 @@ int main(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "--corpus") corpus = next();
-    else if (a == "--shared") shared = next();
+    else if (a == "--data") data = next();
     else if (a == "--nhmd") nhmd_bin = fs::absolute(next()).string();
     else id = a;
   }
   try {
-    if (corpus.empty() || shared.empty() || nhmd_bin.empty() || id.empty())
-      throw UsageError("usage: nhmd_corpus_case --corpus DIR --shared DIR --nhmd BINARY ID");
+    if (corpus.empty() || data.empty() || nhmd_bin.empty() || id.empty())
+      throw UsageError("usage: nhmd_corpus_case --corpus DIR --data DIR --nhmd BINARY ID");
     const CaseRow row = find_row(corpus, id);
     std::cout << "case " << row.id << " [" << row.labels << "]: " << row.expect << "\n";
     const fs::path scratch = fs::temp_directory_path() / fmt::format("nhmd-corpus-{}-{}", row.id, ::getpid());
@@ -55,7 +56,7 @@ int main(int argc, char** argv) {
         fs::remove_all(dir, ec);
       }
     } cleanup{scratch};
-    const CasePaths paths{corpus, shared, scratch / "a"};
+    const CasePaths paths{corpus, data, scratch / "a"};
     Failures fail;
     const bool generated = row.target.rfind("gen/", 0) == 0 || row.tool.rfind("gen/", 0) == 0;
     if (generated) {

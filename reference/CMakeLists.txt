@@ -8,7 +8,7 @@ if(NOT NHMD_REF_SOURCES)
 endif()
 add_library(nhmd_reference STATIC ${NHMD_REF_SOURCES})
 add_library(nhmd::reference ALIAS nhmd_reference)
-target_include_directories(nhmd_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(nhmd_reference PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
 target_link_libraries(nhmd_reference PUBLIC nhmd::core nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL ${TETGEN_LIB} OpenMeshCore)
 
 # Gmsh's C++ API (libgmsh-dev) as a third validity opinion, in its own library so that the nhmd
