@@ -23,6 +23,18 @@ if(NHMD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Fuzzers (fuzz/README.md): every TU gets libFuzzer's coverage and ASan+UBSan; the fuzz
+# targets alone link the engine. OSS-Fuzz's build.sh passes its own flags in CFLAGS/CXXFLAGS
+# and sets NHMD_FUZZ_FLAGS_FROM_ENV=ON so that they are not added twice.
+option(NHMD_FUZZ_FLAGS_FROM_ENV "With NHMD_BUILD_FUZZERS: take the sanitizer flags from CXXFLAGS" OFF)
+if(NHMD_BUILD_FUZZERS AND NOT NHMD_FUZZ_FLAGS_FROM_ENV)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "NHMD_BUILD_FUZZERS needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -45,6 +57,8 @@ endif()
 if(NHMD_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-if(NHMD_BUILD_FUZZERS)
+# The fuzz targets: libFuzzer programs with NHMD_BUILD_FUZZERS, else standalone drivers that
+# CTest runs over the seeds and regressions (label fuzz).
+if(NHMD_BUILD_FUZZERS OR NHMD_BUILD_TESTS)
   add_subdirectory(fuzz)
 endif()
