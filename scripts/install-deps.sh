@@ -8,7 +8,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libopenmesh-dev libtet1.5-dev tetgen
   librapidcheck-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   libfmt-dev zlib1g-dev libtbb-dev
-  gmsh libgmsh-dev python3-meshio python3-numpy
+  gmsh libgmsh-dev python3-meshio python3-numpy zip
 )
 if [ "${NHMD_WITH_VTK:-0}" = 1 ]; then packages+=(libvtk9-dev); fi
 missing=()
