@@ -487,7 +487,10 @@ void format_vtu(std::ostream& out, const MeshArrays& m, bool binary) {
   VtuWriter w(out, binary);
   if (!m.cell_data.empty()) {
     out << "      <CellData>\n";
-    for (const auto& [key, values] : m.cell_data) {
+    for (const auto& entry : m.cell_data) {
+      // Not a structured binding: clang before 16 cannot capture one in the lambdas below.
+      const std::string& key = entry.first;
+      const std::vector<std::int64_t>& values = entry.second;
       const bool narrow = std::all_of(values.begin(), values.end(), [](std::int64_t x) {
         return x >= std::numeric_limits<std::int32_t>::min() && x <= std::numeric_limits<std::int32_t>::max();
       });
