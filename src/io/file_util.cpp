@@ -172,12 +172,11 @@ std::string_view ByteCursor::bytes(std::size_t n) {
 }
 
 void ByteCursor::need(std::size_t n, std::string_view what) const {
-  if (n > data_.size() - pos_)
-    fail(fmt::format("truncated {}: needs {} bytes, {} remain", what, n, data_.size() - pos_));
+  if (n > remaining()) fail(fmt::format("truncated {}: needs {} bytes, {} remain", what, n, remaining()));
 }
 
 void ByteCursor::check_count(std::uint64_t count, std::uint64_t bytes_each, std::string_view what) const {
-  std::uint64_t rem = data_.size() - pos_;
+  const std::uint64_t rem = remaining();
   if (bytes_each != 0 && count > rem / bytes_each)
     fail(fmt::format("declared {} {} cannot fit in the {} bytes that remain", count, what, rem));
 }

@@ -87,7 +87,9 @@ class ByteCursor {
   void check_count(std::uint64_t count, std::uint64_t bytes_each, std::string_view what) const;
   void need(std::size_t n, std::string_view what) const;
   [[nodiscard]] std::size_t offset() const { return pos_; }
-  [[nodiscard]] std::size_t remaining() const { return data_.size() - pos_; }
+  /// 0 when the cursor stands at or past the end (a header that ends without its newline
+  /// leaves the data offset one past the end; found by fuzz/surface_fuzzer).
+  [[nodiscard]] std::size_t remaining() const { return pos_ < data_.size() ? data_.size() - pos_ : 0; }
   void seek(std::size_t offset) { pos_ = offset; }
   [[noreturn]] void fail(std::string_view message) const;
 

@@ -80,7 +80,13 @@ INSTANTIATE_TEST_SUITE_P(
                             "end_header\n0 0 0\n1 0 0\n          ", "", "unexpected end"},
         Bad{"plyfew.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                          "end_header\n0 0 0\n", "", "more than the file can hold"},
-        Bad{"plyformat.ply", "ply\nformat utf8 1.0\nend_header\n", ":2:", "unknown PLY format"}),
+        Bad{"plyformat.ply", "ply\nformat utf8 1.0\nend_header\n", ":2:", "unknown PLY format"},
+        // fuzz/regressions/surface/ply-end-header-line-without-newline: the end_header line runs
+        // to the end of the file, so the binary data would start one byte past it (was a read
+        // past the end of the buffer).
+        Bad{"plyheaderend.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty double x\n"
+                                "property double y\nproperty double z\nend_header\t12345678",
+            "", "more than the file can hold"}),
     [](const auto& info) {
       std::string s = info.param.name;
       for (char& c : s)
