@@ -21,25 +21,17 @@
 #include "insert/inside.hpp"
 #include "insert/tool_surface.hpp"
 #include "io/mesh_io.hpp"
+#include "support/warped_hex.hpp"
 
 namespace nhmd::insert {
 namespace {
 using P = geo::Point3;
 
-MeshArrays twisted_corner_hex(bool lower_split) {
-  const P corner[8] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1.25}, {0, 1, 1}};
-  const std::array<index_t, 8> perm = lower_split ? std::array<index_t, 8>{4, 5, 6, 7, 3, 0, 1, 2}
-                                                  : std::array<index_t, 8>{0, 1, 2, 3, 4, 5, 6, 7};
-  MeshArrays m;
-  m.points.resize(8);
-  for (int k = 0; k < 8; ++k) m.points[perm[k]] = corner[k];
-  m.add_cell(CellType::hexahedron, std::span<const index_t>(perm.data(), 8));
-  return m;
-}
+using test::twisted_hex;
 
 TEST(WarpedQuadInside, RaisedCornerBothDiagonals) {
   for (bool lower : {false, true}) {
-    const ToolSurface s = build_tool_surface(twisted_corner_hex(lower), "tool");
+    const ToolSurface s = build_tool_surface(twisted_hex(lower), "tool");
     ASSERT_EQ(s.warped_quads.size(), 1u);
     const InsideTest in(s);
     const std::string tag = lower ? "split 5-7: " : "split 4-6: ";
@@ -96,7 +88,7 @@ TEST(WarpedQuadInside, TwistedHexBoxAndJitteredCylinder) {
 }
 
 TEST(WarpedQuadInside, DetectionRemovesALineWithANodeBetweenTheTriangulations) {
-  const MeshArrays tool = twisted_corner_hex(true);
+  const MeshArrays tool = twisted_hex(true);
   MeshArrays target;
   target.points = {{0.5, 0.5, 1.0625}, {0.5, 0.5, 2}, {0.5, 0.5, 3}};
   target.add_cell(CellType::line, {0, 1});
@@ -122,7 +114,7 @@ TEST(WarpedQuadInside, DetectionRemovesALineWithANodeBetweenTheTriangulations) {
 TEST(WarpedQuadInside, InsideCommandAnswersByTheRule) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("nhmd_warped_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  io::write_mesh((dir / "tool.vtk").string(), twisted_corner_hex(true));
+  io::write_mesh((dir / "tool.vtk").string(), twisted_hex(true));
   std::ofstream((dir / "pts.txt").string()) << "0.5 0.5 1.0625\n0.5 0.5 1.125\n0.5 0.5 1.2\n";
   const std::string cmd = std::string(NHMD_CLI) + " inside " + (dir / "tool.vtk").string() + " " +
                           (dir / "pts.txt").string() + " > " + (dir / "out.txt").string();

@@ -15,24 +15,11 @@
 #include "reference/insertion.hpp"
 #include "reference/origin.hpp"
 #include "reference/validity.hpp"
+#include "support/warped_hex.hpp"
 
 namespace nhmd::test {
 namespace {
 using P = std::array<double, 3>;
-
-// The unit cube with top corner 6 raised to z = 1.25: the top quad (4 5 6 7) is warped, its
-// diagonal 4-6 triangulation lies above the 5-7 one. `lower_split`: node ids permuted so that
-// the top quad's smallest id is at corner 5, and the split is along 5-7 (the lower one).
-MeshArrays twisted_hex(bool lower_split) {
-  const P corner[8] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1.25}, {0, 1, 1}};
-  const std::array<index_t, 8> perm = lower_split ? std::array<index_t, 8>{4, 5, 6, 7, 3, 0, 1, 2}
-                                                  : std::array<index_t, 8>{0, 1, 2, 3, 4, 5, 6, 7};
-  MeshArrays m;
-  m.points.resize(8);
-  for (int k = 0; k < 8; ++k) m.points[perm[k]] = corner[k];
-  m.add_cell(CellType::hexahedron, std::span<const index_t>(perm.data(), 8));
-  return m;
-}
 
 void expect_side(const ref::Surface& s, const P& p, ref::Side want, const std::string& what) {
   const ref::CgalInside cgal(s);
