@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <string>
 #include <tuple>
 
 #include "reference/cell_tables.hpp"
@@ -36,6 +37,19 @@ double scaled_corner(const std::array<double, 3>& c, const std::array<double, 3>
   }
   return e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) - e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
          e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+}
+/// An offender that is one whole cell: its id, all its nodes and their points.
+template <class Nodes>
+Offender cell_offender(std::string kind, std::size_t c, const Nodes& nodes, const MeshArrays& m, std::string detail) {
+  Offender o;
+  o.kind = std::move(kind);
+  o.cells = {static_cast<index_t>(c)};
+  for (index_t n : nodes) {
+    o.nodes.push_back(n);
+    o.points.push_back(m.points[n]);
+  }
+  o.detail = std::move(detail);
+  return o;
 }
 }  // namespace
 
@@ -95,16 +109,10 @@ Verdict check_validity(const MeshArrays& m, ValidityRule rule) {
             ratio = jacobian_ratio(t, pts);
           }
           if (corners_positive && w == WholeCell::invalid) {
-            Offender o;
-            o.kind = "negative_jacobian";
-            o.cells = {static_cast<index_t>(c)};
-            for (index_t n : nodes) {
-              o.nodes.push_back(n);
-              o.points.push_back(m.points[n]);
-            }
-            o.detail = fmt::format("{} {}: corners positive, but the Jacobian is negative inside (min/max {:.4g})",
-                                   name(t), c, ratio);
-            v.add(std::move(o));
+            v.add(cell_offender("negative_jacobian", c, nodes, m,
+                                fmt::format("{} {}: corners positive, but the Jacobian is negative inside "
+                                            "(min/max {:.4g})",
+                                            name(t), c, ratio)));
           } else if (w == WholeCell::undecided) {
             if (undecided++ < 5)
               v.notes.push_back(fmt::format("warning: {} {}: whole-cell validity undecided at depth {} (the "
@@ -125,15 +133,8 @@ Verdict check_validity(const MeshArrays& m, ValidityRule rule) {
           degenerate = CGAL::collinear(pt(P((i + k - 1) % k)), pt(P(i)), pt(P((i + 1) % k)));
       }
       if (degenerate) {
-        Offender o;
-        o.kind = "degenerate_cell";
-        o.cells = {static_cast<index_t>(c)};
-        for (index_t n : nodes) {
-          o.nodes.push_back(n);
-          o.points.push_back(m.points[n]);
-        }
-        o.detail = fmt::format("{} {} has collinear or coincident corners", name(t), c);
-        v.add(std::move(o));
+        v.add(cell_offender("degenerate_cell", c, nodes, m,
+                            fmt::format("{} {} has collinear or coincident corners", name(t), c)));
       }
     }
   }

@@ -92,8 +92,10 @@ Derivatives<NT> pyramid_base_dN(const NT& xi, const NT& eta) {
 }
 
 /// Lagrange values (f0, f_half, f1) of a quadratic -> Bernstein coefficients, in place along dir d.
-template <class NT>
-void lagrange_to_bezier(Grid<NT>& g, int d) {
+/// Calls f(at) for every line of the grid along direction d (the grid is quadratic along d):
+/// at[k] is the index of the line's k-th coefficient.
+template <class NT, class F>
+void for_each_line(const Grid<NT>& g, int d, F&& f) {
   const int o1 = (d + 1) % 3, o2 = (d + 2) % 3;
   for (int x = 0; x < g.n[o1]; ++x)
     for (int y = 0; y < g.n[o2]; ++y) {
@@ -105,8 +107,15 @@ void lagrange_to_bezier(Grid<NT>& g, int d) {
         ix[d] = k;
         at[k] = g.at(ix[0], ix[1], ix[2]);
       }
-      g.c[at[1]] = NT(2) * g.c[at[1]] - (g.c[at[0]] + g.c[at[2]]) / NT(2);
+      f(at);
     }
+}
+
+template <class NT>
+void lagrange_to_bezier(Grid<NT>& g, int d) {
+  for_each_line(g, d, [&](const int* at) {
+    g.c[at[1]] = NT(2) * g.c[at[1]] - (g.c[at[0]] + g.c[at[2]]) / NT(2);
+  });
 }
 
 template <class NT>
@@ -149,24 +158,14 @@ template <class NT>
 void bisect(const Grid<NT>& g, int d, Grid<NT>& lo, Grid<NT>& hi) {
   lo = g;
   hi = g;
-  const int o1 = (d + 1) % 3, o2 = (d + 2) % 3;
   const NT half = NT(1) / NT(2);
-  for (int x = 0; x < g.n[o1]; ++x)
-    for (int y = 0; y < g.n[o2]; ++y) {
-      int ix[3];
-      ix[o1] = x;
-      ix[o2] = y;
-      int at[3];
-      for (int k = 0; k < 3; ++k) {
-        ix[d] = k;
-        at[k] = g.at(ix[0], ix[1], ix[2]);
-      }
-      const NT ab = (g.c[at[0]] + g.c[at[1]]) * half, bc = (g.c[at[1]] + g.c[at[2]]) * half, m = (ab + bc) * half;
-      lo.c[at[1]] = ab;
-      lo.c[at[2]] = m;
-      hi.c[at[0]] = m;
-      hi.c[at[1]] = bc;
-    }
+  for_each_line(g, d, [&](const int* at) {
+    const NT ab = (g.c[at[0]] + g.c[at[1]]) * half, bc = (g.c[at[1]] + g.c[at[2]]) * half, m = (ab + bc) * half;
+    lo.c[at[1]] = ab;
+    lo.c[at[2]] = m;
+    hi.c[at[0]] = m;
+    hi.c[at[1]] = bc;
+  });
 }
 
 template <class NT>
