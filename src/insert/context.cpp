@@ -44,8 +44,9 @@ InsertionContext::InsertionContext(const MeshArrays& target_mesh_arrays, const M
       inside(surface),
       guard(guard_triangles(surface)),
       tool_tree(triangle_tree(surface, guard)),
-      work(static_cast<index_t>(surface.points.size())),
-      target_mesh((started(phase, "target structures"), Nhmd(target_mesh_arrays))) {
+      work(static_cast<index_t>(surface.points.size()), static_cast<index_t>(target_mesh_arrays.num_points())),
+      target_mesh((started(phase, "target structures"), Nhmd(target_mesh_arrays))),
+      target_points(target_mesh_arrays.points) {
   ++target_nhmd_builds_;
 }
 
@@ -104,6 +105,7 @@ bool InsertionContext::on_target_boundary(index_t v) const {
 
 std::string InsertionContext::name(WorkNode w) const {
   const geo::Point3& p = point(w);
+  if (work.is_added(w)) return fmt::format("added point {} ({}, {}, {})", work.added_id(w), p[0], p[1], p[2]);
   const bool t = work.is_tool(w);
   return fmt::format("{} {} ({}, {}, {})", t ? "tool node" : "target node", t ? work.tool_id(w) : work.target_id(w),
                      p[0], p[1], p[2]);

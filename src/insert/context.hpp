@@ -78,9 +78,20 @@ class InsertionContext {
   /// How many times the target's NHMD was built for this insertion (1: the context's).
   [[nodiscard]] std::size_t target_nhmd_builds() const { return target_nhmd_builds_; }
 
+  // --- positions the volume steps change (paper 3.3) ---
+  /// Target node positions as the insertion sees them: the input's, with the moves of the
+  /// extraction (S'', extract.hpp) once it has run; written by extract_offset only (which
+  /// starts again from the input's positions each time it runs).
+  std::vector<geo::Point3> target_points;
+  /// Points the volume front added inside pockets (work nodes work.added(k)); written by
+  /// connect_volume only (front.hpp), cleared when it starts.
+  std::vector<geo::Point3> added_points;
+
   /// Work-node helpers.
   [[nodiscard]] const geo::Point3& point(WorkNode w) const {
-    return work.is_tool(w) ? surface.points[work.tool_id(w)] : target.points[work.target_id(w)];
+    if (work.is_tool(w)) return surface.points[work.tool_id(w)];
+    if (work.is_added(w)) return added_points[work.added_id(w)];
+    return target_points[work.target_id(w)];
   }
   [[nodiscard]] std::string name(WorkNode w) const;
   /// The segment (size 2) or triangle (size 3) of these work nodes, with their points.

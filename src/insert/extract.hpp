@@ -1,0 +1,54 @@
+// S'', the extraction of S' by the target's cells (paper 3.3): each terminal node of the
+// removal is moved onto S' along the mean normal of its terminal faces (the faces of kept 3D
+// cells that a removed cell also has, oriented out of the kept cell: into the gap). Kept cells
+// that use a moved node are modified target cells (origin 1 in the output).
+//
+// Policy where the paper is silent (each counted in Extraction): the move goes to the nearest
+// hit of the ray with S' within a bound (max_ray times the node's shortest terminal-face side);
+// no hit: the node stays. A move that would make a kept cell invalid anywhere
+// (geo::whole_cell_validity, exact) or make kept cells overlap, or put S'' across S, is halved
+// up to max_shortenings times and otherwise dropped (the node stays where it was).
+//
+// True afterwards (tests/insert/extract_test.cpp): every kept cell is valid over its whole
+// extent at ctx.target_points; S'' (the terminal faces at the moved positions) meets no guard
+// triangle of S and no other S'' face except in what they share; every S'' node lies outside S.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "insert/detect.hpp"
+#include "insert/ids.hpp"
+#include "insert/offset.hpp"
+
+namespace nhmd::insert {
+
+class InsertionContext;
+
+struct ExtractionOptions {
+  double max_ray = 3.0;      // bound of a move, in shortest terminal-face sides at the node
+  int max_shortenings = 4;   // halvings of a move before it is dropped
+  bool move = true;          // false: S'' is the terminal faces where they are (no extraction)
+};
+
+struct Extraction {
+  /// S'': ctx.detection.terminal_faces (target node ids, oriented into the gap), whose nodes
+  /// are at ctx.target_points.
+  std::vector<TerminalFace> faces;
+  std::vector<index_t> moved_nodes;         // target node ids, ascending
+  std::vector<TargetCell> modified_cells;   // kept cells using a moved node, ascending
+  std::size_t moves_full = 0;       // onto S'
+  std::size_t moves_shortened = 0;  // part of the way (a full move would break a kept cell)
+  std::size_t moves_dropped = 0;    // no hit within the bound, or no shortened move was valid
+  /// Non-empty: an invariant above does not hold even with no move (e.g. an input S'' that
+  /// meets S); nothing built on it is a result.
+  std::vector<std::string> failures;
+  [[nodiscard]] bool ok() const { return failures.empty(); }
+};
+
+/// Resets ctx.target_points to the input's positions, then moves the terminal nodes of
+/// ctx.detection as above, writing ctx.target_points. Deterministic (nodes in id order).
+[[nodiscard]] Extraction extract_offset(InsertionContext& ctx, const OffsetSurface& offset,
+                                        const ExtractionOptions& options = {});
+
+}  // namespace nhmd::insert

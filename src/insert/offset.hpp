@@ -1,0 +1,61 @@
+// S', the offset copy of the tool's closed surface S (paper 3.3): each node of S moved 0.5 d_m
+// (d_m: the shortest side of its faces) along the normal of its faces, outward; where S' would
+// cross S or itself (decided exactly), that node's distance is halved until it does not; a node
+// the normal pushes into S (sharp corners: cone tips, creases) is repaired as the paper says:
+// projected back onto S, the projection line extended to its second intersection with S and the
+// node put in the middle of the two, or, where there is none, the line extended by 20% and the
+// node put at its end. S' keeps S's faces (quads stay quads), with the same node ids.
+//
+// True when make_offset returns without failures (tests/insert/offset_test.cpp checks each):
+// every S' triangle (quads by the one split rule, and the other triangulation of a warped S'
+// quad) meets no triangle of S (the context's guard triangles, the warped-quad rule) and no
+// other S' triangle except in the nodes and sides they share; every S' node moved lies strictly
+// outside S (ctx.inside); S' is closed and consistently oriented, outward.
+// S' is used by the removal of volume targets (detect_volume.hpp: what lies inside S' goes) and
+// by the extraction (extract.hpp: terminal nodes are moved onto S'); it is not in the output.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "geometry/vec3.hpp"
+#include "insert/inside.hpp"
+#include "insert/polygon_surface.hpp"
+#include "insert/tool_surface.hpp"
+
+namespace nhmd::insert {
+
+class InsertionContext;
+
+struct OffsetOptions {
+  double fraction = 0.5;  // of d_m, the paper's 0.5
+  int max_halvings = 12;  // per node; still crossing after that: a failure
+  /// The paper's repair of nodes pushed into S. Off: such a node is halved like a crossing one.
+  bool sharp_corner_repair = true;
+};
+
+struct OffsetSurface {
+  /// S' positions per tool node id (the ids of ctx.surface.points); a node not on S keeps its
+  /// position.
+  std::vector<geo::Point3> points;
+  /// S' with S's faces over `points` (ctx.S's faces, same nodes and orientation).
+  PolygonSurface surface;
+  /// S' as triangles (same triangles as ctx.surface, over `points`; warped quads re-evaluated).
+  ToolSurface triangles;
+  /// The triangles a target cell kept beside S' must not cross: guard_triangles(triangles).
+  std::vector<std::array<index_t, 3>> guard;
+  /// How far each tool node moved (0 off S).
+  std::vector<double> distance;
+  std::size_t halved_nodes = 0;   // nodes whose distance was halved at least once
+  std::size_t halvings = 0;       // halvings in all
+  std::size_t sharp_repairs = 0;  // nodes placed by the sharp-corner repair
+  /// Non-empty: no valid S' was found (each entry names the node(s) and the crossing); S' must
+  /// then not be used.
+  std::vector<std::string> failures;
+  [[nodiscard]] bool ok() const { return failures.empty(); }
+};
+
+/// Makes S' from ctx.S (read-only). Deterministic.
+[[nodiscard]] OffsetSurface make_offset(const InsertionContext& ctx, const OffsetOptions& options = {});
+
+}  // namespace nhmd::insert
