@@ -1,7 +1,8 @@
-// nhmd insert TARGET TOOL -o OUT [--report FILE.json] [--extra-layers N] [--room-rounds N] [--paper-only] [--threads N]
-// [--quiet] [--trust-inputs]: both inputs are checked first (check/input_check.hpp; invalid: exit 2);
-// the insertion pipeline of insert/insert.hpp for line and surface targets. A failed
-// self-check writes no mesh: it prints the evidence, writes the report, and exits 1.
+// nhmd insert TARGET TOOL -o OUT [--report FILE.json] [--violations FILE] [--extra-layers N] [--room-rounds N]
+// [--paper-only] [--no-extraction] [--threads N] [--quiet] [--trust-inputs]: both inputs are checked first
+// (check/input_check.hpp; invalid: exit 2); the insertion pipeline of insert/insert.hpp for line,
+// surface and volume targets. A failed self-check writes no mesh: it prints the evidence, writes
+// the report (and the failing pockets to --violations), and exits 1.
 #include <fmt/format.h>
 
 #include <chrono>
@@ -19,13 +20,14 @@ namespace nhmd::cli {
 namespace {
 
 struct InsertArgs {
-  std::string target, tool, out, report;
+  std::string target, tool, out, report, violations;
   int extra_layers = 0;
   int room_rounds = insert::InsertOptions{}.room_rounds;
   unsigned threads = 1;
   bool quiet = false;
   bool trust_inputs = false;
   bool paper_only = false;
+  bool no_extraction = false;
 };
 
 nlohmann::json per_type(const std::array<std::size_t, 7>& n) {
@@ -68,6 +70,24 @@ nlohmann::json report_json(const InsertArgs& a, const insert::InsertReport& r, d
   for (const auto& p : r.timings) t.push_back({{"phase", p.phase}, {"seconds", p.seconds}});
   if (r.ok()) t.push_back({{"phase", "write"}, {"seconds", write_s}});
   j["timings"] = t;
+  if (r.volume_target) {
+    nlohmann::json q = nlohmann::json::object();
+    for (CellType ct : all_cell_types) {
+      const auto& s = r.filler_quality[static_cast<int>(ct)];
+      if (s.cells) q[std::string(name(ct))] = {{"cells", s.cells}, {"min_scaled_jacobian", s.min}, {"mean_scaled_jacobian", s.mean}};
+    }
+    j["volume"] = {{"offset", {{"halved_nodes", r.offset_halved_nodes}, {"halvings", r.offset_halvings},
+                               {"sharp_corner_repairs", r.offset_sharp_repairs}}},
+                   {"extraction", {{"moved_nodes", r.moved_nodes}, {"moved_onto_offset", r.moves_full},
+                                   {"moved_part_way", r.moves_shortened}, {"not_moved", r.moves_dropped}}},
+                   {"front", {{"side_triangles", r.side_triangles}, {"side_quads", r.side_quads},
+                              {"pockets_one_cell", r.pockets_primitive}, {"pockets_from_added_point", r.pockets_star},
+                              {"pockets_over_tool_faces", r.pockets_s3}, {"added_points", r.added_points}}},
+                   {"remedies", {{"other_interior_point", r.remedy_point}, {"split_pocket", r.remedy_split},
+                                 {"side_off_shortest_path", r.remedy_side}, {"room_rounds", r.room_rounds},
+                                 {"cells_removed_for_room", r.removed_room}}},
+                   {"filler_quality", q}};
+  }
   j["structures"] = {{"target_nhmd_builds", r.target_nhmd_builds}, {"nhmd_builds", r.nhmd_builds}};
   j["failures"] = r.failures;
   return j;
@@ -77,15 +97,18 @@ nlohmann::json report_json(const InsertArgs& a, const insert::InsertReport& r, d
 
 Command add_insert(CLI::App& root) {
   auto* app = root.add_subcommand(
-      "insert", "Insert a tool mesh into a line or surface target mesh (paper section 3.1-3.2); "
-                "volume targets are refused (exit 3) until part 2");
+      "insert", "Insert a tool mesh into a line, surface or volume target mesh (paper section 3); a volume "
+                "target's tool must lie inside it, away from its boundary (part 2)");
   auto a = std::make_shared<InsertArgs>();
-  app->add_option("TARGET", a->target, "Target mesh (lines and/or triangles and quads)")->required();
+  app->add_option("TARGET", a->target, "Target mesh (lines, triangles and quads, or 3D cells)")->required();
   app->add_option("TOOL", a->tool, "Tool mesh: a closed surface, or a volume mesh whose boundary is used")->required();
   app->add_option("-o,--output", a->out, "Output mesh (format by extension), with cell data \"origin\": "
                                          "0 target kept, 1 target modified, 2 tool, 3 filler")
       ->required();
   app->add_option("--report", a->report, "Write a JSON report: counts removed/modified/added per type, timings");
+  app->add_option("--violations", a->violations,
+                  "If the insertion fails, write the pockets the volume front could not fill (their faces, cell "
+                  "data \"pocket\") to this mesh (.vtu, .vtk)");
   app->add_option("--extra-layers", a->extra_layers, "Remove N more layers of target cells around the tool")
       ->check(CLI::Range(0, 1000));
   app->add_option("--room-rounds", a->room_rounds,
@@ -99,6 +122,9 @@ Command add_insert(CLI::App& root) {
                 "The paper's connection alone, for comparison: closest apexes, plain shortest paths, lines to "
                 "the closest node; no next-closest apex, guarded fan, local repair or room round (the self-check "
                 "still decides whether the output is written)");
+  app->add_flag("--no-extraction", a->no_extraction,
+                "Volume targets: leave the terminal nodes where they are instead of moving them onto the offset "
+                "surface S' (a wider gap; for comparison and diagnosis)");
   app->add_flag("--quiet", a->quiet, "No progress messages on stderr");
   app->add_flag("--trust-inputs", a->trust_inputs,
                 "Skip the check of both inputs (valid cells, a conforming tool with a closed, oriented, "
@@ -113,6 +139,8 @@ Command add_insert(CLI::App& root) {
             };
             if (!io::is_supported_extension(io::extension_of(a->out)))
               throw UsageError(fmt::format("{}: unsupported output format", a->out));
+            if (!a->violations.empty() && !io::is_supported_extension(io::extension_of(a->violations)))
+              throw UsageError(fmt::format("{}: unsupported violations format", a->violations));
             const MeshArrays target = io::read_mesh(a->target);
             const MeshArrays tool = io::read_mesh(a->tool);
             const double read_s = elapsed();
@@ -122,6 +150,7 @@ Command add_insert(CLI::App& root) {
             options.threads = a->threads;
             options.trust_inputs = a->trust_inputs;
             options.paper_only = a->paper_only;
+            options.extract = !a->no_extraction;
             options.progress = progress;
             const insert::InsertResult result = insert::insert_mesh(target, tool, options, a->target, a->tool);
             double write_s = 0;
@@ -138,6 +167,11 @@ Command add_insert(CLI::App& root) {
             if (!result.report.ok()) {
               fmt::print(stderr, "nhmd insert: the result breaks a guarantee; {} not written. Evidence:\n", a->out);
               for (const auto& f : result.report.failures) fmt::print(stderr, "  {}\n", f);
+              if (!a->violations.empty()) {
+                io::write_mesh(a->violations, result.violations);
+                fmt::print(stderr, "nhmd insert: the failing pockets ({} faces) are in {}\n",
+                           result.violations.num_cells(), a->violations);
+              }
               return static_cast<int>(ExitCode::check_failed);
             }
             if (!a->quiet && elapsed() >= 1.0) fmt::print(stderr, "nhmd insert: done in {:.1f} s\n", elapsed());

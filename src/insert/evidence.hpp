@@ -26,9 +26,9 @@ class Evidence {
   void close() {
     if (count_ > out_.size()) out_.push_back(fmt::format("... {} violations in all", count_));
   }
-  /// Names a target node where the connection failed (a tool node is ignored).
+  /// Names a target node where the connection failed (a tool node or added point is ignored).
   void blame(WorkNode w) {
-    if (!ctx_.work.is_tool(w)) stuck_.insert(ctx_.work.target_id(w));
+    if (ctx_.work.is_target(w)) stuck_.insert(ctx_.work.target_id(w));
   }
   /// The same for raw work values (a geo::IdSimplex's ids).
   void blame_raw(std::span<const index_t> raw) {

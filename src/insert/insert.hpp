@@ -1,7 +1,9 @@
-// The insertion pipeline (paper section 3) for line and surface targets: the tool's closed
-// surface, the removal of undesired target cells (detect), the connection (connect_lines,
-// connect_surface), the self-check, and the output mesh with cell data "origin"
-// (insert/origin.hpp). Volume targets come with part 2 and are refused (UsageError).
+// The insertion pipeline (paper section 3): the tool's closed surface, the removal of
+// undesired target cells (detect), the connection (line and surface targets: connect_lines,
+// connect_surface; volume targets, paper 3.3: the offset S', the extraction S'' and the
+// two-step front, insert_volume.cpp), the self-check, and the output mesh with cell data
+// "origin" (insert/origin.hpp). Volume targets: the tool must lie inside the target, away from
+// its boundary (part 2); a tool that meets the target's boundary is reported (part 3).
 #pragma once
 #include <array>
 #include <functional>
@@ -18,6 +20,9 @@ struct InsertOptions {
   /// How many times the hole may grow by one local layer around the terminal nodes where the
   /// surface connection found no valid filler (0: the paper's connection only, failures reported).
   int room_rounds = 32;
+  /// Volume targets: move the terminal nodes onto S' (the paper's extraction). Off: S'' is the
+  /// terminal faces where they are (a wider gap; for comparison and diagnosis).
+  bool extract = true;
   unsigned threads = 1;  // for the inside classification and the input check; the output does not depend on it
   /// Skip the input check (check/input_check.hpp) for inputs checked already.
   bool trust_inputs = false;
@@ -44,6 +49,22 @@ struct InsertReport {
   std::size_t target_nodes_inside = 0, target_nodes_boundary = 0;
   std::size_t terminal_nodes = 0, terminal_edges = 0, terminal_faces = 0, non_manifold_nodes = 0;
   std::size_t strip_triangles = 0, path_triangles = 0, apex_not_closest = 0, groups_split = 0, lines_not_to_closest = 0;
+  // Volume targets (paper 3.3): the offset S', the extraction S'', the front.
+  bool volume_target = false;
+  std::size_t offset_halved_nodes = 0, offset_halvings = 0, offset_sharp_repairs = 0;
+  std::size_t moved_nodes = 0, moves_full = 0, moves_shortened = 0, moves_dropped = 0;
+  std::size_t side_triangles = 0, side_quads = 0;
+  std::size_t pockets_primitive = 0, pockets_star = 0, pockets_s3 = 0, added_points = 0;
+  /// Remedies of the front (beyond the paper; none with paper_only): another interior point,
+  /// a split pocket, a side face off the plain shortest path. Room rounds count in room_rounds.
+  std::size_t remedy_point = 0, remedy_split = 0, remedy_side = 0;
+  /// The scaled Jacobian (geo::scaled_jacobian_bound: Gmsh's minJ/maxJ over the whole cell) of
+  /// the filler cells of each type: min and mean (cells: how many; 0 = none of that type).
+  struct Quality {
+    std::size_t cells = 0;
+    double min = 0, mean = 0;
+  };
+  std::array<Quality, 7> filler_quality{};
   std::size_t output_nodes = 0, output_cells = 0;
   /// NHMD builds of the target by this insertion (the insertion context builds it once), and
   /// every NHMD built while it ran after the input check, of any mesh (Nhmd::builds(): the
@@ -61,11 +82,15 @@ struct InsertResult {
   /// target order (isolated and removed target nodes are dropped).
   MeshArrays mesh;
   InsertReport report;
+  /// Where the insertion failed (empty on success): the boundary faces of the pockets the
+  /// volume front could not fill and the offending cells of the self-check, as 2D cells with
+  /// cell data "pocket" (an index per failure); for `nhmd insert --violations`.
+  MeshArrays violations;
 };
 
 /// Inserts `tool` into `target`. Throws InputError (naming the file, the cells and what is
 /// wrong) if an input fails the input check (unless options.trust_inputs) or the tool has no
-/// closed, consistently oriented surface, UsageError for a volume target. A failed self-check
+/// closed, consistently oriented surface. A failed self-check
 /// is not an exception: it is in report.failures (and the mesh is then not a result).
 /// Output cells: the tool's cells in order (origin tool), the kept target cells in order
 /// (origin target_kept), then the filler cells (origin filler). Cell data other than

@@ -1,0 +1,215 @@
+// The pipeline of volume targets (paper 3.3), in the order of the paper: S' (offset.cpp), the
+// removal by S' (detect_volume.cpp), S'' (extract.cpp), the two-step front (front_*.cpp), the
+// self-check (volume_check.cpp), the output (assemble.cpp). A room round (beyond the paper,
+// --room-rounds) grows the hole by one local layer around the nodes of the pockets the front
+// could not fill, then extracts and connects again; the structures of the context are reused.
+// Part 2 handles a tool inside the target, away from its boundary: a removal that reaches the
+// target's boundary (the tool meets it or pokes out, part 3: issue 14) is reported, not written.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+#include <map>
+
+#include "geometry/cell_validity.hpp"
+#include "insert/assemble.hpp"
+#include "insert/context.hpp"
+#include "insert/detect.hpp"
+#include "insert/detect_volume.hpp"
+#include "insert/evidence.hpp"
+#include "insert/extract.hpp"
+#include "insert/front.hpp"
+#include "insert/offset.hpp"
+#include "insert/phases.hpp"
+#include "insert/volume_check.hpp"
+
+namespace nhmd::insert {
+
+namespace {
+
+// Faces of removed 3D cells that no other 3D cell has: where the hole meets the target's own
+// boundary. The first one is named in `first`.
+std::size_t removed_boundary_faces(const InsertionContext& ctx, std::string& first) {
+  const Nhmd& mesh = ctx.target_mesh;
+  std::size_t n = 0;
+  std::vector<FaceId> across;
+  for (index_t c = mesh.cell_begin()[0]; c < mesh.cell_begin()[4]; ++c) {
+    if (!ctx.detection.removed(TargetCell(mesh.input_cell(CellId(c))))) continue;
+    const CellDescriptor& d = descriptor(mesh.type(CellId(c)));
+    for (int lf = 0; lf < d.num_faces; ++lf) {
+      mesh.faces_across({CellId(c), static_cast<std::uint8_t>(lf)}, across);
+      if (!across.empty()) continue;
+      if (n++ == 0) {
+        const LocalNodes fn = mesh.face_nodes({CellId(c), static_cast<std::uint8_t>(lf)});
+        first = fmt::format("a face of removed target cell {}, nodes", mesh.input_cell(CellId(c)));
+        for (int i = 0; i < fn.size; ++i) first += " " + ctx.name(ctx.work.target(fn.nodes[i].value));
+      }
+    }
+  }
+  return n;
+}
+
+// S''' for a tool inside the target: S itself, outward (a closed shell given inward is turned).
+std::vector<FrontFace> tool_side_faces(const InsertionContext& ctx) {
+  const bool inward = signed_volume6(ctx.surface) < 0;
+  std::vector<FrontFace> out;
+  out.reserve(ctx.S.faces().size());
+  for (const PolygonSurface::Face& f : ctx.S.faces()) {
+    FrontFace g{f.size, {}};
+    for (int i = 0; i < f.size; ++i) g.nodes[i] = ctx.work.tool(f.nodes[inward ? f.size - 1 - i : i]);
+    out.push_back(g);
+  }
+  return out;
+}
+
+std::vector<FrontFace> target_side_faces(const InsertionContext& ctx, const Extraction& s2) {
+  std::vector<FrontFace> out;
+  out.reserve(s2.faces.size());
+  for (const TerminalFace& f : s2.faces) {
+    FrontFace g{f.size, {}};
+    for (int i = 0; i < f.size; ++i) g.nodes[i] = ctx.work.target(f.nodes[i]);
+    out.push_back(g);
+  }
+  return out;
+}
+
+MeshArrays violations_mesh(const InsertionContext& ctx, const std::vector<FailedPocket>& pockets) {
+  MeshArrays m;
+  std::vector<std::int64_t> pocket;
+  std::map<index_t, index_t> id;
+  for (std::size_t k = 0; k < pockets.size(); ++k)
+    for (const FrontFace& f : pockets[k].faces) {
+      std::vector<index_t> nodes;
+      for (int i = 0; i < f.size; ++i) {
+        auto [it, fresh] = id.try_emplace(f.nodes[i].value, static_cast<index_t>(m.points.size()));
+        if (fresh) m.points.push_back(ctx.point(f.nodes[i]));
+        nodes.push_back(it->second);
+      }
+      m.add_cell(f.size == 4 ? CellType::quadrilateral : CellType::triangle, nodes);
+      pocket.push_back(static_cast<std::int64_t>(k));
+    }
+  m.cell_data["pocket"] = std::move(pocket);
+  return m;
+}
+
+void quality(const InsertionContext& ctx, const std::vector<FillerCell>& fillers, InsertReport& r) {
+  std::vector<geo::Vec3> p;
+  for (const FillerCell& f : fillers) {
+    if (dimension(f.type) != 3) continue;
+    p.clear();
+    for (int i = 0; i < num_nodes(f.type); ++i) p.push_back(ctx.point(f.nodes[i]));
+    const double q = geo::scaled_jacobian_bound(f.type, p);
+    InsertReport::Quality& s = r.filler_quality[static_cast<int>(f.type)];
+    s.min = s.cells == 0 ? q : std::min(s.min, q);
+    s.mean += q;
+    ++s.cells;
+  }
+  for (auto& s : r.filler_quality)
+    if (s.cells) s.mean /= static_cast<double>(s.cells);
+}
+
+}  // namespace
+
+void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& phases, InsertResult& result) {
+  InsertReport& r = result.report;
+  r.volume_target = true;
+  phases.start("offset");
+  const OffsetSurface offset = make_offset(ctx);
+  r.offset_halved_nodes = offset.halved_nodes;
+  r.offset_halvings = offset.halvings;
+  r.offset_sharp_repairs = offset.sharp_repairs;
+  if (!offset.ok()) {
+    for (const auto& f : offset.failures) r.failures.push_back("offset S': " + f);
+    return;
+  }
+
+  phases.start("detect");
+  detect_undesired_volume(ctx, offset, options.extra_layers, options.threads);
+  const Detection& det = ctx.detection;
+  for (Side s : det.node_side) {
+    r.target_nodes_inside += s == Side::inside;
+    r.target_nodes_boundary += s == Side::boundary;
+  }
+  const std::vector<FrontFace> s3 = tool_side_faces(ctx);
+
+  Extraction s2;
+  VolumeConnection front;
+  std::vector<std::string> self_check;
+  for (int round = 0;; ++round) {
+    const std::string again = round > 0 ? fmt::format(" (room round {})", round) : "";
+    std::string first;
+    if (const std::size_t open = removed_boundary_faces(ctx, first); open > 0) {
+      r.failures.push_back(fmt::format(
+          "the removal reaches the target's boundary ({} faces; first: {}): a tool that meets the target's "
+          "boundary or lies within one cell of it is not supported yet (insertion part 3, issue 14)",
+          open, first));
+      break;
+    }
+    if (det.terminal_faces.empty()) {
+      r.failures.push_back("no target cell was removed around the tool: the tool does not lie inside the target "
+                           "(insertion part 3, issue 14)");
+      break;
+    }
+    phases.start("extract", again.empty() ? "" : "extract" + again);
+    ExtractionOptions eo;
+    eo.move = options.extract;
+    s2 = extract_offset(ctx, offset, eo);
+    if (!s2.ok()) {
+      for (const auto& f : s2.failures) r.failures.push_back("extraction S'': " + f);
+      break;
+    }
+    phases.start("connect volume", again.empty() ? "" : "connect volume" + again);
+    const std::vector<FrontFace> s2_faces = target_side_faces(ctx, s2);
+    front = connect_volume(ctx, s2_faces, s3, options.paper_only);
+    std::vector<index_t> stuck = front.stuck_nodes;
+    self_check.clear();
+    if (front.ok()) {
+      phases.start("self-check", again.empty() ? "" : "self-check" + again);
+      Evidence ev(ctx, self_check);
+      check_volume_connection(ctx, s2_faces, s3, front.cells, s2.modified_cells, ev);
+      ev.close();
+      stuck = ev.stuck();
+    }
+    if ((front.ok() && self_check.empty()) || options.paper_only || round >= options.room_rounds) break;
+    phases.start("make room");
+    if (make_room(ctx, stuck) == 0) break;
+    ++r.room_rounds;
+  }
+
+  r.removed = det.removed_by_type;
+  r.removed_node_inside = det.removed_node_inside;
+  r.removed_touching = det.removed_touching;
+  r.removed_extra = det.removed_extra;
+  r.removed_room = det.removed_room;
+  r.terminal_nodes = det.terminal_nodes.size();
+  r.terminal_faces = det.terminal_faces.size();
+  r.moved_nodes = s2.moved_nodes.size();
+  r.moves_full = s2.moves_full;
+  r.moves_shortened = s2.moves_shortened;
+  r.moves_dropped = s2.moves_dropped;
+  for (TargetCell c : s2.modified_cells) ++r.modified[static_cast<int>(ctx.target.cell_types[c.value])];
+  r.side_triangles = front.side_triangles;
+  r.side_quads = front.side_quads;
+  r.pockets_primitive = front.pockets_primitive;
+  r.pockets_star = front.pockets_star;
+  r.pockets_s3 = front.pockets_s3;
+  r.added_points = ctx.added_points.size();
+  r.remedy_point = front.remedy_point;
+  r.remedy_split = front.remedy_split;
+  r.remedy_side = front.remedy_side;
+  for (const auto& f : front.failures) r.failures.push_back("connect volume: " + f);
+  for (const auto& f : self_check) r.failures.push_back("self-check: " + f);
+  for (const FillerCell& f : front.cells) ++r.added[static_cast<int>(f.type)];
+  quality(ctx, front.cells, r);
+
+  if (!r.ok()) {
+    result.violations = violations_mesh(ctx, front.failed_pockets);
+    return;
+  }
+  phases.start("assemble");
+  result.mesh = assemble_output(ctx, front.cells, s2.modified_cells);
+  r.output_nodes = result.mesh.num_points();
+  r.output_cells = result.mesh.num_cells();
+}
+
+}  // namespace nhmd::insert
