@@ -1,5 +1,6 @@
 // `nhmd insert` end to end: output written with origin data, byte-identical reruns, the JSON
-// report, --quiet, and the documented exit codes (3 volume target, 2 open tool, 1 failed check).
+// report, --quiet, and the documented exit codes (2 open tool, 1 failed check or a volume tool that
+// meets the target's boundary, part 3), and a volume insertion (paper 3.3) with its report.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -64,14 +65,50 @@ TEST(InsertCli, WritesOutputReportAndSameBytesTwice) {
   EXPECT_TRUE(j.at("failures").empty());
 }
 
-TEST(InsertCli, VolumeTargetIsAUsageError) {
+TEST(InsertCli, VolumeToolMeetingTheTargetBoundaryIsReportedNotWritten) {
+  // A 2x2x2 hex box: every cell around the ball touches the box's boundary (part 3, issue 14).
   const Dir d;
   io::write_mesh(d / "vol.vtk", hex_tool({0, 0, 0}, {1, 1, 1}, {2, 2, 2}));
   io::write_mesh(d / "ball.vtk", uv_sphere({0.5, 0.5, 0.5}, 0.2, 4, 6));
-  const CliRun r = run(fmt::format("insert {} {} -o {}", d / "vol.vtk", d / "ball.vtk", d / "o.vtk"), d);
-  EXPECT_EQ(r.code, 3);
-  EXPECT_NE(r.err.find("volume targets"), std::string::npos) << r.err;
+  const CliRun r = run(fmt::format("insert {} {} -o {} --report {}", d / "vol.vtk", d / "ball.vtk", d / "o.vtk",
+                                   d / "r.json"),
+                       d);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("target's boundary"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "o.vtk"));
+  const auto j = nlohmann::json::parse(slurp(d / "r.json"));
+  EXPECT_FALSE(j.at("ok").get<bool>());
+  EXPECT_TRUE(j.at("output").is_null());
+}
+
+TEST(InsertCli, VolumeTargetInsertsWithItsReport) {
+  const Dir d;
+  io::write_mesh(d / "vol.vtk", hex_tool({0, 0, 0}, {1, 1, 1}, {8, 8, 8}));
+  io::write_mesh(d / "ball.vtk", uv_sphere({0.5, 0.5, 0.5}, 0.2, 8, 12));
+  const CliRun r = run(fmt::format("insert {} {} -o {} --report {}", d / "vol.vtk", d / "ball.vtk", d / "o.vtk",
+                                   d / "r.json"),
+                       d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const MeshArrays out = io::read_mesh(d / "o.vtk");
+  const MeshArrays target = io::read_mesh(d / "vol.vtk"), tool = io::read_mesh(d / "ball.vtk");
+  const auto bad = reference_check(target, tool, out);  // the oracles (empty where they are not built)
+  EXPECT_TRUE(bad.empty()) << joined(bad);
+  const auto j = nlohmann::json::parse(slurp(d / "r.json"));
+  EXPECT_TRUE(j.at("ok").get<bool>());
+  EXPECT_GT(j.at("cells").at("removed").at("hexahedron").get<int>(), 0);
+  EXPECT_FALSE(j.at("cells").at("added").empty());
+  const auto& v = j.at("volume");
+  EXPECT_GT(v.at("front").at("side_triangles").get<int>() + v.at("front").at("side_quads").get<int>(), 0);
+  EXPECT_FALSE(v.at("filler_quality").empty());
+  for (const auto& [type, q] : v.at("filler_quality").items()) {
+    EXPECT_GT(q.at("min_scaled_jacobian").get<double>(), 0.0) << type;
+    EXPECT_LE(q.at("min_scaled_jacobian").get<double>(), q.at("mean_scaled_jacobian").get<double>()) << type;
+  }
+  std::size_t modified = 0;
+  for (const auto& [type, n] : j.at("cells").at("modified").items()) modified += n.get<std::size_t>();
+  std::size_t origin1 = 0;
+  for (auto o : out.cell_data.at("origin")) origin1 += o == 1;
+  EXPECT_EQ(modified, origin1);
 }
 
 TEST(InsertCli, OpenToolIsBadInput) {
