@@ -12,10 +12,26 @@ namespace {
 
 using geo::Point3;
 
-// The triangles (or the segment) a target cell is tested with. A quad is covered by both of
-// its triangulations (mesh/cell_type.hpp quad_both_splits: the one exception to the split rule),
-// so a non-planar quad is removed whichever way a reader splits it; a 3D cell is tested through
-// its faces.
+// True if the closed segment or triangle meets any closed tool triangle or, by the warped-quad
+// rule, the other triangulation of a warped tool quad (the region between the two is tool: a
+// cell reaching into it touches one of them): the context's guard triangles.
+bool touches_tool(const InsertionContext& ctx, std::span<const Point3> simplex) {
+  const ToolSurface& s = ctx.surface;
+  bool hit = false;
+  ctx.tool_tree.for_each_overlap(geo::bounding_box(simplex), [&](index_t i) {
+    if (hit) return;
+    const auto& t = ctx.guard[i];
+    const Point3 &a = s.points[t[0]], &b = s.points[t[1]], &c = s.points[t[2]];
+    hit = simplex.size() == 2 ? geo::segment_intersects_triangle(simplex[0], simplex[1], a, b, c)
+                              : geo::triangles_intersect(simplex[0], simplex[1], simplex[2], a, b, c);
+  });
+  return hit;
+}
+
+}  // namespace
+
+// A quad is covered by both of its triangulations: the one exception to the split rule
+// (mesh/cell_type.hpp quad_both_splits).
 void cell_simplices(const MeshArrays& m, index_t c, std::vector<std::array<Point3, 3>>& tris,
                     std::vector<std::array<Point3, 2>>& segs) {
   tris.clear();
@@ -38,24 +54,6 @@ void cell_simplices(const MeshArrays& m, index_t c, std::vector<std::array<Point
   }
 }
 
-// True if the closed segment or triangle meets any closed tool triangle or, by the warped-quad
-// rule, the other triangulation of a warped tool quad (the region between the two is tool: a
-// cell reaching into it touches one of them): the context's guard triangles.
-bool touches_tool(const InsertionContext& ctx, std::span<const Point3> simplex) {
-  const ToolSurface& s = ctx.surface;
-  bool hit = false;
-  ctx.tool_tree.for_each_overlap(geo::bounding_box(simplex), [&](index_t i) {
-    if (hit) return;
-    const auto& t = ctx.guard[i];
-    const Point3 &a = s.points[t[0]], &b = s.points[t[1]], &c = s.points[t[2]];
-    hit = simplex.size() == 2 ? geo::segment_intersects_triangle(simplex[0], simplex[1], a, b, c)
-                              : geo::triangles_intersect(simplex[0], simplex[1], simplex[2], a, b, c);
-  });
-  return hit;
-}
-
-// Counts the removed cells by reason and type, and marks the terminal nodes, edges and faces
-// of the current removal (replacing any earlier marks).
 void mark_terminals(const MeshArrays& target, const Nhmd& mesh, Detection& d) {
   const index_t nc = static_cast<index_t>(target.num_cells());
   d.removed_by_type = {};
@@ -128,8 +126,6 @@ void mark_terminals(const MeshArrays& target, const Nhmd& mesh, Detection& d) {
   }
   for (const auto& [key, f] : faces) d.terminal_faces.push_back(f);
 }
-
-}  // namespace
 
 void detect_undesired(InsertionContext& ctx, int extra_layers, unsigned threads) {
   const MeshArrays& target = ctx.target;

@@ -10,9 +10,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "geometry/vec3.hpp"
 #include "insert/ids.hpp"
 #include "insert/inside.hpp"
 #include "mesh/index.hpp"
+#include "mesh/mesh_arrays.hpp"
+
+namespace nhmd {
+class Nhmd;
+}
 
 namespace nhmd::insert {
 
@@ -61,5 +67,17 @@ void detect_undesired(InsertionContext& ctx, int extra_layers, unsigned threads 
 /// at those terminal nodes: the hole grows by one local layer there, and the new terminal nodes
 /// lie further from the tool. Returns how many cells were removed (0: nothing changed).
 std::size_t make_room(InsertionContext& ctx, const std::vector<index_t>& nodes);
+
+// --- shared with the removal for volume targets (detect_volume.cpp) ---
+
+/// The triangles (or the segment) target cell c is tested with at m.points: a line's segment,
+/// a 2D cell's triangles, a 3D cell's face triangles, every quad by both of its triangulations
+/// (quad_both_splits, so a warped quad is covered whichever way a reader splits it). Clears both.
+void cell_simplices(const MeshArrays& m, index_t c, std::vector<std::array<geo::Point3, 3>>& tris,
+                    std::vector<std::array<geo::Point3, 2>>& segs);
+
+/// Counts d's removed cells by reason and type and marks the terminal nodes, edges and faces of
+/// d's removal (replacing earlier marks), as detect_undesired and make_room do.
+void mark_terminals(const MeshArrays& target, const Nhmd& mesh, Detection& d);
 
 }  // namespace nhmd::insert
