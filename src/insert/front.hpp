@@ -42,7 +42,7 @@ struct FrontFace {
 
 /// A cell the front made: nodes in nhmd's order (mesh/cell_type.hpp), positive orientation.
 struct FillerCell {
-  CellType type = CellType::tetra;
+  CellType type = CellType::tetrahedron;
   std::array<WorkNode, 8> nodes{};
 };
 

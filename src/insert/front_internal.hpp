@@ -1,0 +1,75 @@
+// The working state of the volume front (front.hpp), shared by its steps: front_sides.cpp
+// (step 1, the side faces) and front_pockets.cpp (steps 2 and 3, the pockets). Internal to
+// src/insert.
+#pragma once
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "insert/context.hpp"
+#include "insert/filler_guard.hpp"
+#include "insert/front.hpp"
+#include "insert/polygon_surface.hpp"
+
+namespace nhmd::insert::detail {
+
+/// S''' as a polygon surface of its own (local node ids), for closest nodes and shortest paths;
+/// general over the given faces (part 3's cut S''' fits).
+struct S3Surface {
+  PolygonSurface surface;
+  std::vector<WorkNode> work;           // local id -> work node
+  std::map<WorkNode, index_t> local;    // work node -> local id
+  /// Per directed S''' edge (local ids, as in its face), the S''' face that has it.
+  std::map<std::pair<index_t, index_t>, std::size_t> face_of_edge;
+};
+
+/// The side faces of one S'' edge (step 1), oriented for the pocket of the S'' face in which
+/// the edge runs from p to q: (p, q, m(q), m(p)) for a quad, a fan otherwise.
+struct SideFaces {
+  WorkNode p, q;
+  std::vector<index_t> path;      // local S''' ids from m(p) to m(q)
+  std::vector<FrontFace> faces;
+  bool ok = true;                 // every face passed the guard
+};
+
+class FrontBuilder {
+ public:
+  FrontBuilder(InsertionContext& ctx, const std::vector<FrontFace>& s2, const std::vector<FrontFace>& s3,
+               bool paper_only, VolumeConnection& out);
+  void run();
+
+ private:
+  // Step 1 (front_sides.cpp).
+  void map_nodes();
+  void make_sides();
+  [[nodiscard]] std::vector<FrontFace> fan(WorkNode p, WorkNode q, const std::vector<index_t>& path,
+                                           std::size_t split) const;
+  [[nodiscard]] bool try_sides(SideFaces& s, const std::vector<FrontFace>& faces);
+  /// The side faces of S'' edge p -> q, oriented for the face in which it runs p -> q, and the
+  /// S''' walk m(p) .. m(q) (local ids).
+  [[nodiscard]] std::pair<std::vector<FrontFace>, std::vector<index_t>> side(WorkNode p, WorkNode q) const;
+  // Steps 2 and 3 (front_pockets.cpp).
+  void fill_s2_pockets();
+  void fill_s3_pockets();
+  /// Fills a closed pocket (faces outward); "" on success, else why not.
+  [[nodiscard]] std::string fill(const std::vector<FrontFace>& pocket, bool& star);
+  [[nodiscard]] bool accept_all(const std::vector<FillerCell>& cells);
+  void fail(const FrontFace& where, const std::vector<FrontFace>& pocket, const std::string& why);
+  [[nodiscard]] std::string describe(const FrontFace& f) const;
+
+  InsertionContext& ctx_;
+  const std::vector<FrontFace>& s2_;
+  const std::vector<FrontFace>& s3_;
+  bool paper_only_;
+  VolumeConnection& out_;
+  FillerGuard guard_;
+  S3Surface s3s_;
+  std::map<WorkNode, index_t> m_;  // S'' node -> closest S''' node (local id)
+  std::map<std::pair<WorkNode, WorkNode>, SideFaces> sides_;  // key (min, max)
+  std::vector<char> s3_claimed_;   // per S''' face: in a pocket of step 2
+  std::vector<FillerGuard::Handle> cells_;  // accepted 3D cells, in order
+};
+
+}  // namespace nhmd::insert::detail

@@ -1,0 +1,285 @@
+// Steps 2 and 3 of the volume front (front.hpp, paper 3.3). Step 2: per S'' face, its pocket:
+// the face (reversed, outward from the pocket), the side faces of its edges, and the S'''
+// faces its walk m(p) .. m(q) .. encloses (the region on the inner side of the walk, found by
+// a flood fill that crosses no walk edge; a walk edge used both ways encloses nothing). A
+// closed 2-manifold pocket is one cell when its faces form one (pocket_cells.hpp), else a
+// star from an added point of its kernel (kernel.hpp). Step 3: what is still unfilled,
+// bounded by S''' faces no pocket took and faces made before, filled the same way.
+// Beyond the paper (remedy_point, off with paper_only): other star points than the first.
+#include <algorithm>
+#include <deque>
+
+#include <fmt/format.h>
+
+#include "insert/front_internal.hpp"
+#include "insert/kernel.hpp"
+#include "insert/pocket_cells.hpp"
+
+namespace nhmd::insert {
+
+namespace detail {
+
+namespace {
+
+std::array<WorkNode, 4> key_of(const FrontFace& f) {
+  std::array<WorkNode, 4> k = f.nodes;
+  if (f.size == 3) k[3] = WorkNode{};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+}  // namespace
+
+std::string FrontBuilder::describe(const FrontFace& f) const {
+  std::string s;
+  for (int i = 0; i < f.size; ++i) s += (i ? ", " : "") + ctx_.name(f.nodes[i]);
+  return s;
+}
+
+void FrontBuilder::fail(const FrontFace& where, const std::vector<FrontFace>& pocket, const std::string& why) {
+  out_.failures.push_back(fmt::format("pocket over the face ({}): {}", describe(where), why));
+  out_.failed_pockets.push_back({pocket, why});
+  for (int i = 0; i < where.size; ++i)
+    if (ctx_.work.is_target(where.nodes[i])) out_.stuck_nodes.push_back(ctx_.work.target_id(where.nodes[i]));
+}
+
+bool FrontBuilder::accept_all(const std::vector<FillerCell>& cells) {
+  std::vector<FillerGuard::Handle> made;
+  for (const FillerCell& c : cells) {
+    const std::span<const WorkNode> n(c.nodes.data(), static_cast<std::size_t>(num_nodes(c.type)));
+    if (!guard_.valid(c.type, n)) {
+      for (FillerGuard::Handle h : made) guard_.set_active(h, false);
+      return false;
+    }
+    made.push_back(guard_.accept(c.type, n));
+  }
+  cells_.insert(cells_.end(), made.begin(), made.end());
+  return true;
+}
+
+std::string FrontBuilder::fill(const std::vector<FrontFace>& pocket, bool& star) {
+  star = false;
+  if (const auto cell = primitive_cell(pocket)) {
+    if (accept_all({*cell})) return "";
+  }
+  // The star: candidate points, the kernel's centre first.
+  std::vector<std::array<geo::Point3, 3>> tris;
+  geo::Point3 centroid{0, 0, 0};
+  std::size_t count = 0;
+  for (const FrontFace& f : pocket) {
+    for (int i = 0; i < f.size; ++i) centroid = geo::add(centroid, ctx_.point(f.nodes[i]));
+    count += f.size;
+    const auto p = [&](int i) { return ctx_.point(f.nodes[i]); };
+    tris.push_back({p(0), p(1), p(2)});
+    if (f.size == 4) {  // both triangulations: the kernel of a pyramid's base must see both
+      tris.push_back({p(0), p(2), p(3)});
+      tris.push_back({p(1), p(2), p(3)});
+      tris.push_back({p(1), p(3), p(0)});
+    }
+  }
+  centroid = geo::scale(centroid, 1.0 / static_cast<double>(count));
+  const KernelPoint k = kernel_point(tris);
+  std::vector<geo::Point3> candidates = {k.point};
+  if (!paper_only_) {
+    candidates.push_back(centroid);
+    candidates.push_back(geo::midpoint(k.point, centroid));
+    for (const double t : {0.25, 0.75}) candidates.push_back(geo::add(geo::scale(k.point, 1 - t), geo::scale(centroid, t)));
+  }
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (i == 1) {
+      // Beyond the paper (a remedy_point): the star from a node of the pocket, no point added.
+      std::vector<WorkNode> nodes;
+      for (const FrontFace& f : pocket) nodes.insert(nodes.end(), f.nodes.begin(), f.nodes.begin() + f.size);
+      std::sort(nodes.begin(), nodes.end());
+      nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+      for (WorkNode v : nodes) {
+        const auto cells = node_star_cells(pocket, v);
+        if (!cells.empty() && accept_all(cells)) {
+          ++out_.remedy_point;
+          return "";
+        }
+      }
+    }
+    ctx_.added_points.push_back(candidates[i]);
+    const WorkNode apex = ctx_.work.added(static_cast<index_t>(ctx_.added_points.size() - 1));
+    if (accept_all(star_cells(pocket, apex))) {
+      star = true;
+      out_.remedy_point += i > 0;
+      return "";
+    }
+    ctx_.added_points.pop_back();
+  }
+  return fmt::format("no valid cell, and no valid star from {} point(s) (kernel depth {:.3g})", candidates.size(),
+                     k.depth);
+}
+
+void FrontBuilder::fill_s2_pockets() {
+  for (const FrontFace& F : s2_) {
+    std::vector<FrontFace> pocket = {reversed(F)};
+    std::map<std::pair<index_t, index_t>, int> walk;  // directed S''' edges, opposite pairs cancelled
+    bool sides_ok = true;
+    for (int i = 0; i < F.size; ++i) {
+      const WorkNode p = F.nodes[i], q = F.nodes[(i + 1) % F.size];
+      sides_ok = sides_ok && sides_.at(std::minmax(p, q)).ok;
+      auto [faces, path] = side(p, q);
+      pocket.insert(pocket.end(), faces.begin(), faces.end());
+      for (std::size_t j = 0; j + 1 < path.size(); ++j) {
+        auto back = walk.find({path[j + 1], path[j]});
+        if (back != walk.end() && back->second > 0) {
+          if (--back->second == 0) walk.erase(back);
+        } else {
+          ++walk[{path[j], path[j + 1]}];
+        }
+      }
+    }
+    if (!sides_ok) {
+      fail(F, pocket, "a side face of its edges crosses a kept cell, the tool or another filler");
+      continue;
+    }
+    // The enclosed S''' faces: across each walk edge a -> b, the face with b -> a, and what a
+    // flood fill reaches from there without crossing a walk edge.
+    std::vector<std::size_t> region;
+    std::set<std::size_t> in_region;
+    std::deque<std::size_t> todo;
+    std::string why;
+    for (const auto& [e, n] : walk) {
+      if (n != 1) why = "its walk on S''' runs along one edge twice";
+      auto it = s3s_.face_of_edge.find({e.second, e.first});
+      if (it == s3s_.face_of_edge.end()) {
+        why = "its walk on S''' runs along a border of S'''";
+        continue;
+      }
+      if (in_region.insert(it->second).second) todo.push_back(it->second);
+    }
+    auto walk_edge = [&](index_t a, index_t b) { return walk.count({a, b}) || walk.count({b, a}); };
+    while (why.empty() && !todo.empty()) {
+      const std::size_t k = todo.front();
+      todo.pop_front();
+      region.push_back(k);
+      if (s3_claimed_[k]) why = "an S''' face it encloses is in another pocket";
+      const FrontFace& f = s3_[k];
+      for (int i = 0; i < f.size; ++i) {
+        const index_t a = s3s_.local.at(f.nodes[i]), b = s3s_.local.at(f.nodes[(i + 1) % f.size]);
+        if (walk.count({a, b})) why = "its walk on S''' does not bound a region on its inner side";
+        if (walk_edge(a, b)) continue;
+        auto it = s3s_.face_of_edge.find({b, a});
+        if (it != s3s_.face_of_edge.end() && in_region.insert(it->second).second) todo.push_back(it->second);
+      }
+    }
+    std::sort(region.begin(), region.end());
+    for (std::size_t k : region) pocket.push_back(reversed(s3_[k]));
+    cancel_opposite(pocket);
+    if (why.empty()) why = closed_manifold(pocket);
+    if (!why.empty()) {
+      fail(F, pocket, why.rfind("edge", 0) == 0 ? "not closed: " + why : why);
+      continue;
+    }
+    bool star = false;
+    why = fill(pocket, star);
+    if (!why.empty()) {
+      fail(F, pocket, why);
+      continue;
+    }
+    for (std::size_t k : region) s3_claimed_[k] = 1;
+    (star ? out_.pockets_star : out_.pockets_primitive) += 1;
+  }
+}
+
+void FrontBuilder::fill_s3_pockets() {
+  // What bounds the unfilled rest: every face of the cells made, the S'' faces and the S'''
+  // faces, as oriented faces (into the gap for S'' and S'''); a face whose node set appears
+  // once is unmatched. The void lies on its other side (reversed: outward from the void).
+  std::map<std::array<WorkNode, 4>, std::vector<FrontFace>> by_key;
+  std::set<std::array<WorkNode, 4>> s2_keys;
+  for (const FrontFace& f : s2_) {
+    by_key[key_of(f)].push_back(f);
+    s2_keys.insert(key_of(f));
+  }
+  for (const FrontFace& f : s3_) by_key[key_of(f)].push_back(f);
+  for (FillerGuard::Handle h : cells_) {
+    if (!guard_.active(h)) continue;
+    const CellDescriptor& d = descriptor(guard_.type(h));
+    const auto n = guard_.nodes(h);
+    for (int f = 0; f < d.num_faces; ++f) {
+      FrontFace ff;
+      ff.size = d.faces[f].size;
+      for (int i = 0; i < ff.size; ++i) ff.nodes[i] = n[d.faces[f].nodes[i]];
+      by_key[key_of(ff)].push_back(ff);
+    }
+  }
+  std::vector<FrontFace> open;
+  for (const auto& [key, faces] : by_key)
+    if (faces.size() == 1 && !s2_keys.count(key)) open.push_back(reversed(faces[0]));
+  // Components by shared edges.
+  std::map<std::pair<WorkNode, WorkNode>, std::vector<std::size_t>> at_edge;
+  for (std::size_t k = 0; k < open.size(); ++k)
+    for (int i = 0; i < open[k].size; ++i)
+      at_edge[std::minmax(open[k].nodes[i], open[k].nodes[(i + 1) % open[k].size])].push_back(k);
+  std::vector<char> seen(open.size(), 0);
+  std::set<std::array<WorkNode, 4>> s3_keys;
+  for (const FrontFace& f : s3_) s3_keys.insert(key_of(f));
+  for (std::size_t start = 0; start < open.size(); ++start) {
+    if (seen[start]) continue;
+    std::vector<FrontFace> pocket;
+    std::deque<std::size_t> todo = {start};
+    seen[start] = 1;
+    bool touches_failed = false;
+    while (!todo.empty()) {
+      const std::size_t k = todo.front();
+      todo.pop_front();
+      pocket.push_back(open[k]);
+      for (int i = 0; i < open[k].size; ++i)
+        for (std::size_t j : at_edge[std::minmax(open[k].nodes[i], open[k].nodes[(i + 1) % open[k].size])])
+          if (!seen[j]) {
+            seen[j] = 1;
+            todo.push_back(j);
+          }
+    }
+    FrontFace where = pocket.front();
+    for (const FrontFace& f : pocket)
+      if (s3_keys.count(key_of(f))) where = f;
+    // A void next to a pocket of step 2 that failed is that pocket's (reported there).
+    for (const FailedPocket& fp : out_.failed_pockets)
+      for (const FrontFace& f : fp.faces)
+        for (const FrontFace& g : pocket) touches_failed = touches_failed || key_of(f) == key_of(g);
+    if (touches_failed) continue;
+    cancel_opposite(pocket);
+    std::string why = closed_manifold(pocket);
+    bool star = false;
+    if (why.empty()) why = fill(pocket, star);
+    if (!why.empty()) {
+      fail(where, pocket, "(a pocket over S''' faces) " + why);
+      continue;
+    }
+    ++out_.pockets_s3;
+  }
+}
+
+void FrontBuilder::run() {
+  map_nodes();
+  make_sides();
+  fill_s2_pockets();
+  fill_s3_pockets();
+  for (FillerGuard::Handle h : cells_)
+    if (guard_.active(h)) {
+      FillerCell c;
+      c.type = guard_.type(h);
+      const auto n = guard_.nodes(h);
+      std::copy(n.begin(), n.end(), c.nodes.begin());
+      out_.cells.push_back(c);
+    }
+  std::sort(out_.stuck_nodes.begin(), out_.stuck_nodes.end());
+  out_.stuck_nodes.erase(std::unique(out_.stuck_nodes.begin(), out_.stuck_nodes.end()), out_.stuck_nodes.end());
+}
+
+}  // namespace detail
+
+VolumeConnection connect_volume(InsertionContext& ctx, const std::vector<FrontFace>& s2,
+                                const std::vector<FrontFace>& s3, bool paper_only) {
+  ctx.added_points.clear();
+  VolumeConnection out;
+  detail::FrontBuilder(ctx, s2, s3, paper_only, out).run();
+  return out;
+}
+
+}  // namespace nhmd::insert

@@ -1,0 +1,164 @@
+// Step 1 of the volume front (front.hpp, paper 3.3): S''' as a surface of its own, each S''
+// node mapped to its closest S''' node, and each S'' edge (p, q) joined to the shortest S'''
+// path m(p) .. m(q) by a triangle (one node), a quad (one edge) or a fan of triangles. Each
+// side face passes the filler guard as it is made. Beyond the paper (remedy_side, off with
+// paper_only): where the fan's plain split gives a face the guard refuses, the other splits.
+#include <algorithm>
+#include <cmath>
+
+#include "insert/front_internal.hpp"
+#include "insert/pocket_cells.hpp"
+
+namespace nhmd::insert::detail {
+
+FrontBuilder::FrontBuilder(InsertionContext& ctx, const std::vector<FrontFace>& s2, const std::vector<FrontFace>& s3,
+                           bool paper_only, VolumeConnection& out)
+    : ctx_(ctx), s2_(s2), s3_(s3), paper_only_(paper_only), out_(out), guard_(ctx) {
+  for (const FrontFace& f : s3_)
+    for (int i = 0; i < f.size; ++i) s3s_.local.emplace(f.nodes[i], 0);
+  index_t next = 0;
+  for (auto& [w, id] : s3s_.local) {  // ascending work node: deterministic
+    id = next++;
+    s3s_.work.push_back(w);
+  }
+  std::vector<geo::Point3> points;
+  for (WorkNode w : s3s_.work) points.push_back(ctx_.point(w));
+  std::vector<PolygonSurface::Face> faces;
+  for (std::size_t k = 0; k < s3_.size(); ++k) {
+    const FrontFace& f = s3_[k];
+    PolygonSurface::Face pf;
+    pf.size = f.size;
+    for (int i = 0; i < f.size; ++i) pf.nodes[i] = s3s_.local.at(f.nodes[i]);
+    for (int i = 0; i < f.size; ++i) s3s_.face_of_edge[{pf.nodes[i], pf.nodes[(i + 1) % f.size]}] = k;
+    faces.push_back(pf);
+  }
+  s3s_.surface = PolygonSurface(std::move(points), std::move(faces));
+  for (const FrontFace& f : s2_) guard_.add_kept_face(std::span<const WorkNode>(f.nodes.data(), f.size));
+  s3_claimed_.assign(s3_.size(), 0);
+}
+
+void FrontBuilder::map_nodes() {
+  for (const FrontFace& f : s2_)
+    for (int i = 0; i < f.size; ++i)
+      if (!m_.count(f.nodes[i])) m_[f.nodes[i]] = s3s_.surface.closest_node(ctx_.point(f.nodes[i]));
+}
+
+// The polygon p, q, n_L, .., n_0 as triangles: n_0 .. n_split on p, n_split .. n_L on q, and
+// (p, q, n_split) between them.
+std::vector<FrontFace> FrontBuilder::fan(WorkNode p, WorkNode q, const std::vector<index_t>& path,
+                                         std::size_t split) const {
+  std::vector<FrontFace> faces;
+  auto tri = [&](WorkNode a, WorkNode b, WorkNode c) {
+    FrontFace f;
+    f.size = 3;
+    f.nodes = {a, b, c, WorkNode{}};
+    faces.push_back(f);
+  };
+  const auto n = [&](std::size_t i) { return s3s_.work[path[i]]; };
+  tri(p, q, n(split));
+  for (std::size_t i = split; i + 1 < path.size(); ++i) tri(q, n(i + 1), n(i));
+  for (std::size_t i = 0; i < split; ++i) tri(p, n(i + 1), n(i));
+  return faces;
+}
+
+bool FrontBuilder::try_sides(SideFaces& s, const std::vector<FrontFace>& faces) {
+  for (const FrontFace& f : faces) {
+    const CellType t = f.size == 3 ? CellType::triangle : CellType::quadrilateral;
+    if (!guard_.valid(t, std::span<const WorkNode>(f.nodes.data(), f.size))) return false;
+  }
+  for (const FrontFace& f : faces)
+    (void)guard_.accept(f.size == 3 ? CellType::triangle : CellType::quadrilateral,
+                        std::span<const WorkNode>(f.nodes.data(), f.size));
+  s.faces = faces;
+  return true;
+}
+
+void FrontBuilder::make_sides() {
+  // The shortest paths first, each edge once (as it runs in the first face that has it).
+  for (const FrontFace& f : s2_)
+    for (int i = 0; i < f.size; ++i) {
+      const WorkNode p = f.nodes[i], q = f.nodes[(i + 1) % f.size];
+      const auto key = std::minmax(p, q);
+      if (sides_.count(key)) continue;
+      SideFaces s;
+      s.p = p;
+      s.q = q;
+      s.path = s3s_.surface.shortest_path(m_.at(p), m_.at(q));
+      s.ok = !s.path.empty();
+      sides_.emplace(key, s);
+    }
+  // At an S'' node p between edges r -> p and p -> q of one face, a walk that comes into m(p)
+  // from y and goes back to y leaves m(p) with two faces of the pocket only (the side faces on
+  // the S''' edge y-m(p), one each way) when either is a quad: no cell can fill that pocket.
+  // Beyond the paper (remedy_side): such a quad becomes two triangles.
+  std::set<std::pair<WorkNode, WorkNode>> split_quads;
+  auto path_of = [&](WorkNode p, WorkNode q) {
+    const SideFaces& s = sides_.at(std::minmax(p, q));
+    std::vector<index_t> path = s.path;
+    if (s.p != p) std::reverse(path.begin(), path.end());
+    return path;
+  };
+  if (!paper_only_)
+    for (const FrontFace& f : s2_)
+      for (int i = 0; i < f.size; ++i) {
+        const WorkNode r = f.nodes[(i + f.size - 1) % f.size], p = f.nodes[i], q = f.nodes[(i + 1) % f.size];
+        const auto in = path_of(r, p), out = path_of(p, q);
+        if (in.size() < 2 || out.size() < 2 || in[in.size() - 2] != out[1]) continue;
+        if (in.size() == 2) split_quads.insert(std::minmax(r, p));
+        if (out.size() == 2) split_quads.insert(std::minmax(p, q));
+      }
+  for (auto& [key, s] : sides_) {
+    if (!s.ok) continue;
+    const WorkNode p = s.p, q = s.q;
+    const std::size_t L = s.path.size() - 1;
+    const bool split_quad = split_quads.count(key) > 0;
+    if (L == 0 || (L == 1 && !split_quad)) {
+      FrontFace one;
+      if (L == 0) {
+        one.size = 3;
+        one.nodes = {p, q, s3s_.work[s.path[0]], WorkNode{}};
+      } else {
+        one.size = 4;
+        one.nodes = {p, q, s3s_.work[s.path[1]], s3s_.work[s.path[0]]};
+      }
+      s.ok = try_sides(s, {one});
+      if (!s.ok) s.faces = {one};
+    } else {
+      out_.remedy_side += split_quad;
+      // Each inner path node to the nearer of p and q (a split quad: its diagonal from the
+      // S''' node nearer to the other S'' node's end).
+      const geo::Point3 &pp = ctx_.point(p), &pq = ctx_.point(q);
+      std::size_t split = 0;
+      if (L == 1) {
+        const geo::Point3 &a = ctx_.point(s3s_.work[s.path[0]]), &b = ctx_.point(s3s_.work[s.path[1]]);
+        split = geo::distance2(pp, b) < geo::distance2(pq, a) ? 1 : 0;
+      }
+      for (std::size_t k = 1; k < L; ++k) {
+        const geo::Point3& a = ctx_.point(s3s_.work[s.path[k]]);
+        split += geo::distance2(a, pp) < geo::distance2(a, pq);
+      }
+      s.ok = try_sides(s, fan(p, q, s.path, split));
+      if (!s.ok && !paper_only_) {
+        // Remedy: the other splits, nearest to the plain one first.
+        for (std::size_t d = 1; !s.ok && d <= L; ++d)
+          for (const std::size_t k : {split + d, split - d})
+            if (!s.ok && k <= L && try_sides(s, fan(p, q, s.path, k))) {
+              s.ok = true;
+              ++out_.remedy_side;
+            }
+      }
+      if (!s.ok) s.faces = fan(p, q, s.path, split);
+    }
+    for (const FrontFace& sf : s.faces) (sf.size == 3 ? out_.side_triangles : out_.side_quads) += 1;
+  }
+}
+
+std::pair<std::vector<FrontFace>, std::vector<index_t>> FrontBuilder::side(WorkNode p, WorkNode q) const {
+  const SideFaces& s = sides_.at(std::minmax(p, q));
+  if (s.p == p) return {s.faces, s.path};
+  std::vector<FrontFace> faces;
+  for (const FrontFace& f : s.faces) faces.push_back(reversed(f));
+  return {faces, std::vector<index_t>(s.path.rbegin(), s.path.rend())};
+}
+
+}  // namespace nhmd::insert::detail
