@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "check/corner_tets.hpp"
+#include "geometry/cell_star.hpp"
 #include "geometry/cell_validity.hpp"
 #include "geometry/intersect.hpp"
 
@@ -12,40 +13,17 @@ namespace nhmd::check {
 
 namespace {
 
-// A cell is, by the overlap oracle's rule (reference/overlap.hpp, restated), the cone of its
-// faces (quads split on the diagonal through the smallest node id) from the centroid of its
-// nodes (summed in node order, then divided). Every cone tet must be positive: an inverted
-// one is a face seen from behind, and that cone pokes out of the cell into what lies there.
+// A cell is, by the overlap oracle's rule (reference/overlap.hpp), the cone of its faces from
+// the centroid of its nodes (geometry/cell_star.hpp). Every cone tet must be positive or flat:
+// an inverted one is a face seen from behind, and that cone pokes out of the cell.
 void check_star_shaped(CellType t, std::span<const index_t> nodes, std::span<const geo::Vec3> p, index_t id,
                        InputCheck& out) {
-  if (t == CellType::tetrahedron) return;  // the cone is the tet itself
-  double g[3] = {0, 0, 0};
-  for (const auto& q : p)
-    for (int k = 0; k < 3; ++k) g[k] += q[k];
-  for (double& x : g) x /= static_cast<double>(p.size());
-  const geo::Point3 apex{g[0], g[1], g[2]};
-  const auto& d = descriptor(t);
-  for (int f = 0; f < d.num_faces; ++f) {
-    const auto& lf = d.faces[f];
-    auto inverted = [&](int a, int b, int c) { return geo::orient3d(p[a], p[b], p[c], apex) > 0; };
-    bool bad = false;
-    if (lf.size == 3) {
-      bad = inverted(lf.nodes[0], lf.nodes[1], lf.nodes[2]);
-    } else {
-      int k = 0;
-      for (int i = 1; i < 4; ++i)
-        if (nodes[lf.nodes[i]] < nodes[lf.nodes[k]]) k = i;
-      const int a = lf.nodes[k], b = lf.nodes[(k + 1) % 4], c = lf.nodes[(k + 2) % 4], e = lf.nodes[(k + 3) % 4];
-      bad = inverted(a, b, c) || inverted(a, c, e);
-    }
-    if (bad) {
-      out.add({ProblemKind::cell_not_star_shaped, {id},
-               fmt::format("{}: its centroid sees local face {} from behind (an inverted cone tet): the cell "
-                           "reaches beyond that face",
-                           name(t), f)});
-      return;
-    }
-  }
+  const int f = geo::face_seen_from_behind(t, nodes, p, /*strict=*/false);
+  if (f < 0) return;
+  out.add({ProblemKind::cell_not_star_shaped, {id},
+           fmt::format("{}: its centroid sees local face {} from behind (an inverted cone tet): the cell "
+                       "reaches beyond that face",
+                       name(t), f)});
 }
 
 }  // namespace

@@ -84,7 +84,8 @@ nlohmann::json report_json(const InsertArgs& a, const insert::InsertReport& r, d
                               {"pockets_one_cell", r.pockets_primitive}, {"pockets_from_added_point", r.pockets_star},
                               {"pockets_over_tool_faces", r.pockets_s3}, {"added_points", r.added_points}}},
                    {"remedies", {{"other_interior_point", r.remedy_point}, {"split_pocket", r.remedy_split},
-                                 {"side_off_shortest_path", r.remedy_side}, {"room_rounds", r.room_rounds},
+                                 {"side_off_shortest_path", r.remedy_side},
+                                 {"move_less_rounds", r.remedy_move_less}, {"room_rounds", r.room_rounds},
                                  {"cells_removed_for_room", r.removed_room}}},
                    {"filler_quality", q}};
   }

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "geometry/box_tree.hpp"
+#include "geometry/cell_star.hpp"
 #include "geometry/cell_validity.hpp"
 #include "geometry/intersect.hpp"
 #include "geometry/overlap.hpp"
@@ -109,33 +110,6 @@ int face_triangles(const TerminalFace& f, bool both, std::array<std::array<index
   return 2;
 }
 
-// The overlap oracle's view of a hex, prism or pyramid (reference/overlap.hpp; the input check's
-// cell_not_star_shaped, src/check/cell_checks.cpp): the cone of its faces (quads split on the
-// diagonal through the smallest node id) from the centroid of its nodes (summed in node order,
-// then divided). True if every cone tet is strictly positive, so that the cone stays inside the
-// cell's faces; a tet is its own cone.
-bool star_shaped(CellType t, std::span<const index_t> nodes, std::span<const Vec3> p) {
-  if (t == CellType::tetrahedron) return true;
-  double g[3] = {0, 0, 0};
-  for (const auto& q : p)
-    for (int k = 0; k < 3; ++k) g[k] += q[k];
-  for (double& x : g) x /= static_cast<double>(p.size());
-  const Point3 apex{g[0], g[1], g[2]};
-  const CellDescriptor& d = descriptor(t);
-  for (int f = 0; f < d.num_faces; ++f) {
-    const LocalFace& lf = d.faces[f];
-    auto positive = [&](int a, int b, int c) { return geo::orient3d(p[a], p[b], p[c], apex) < 0; };
-    if (lf.size == 3) {
-      if (!positive(lf.nodes[0], lf.nodes[1], lf.nodes[2])) return false;
-      continue;
-    }
-    const std::array<index_t, 4> ids{nodes[lf.nodes[0]], nodes[lf.nodes[1]], nodes[lf.nodes[2]], nodes[lf.nodes[3]]};
-    for (const auto& tri : quad_split(std::span<const index_t, 4>(ids)))
-      if (!positive(lf.nodes[tri[0]], lf.nodes[tri[1]], lf.nodes[tri[2]])) return false;
-  }
-  return true;
-}
-
 class Checker {
  public:
   Checker(InsertionContext& ctx, const std::vector<TerminalFace>& faces, const SecondSurface& s2,
@@ -159,7 +133,7 @@ class Checker {
       if (dim == 3) {
         if (geo::whole_cell_validity(type, corners_) != geo::CellValidity::valid)
           return fmt::format("kept cell {} ({}) at target node {} is not valid over its whole extent", c, nhmd::name(type), v);
-        if (!star_shaped(type, nodes, corners_))
+        if (geo::face_seen_from_behind(type, nodes, corners_, /*strict=*/true) >= 0)
           return fmt::format("kept cell {} ({}) at target node {} is not star-shaped from its centroid", c, nhmd::name(type), v);
       } else if (dim == 2) {
         const std::size_t k = corners_.size();
@@ -273,6 +247,9 @@ Extraction extract_offset(InsertionContext& ctx, const OffsetSurface& offset, co
         best = std::min(best, *h);
     });
     if (std::isfinite(best)) reach[k] = best;
+    // A remedy (beyond the paper, insert_volume.cpp): a node near a pocket the front could not
+    // fill moves only part of the way (0: it stays).
+    if (!options.move_scale.empty()) reach[k] *= options.move_scale[v];
   }
 
   // The faces' swept boxes: every position a node can take lies on [p, p + reach * dir].

@@ -29,6 +29,9 @@ struct ExtractionOptions {
   double max_ray = 3.0;      // bound of a move, in shortest terminal-face sides at the node
   int max_shortenings = 4;   // halvings of a move before it is dropped
   bool move = true;          // false: S'' is the terminal faces where they are (no extraction)
+  /// Per target node (empty: 1 for all), the share of its move it may make: the pipeline's
+  /// "move less" remedy (insert_volume.cpp) for nodes of pockets the front could not fill.
+  std::vector<double> move_scale;
 };
 
 struct Extraction {

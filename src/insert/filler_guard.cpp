@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "geometry/cell_star.hpp"
 #include "geometry/cell_validity.hpp"
 #include "geometry/intersect.hpp"
 #include "geometry/predicates.hpp"
@@ -204,6 +205,13 @@ bool FillerGuard::valid_volume(CellType type, std::span<const WorkNode> nodes,
   std::array<geo::Vec3, 8> p{};
   for (std::size_t i = 0; i < nodes.size(); ++i) p[i] = ctx_.point(nodes[i]);
   if (geo::whole_cell_validity(type, std::span<const geo::Vec3>(p.data(), nodes.size())) != geo::CellValidity::valid)
+    return false;
+  // The overlap oracle's view of the cell (geometry/cell_star.hpp): its cone from the centroid
+  // must stay inside its faces (a thin cell on a warped quad can be valid and still fail it).
+  std::array<index_t, 8> ids{};
+  for (std::size_t i = 0; i < nodes.size(); ++i) ids[i] = nodes[i].value;
+  if (geo::face_seen_from_behind(type, std::span<const index_t>(ids.data(), nodes.size()),
+                                 std::span<const geo::Vec3>(p.data(), nodes.size()), /*strict=*/true) >= 0)
     return false;
   // Containment: no node of a kept item, tool triangle or active filler strictly inside. Every
   // such item meets the cell's faces at most in shared nodes (checked above), so a free node

@@ -58,6 +58,8 @@ struct InsertReport {
   /// Remedies of the front (beyond the paper; none with paper_only): another interior point,
   /// a split pocket, a side face off the plain shortest path. Room rounds count in room_rounds.
   std::size_t remedy_point = 0, remedy_split = 0, remedy_side = 0;
+  /// Rounds of the pipeline's "move less" remedy (stuck nodes move half as far onto S').
+  std::size_t remedy_move_less = 0;
   /// The scaled Jacobian (geo::scaled_jacobian_bound: Gmsh's minJ/maxJ over the whole cell) of
   /// the filler cells of each type: min and mean (cells: how many; 0 = none of that type).
   struct Quality {

@@ -1,8 +1,10 @@
 // The pipeline of volume targets (paper 3.3), in the order of the paper: S' (offset.cpp), the
 // removal by S' (detect_volume.cpp), S'' (extract.cpp), the two-step front (front_*.cpp), the
-// self-check (volume_check.cpp), the output (assemble.cpp). A room round (beyond the paper,
-// --room-rounds) grows the hole by one local layer around the nodes of the pockets the front
-// could not fill, then extracts and connects again; the structures of the context are reused.
+// self-check (volume_check.cpp), the output (assemble.cpp). Where the front cannot fill a
+// pocket, two remedies (beyond the paper; rounds bounded by --room-rounds, none with
+// --paper-only) extract and connect again, reusing the context's structures: "move less" (the
+// pocket's nodes move half as far onto S', down to not at all: a thicker gap there), then a room
+// round (the hole grows by one local layer around them).
 // Part 2 handles a tool inside the target, away from its boundary: a removal that reaches the
 // target's boundary (the tool meets it or pokes out, part 3: issue 14) is reported, not written.
 #include <fmt/format.h>
@@ -134,15 +136,22 @@ void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& 
 
   Extraction s2;
   VolumeConnection front;
+  std::vector<double> move_scale;  // the "move less" remedy, per target node
   std::vector<std::string> self_check;
   for (int round = 0;; ++round) {
     const std::string again = round > 0 ? fmt::format(" (room round {})", round) : "";
     std::string first;
     if (const std::size_t open = removed_boundary_faces(ctx, first); open > 0) {
-      r.failures.push_back(fmt::format(
-          "the removal reaches the target's boundary ({} faces; first: {}): a tool that meets the target's "
-          "boundary or lies within one cell of it is not supported yet (insertion part 3, issue 14)",
-          open, first));
+      if (round == 0)
+        r.failures.push_back(fmt::format(
+            "the removal reaches the target's boundary ({} faces; first: {}): a tool that meets the target's "
+            "boundary or lies within one cell of it is not supported yet (insertion part 3, issue 14)",
+            open, first));
+      else
+        r.failures.push_back(fmt::format(
+            "after {} room round(s) the hole reaches the target's boundary ({} faces; first: {}), which part 2 "
+            "does not handle (issue 14); the front's failures before that round follow",
+            r.room_rounds, open, first));
       break;
     }
     if (det.terminal_faces.empty()) {
@@ -153,6 +162,7 @@ void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& 
     phases.start("extract", again.empty() ? "" : "extract" + again);
     ExtractionOptions eo;
     eo.move = options.extract;
+    eo.move_scale = move_scale;
     s2 = extract_offset(ctx, offset, eo);
     if (!s2.ok()) {
       for (const auto& f : s2.failures) r.failures.push_back("extraction S'': " + f);
@@ -171,6 +181,22 @@ void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& 
       stuck = ev.stuck();
     }
     if ((front.ok() && self_check.empty()) || options.paper_only || round >= options.room_rounds) break;
+    // Remedies, beyond the paper. First "move less": the stuck nodes that the extraction moved
+    // go half as far (after kMoveHalvings halvings, not at all), which opens the gap there.
+    // Where every stuck node is already in place, the hole grows by one local layer instead.
+    bool held_back = false;
+    if (options.extract) {
+      if (move_scale.empty()) move_scale.assign(ctx.target.num_points(), 1.0);
+      for (index_t v : stuck) {
+        if (move_scale[v] == 0) continue;
+        move_scale[v] = move_scale[v] <= 0.25 ? 0.0 : move_scale[v] * 0.5;
+        held_back = true;
+      }
+    }
+    if (held_back) {
+      ++r.remedy_move_less;
+      continue;
+    }
     phases.start("make room");
     if (make_room(ctx, stuck) == 0) break;
     ++r.room_rounds;

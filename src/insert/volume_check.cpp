@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "geometry/cell_star.hpp"
 #include "geometry/cell_validity.hpp"
 
 namespace nhmd::insert {
@@ -61,10 +62,14 @@ void check_volume_connection(const InsertionContext& ctx, std::span<const FrontF
     p.clear();
     for (int i = 0; i < n; ++i) p.push_back(ctx.point(f.nodes[i]));
     const bool three_d = dimension(f.type) == 3;
+    std::vector<index_t> raw;
+    for (int i = 0; i < n; ++i) raw.push_back(f.nodes[i].value);
     if (!three_d || geo::whole_cell_validity(f.type, p) != geo::CellValidity::valid) {
-      std::vector<index_t> raw;
-      for (int i = 0; i < n; ++i) raw.push_back(f.nodes[i].value);
       ev.add("filler cell {} ({}) is not valid over its whole extent: {}", k, name(f.type), nodes_text(raw));
+      for (int i = 0; i < n; ++i) ev.blame(f.nodes[i]);
+    } else if (geo::face_seen_from_behind(f.type, raw, p, /*strict=*/true) >= 0) {
+      ev.add("filler cell {} ({}) is not star-shaped from its centroid (the overlap oracle's view): {}", k,
+             name(f.type), nodes_text(raw));
       for (int i = 0; i < n; ++i) ev.blame(f.nodes[i]);
     }
   }
@@ -73,8 +78,10 @@ void check_volume_connection(const InsertionContext& ctx, std::span<const FrontF
     if (dimension(t) != 3) continue;
     p.clear();
     for (index_t v : ctx.target.cell(c.value)) p.push_back(ctx.target_points[v]);
-    if (geo::whole_cell_validity(t, p) != geo::CellValidity::valid) {
-      ev.add("modified target cell {} ({}) is not valid over its whole extent after the extraction", c.value, name(t));
+    if (geo::whole_cell_validity(t, p) != geo::CellValidity::valid ||
+        geo::face_seen_from_behind(t, ctx.target.cell(c.value), p, /*strict=*/true) >= 0) {
+      ev.add("modified target cell {} ({}) is not valid over its whole extent, or not star-shaped from its "
+             "centroid, after the extraction", c.value, name(t));
       for (index_t v : ctx.target.cell(c.value)) ev.blame(ctx.work.target(v));
     }
   }

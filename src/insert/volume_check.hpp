@@ -1,7 +1,9 @@
 // The self-check of a volume connection (beyond the paper, which does not check its result).
 // It certifies the fill without one intersection test, by a degree argument:
 //   (a) every filler cell and every modified target cell is valid over its whole extent
-//       (geo::whole_cell_validity == valid: the Jacobian determinant positive everywhere);
+//       (geo::whole_cell_validity == valid: the Jacobian determinant positive everywhere), and
+//       star-shaped from its centroid (geometry/cell_star.hpp: the piecewise-linear view of a
+//       cell that the overlap oracle takes, where a thin cell on a warped quad can fail);
 //   (b) the faces pair up: every face of a filler is met, with the opposite orientation, by
 //       exactly one other filler face, S'' face (a terminal face, oriented out of its kept cell)
 //       or S''' face (a face of S, outward), and every S'' and S''' face by exactly one filler
