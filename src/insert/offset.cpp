@@ -88,6 +88,40 @@ std::vector<NodeFrame> node_frames(const PolygonSurface& S, std::span<const geo:
   return frames;
 }
 
+// For each node, the faces of S that use it (CSR over S.faces(), faces ascending).
+struct NodeFaces {
+  std::vector<std::size_t> begin, faces;
+  NodeFaces(const PolygonSurface& S, std::size_t n) : begin(n + 1, 0) {
+    for (const PolygonSurface::Face& f : S.faces()) {
+      const Polygon g = polygon_of(f);
+      for (int k = 0; k < g.size; ++k) ++begin[g.nodes[k] + 1];
+    }
+    for (std::size_t v = 0; v < n; ++v) begin[v + 1] += begin[v];
+    faces.resize(begin[n]);
+    std::vector<std::size_t> at(begin.begin(), begin.end() - 1);
+    for (std::size_t i = 0; i < S.faces().size(); ++i) {
+      const Polygon g = polygon_of(S.faces()[i]);
+      for (int k = 0; k < g.size; ++k) faces[at[g.nodes[k]]++] = i;
+    }
+  }
+};
+
+// The unit outward normals of v's faces at v (a corner's two sides), for the kernel direction.
+std::vector<geo::Vec3> corner_normals(const PolygonSurface& S, const NodeFaces& nf, std::span<const geo::Point3> pts,
+                                      index_t v, double outward) {
+  std::vector<geo::Vec3> out;
+  for (std::size_t i = nf.begin[v]; i < nf.begin[v + 1]; ++i) {
+    const Polygon g = polygon_of(S.faces()[nf.faces[i]]);
+    for (int k = 0; k < g.size; ++k) {
+      if (g.nodes[k] != v) continue;
+      const geo::Vec3 c = geo::cross(geo::sub(pts[g.nodes[(k + 1) % g.size]], pts[v]),
+                                     geo::sub(pts[g.nodes[(k + g.size - 1) % g.size]], pts[v]));
+      if (const double len = geo::norm(c); len > 0) out.push_back(geo::scale(c, outward / len));
+    }
+  }
+  return out;
+}
+
 // The triangles of S' by the warped-quad rule over `pts` (what guard_triangles(
 // PolygonSurface(pts, S.faces()).triangles()) gives, without building the graph and the
 // nearest-node tree each round): S's triangles, then the other triangulation of each quad that
@@ -138,6 +172,7 @@ OffsetSurface make_offset(const InsertionContext& ctx, const OffsetOptions& opti
   const double outward = S.from_volume() || signed_volume6(ctx.surface) >= 0 ? 1.0 : -1.0;
   const std::vector<NodeFrame> frames = node_frames(S, p0, outward);
 
+  const NodeFaces node_faces(S, n);
   std::vector<Move> moves(n);
   std::vector<char> on_s(n, 0);
   for (index_t v : S.surface_nodes()) {
@@ -146,6 +181,16 @@ OffsetSurface make_offset(const InsertionContext& ctx, const OffsetOptions& opti
       out.failures.push_back(fmt::format("tool node {} {}: no normal (the normals of its faces cancel)", v,
                                          point_text(p0[v])));
     moves[v].base = geo::scale(frames[v].normal, options.fraction * frames[v].dm);
+    if (options.kernel_direction && out.failures.empty()) {
+      const std::vector<geo::Vec3> normals = corner_normals(S, node_faces, p0, v, outward);
+      double seen = 1;  // the smallest n . n_f: <= 0, the normal does not see face f from outside
+      for (const geo::Vec3& q : normals) seen = std::min(seen, geo::dot(q, frames[v].normal));
+      if (seen <= 0)
+        if (const auto k = kernel_direction(normals, frames[v].normal)) {
+          moves[v].base = geo::scale(*k, options.fraction * frames[v].dm);
+          ++out.kernel_moves;
+        }
+    }
   }
   std::vector<geo::Point3> pts = p0;
   auto place = [&](index_t v) {
@@ -221,7 +266,8 @@ OffsetSurface make_offset(const InsertionContext& ctx, const OffsetOptions& opti
         dirty[v] = 1;
         Move& m = moves[v];
         const geo::Vec3 d = geo::sub(pts[v], p0[v]);
-        if (options.sharp_corner_repair && !m.repaired && ctx.inside.classify(pts[v]) != Side::outside) {
+        const bool in_s = ctx.inside.classify(pts[v]) != Side::outside;
+        if (options.sharp_corner_repair && !m.repaired && in_s) {
           if (const auto r = sharp_corner_move(p0, ctx.guard, ctx.tool_tree, v, d)) {
             m.base = *r;
             m.halved = 0;

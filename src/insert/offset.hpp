@@ -32,6 +32,12 @@ struct OffsetOptions {
   int max_halvings = 12;  // per node; still crossing after that: a failure
   /// The paper's repair of nodes pushed into S. Off: such a node is halved like a crossing one.
   bool sharp_corner_repair = true;
+  /// Beyond the paper: a node whose normal n does not see each of its faces from outside
+  /// (n . n_f <= 0 for the normal n_f of one of its faces at it: saddles, blades) moves
+  /// fraction * d_m along a direction that does (d . n_f > 0 for each: its faces' outer kernel)
+  /// where one exists, and is then checked, halved and repaired as any other. Its S' star can
+  /// then miss S at every scale; along n it cannot. Off: the paper's normal for every node.
+  bool kernel_direction = true;
 };
 
 struct OffsetSurface {
@@ -49,6 +55,7 @@ struct OffsetSurface {
   std::size_t halved_nodes = 0;   // nodes whose distance was halved at least once
   std::size_t halvings = 0;       // halvings in all
   std::size_t sharp_repairs = 0;  // nodes placed by the sharp-corner repair
+  std::size_t kernel_moves = 0;   // nodes moved along a kernel direction (beyond the paper)
   /// Non-empty: no valid S' was found (each entry names the node(s) and the crossing); S' must
   /// then not be used.
   std::vector<std::string> failures;

@@ -26,6 +26,7 @@
 #include "geometry/predicates.hpp"
 #include "insert/context.hpp"
 #include "insert/offset.hpp"
+#include "insert/offset_repair.hpp"
 #include "reference/cell_tables.hpp"
 #include "support/own_inside.hpp"
 
@@ -215,6 +216,7 @@ void expect_paper_distances(const OffsetCase& c, double fraction = 0.5) {
   EXPECT_EQ(c.off.halvings, 0u);
   EXPECT_EQ(c.off.halved_nodes, 0u);
   EXPECT_EQ(c.off.sharp_repairs, 0u);
+  EXPECT_EQ(c.off.kernel_moves, 0u);
   const std::vector<double> dm = own_dm(c.tool);
   for (index_t v = 0; v < dm.size(); ++v)
     if (dm[v] > 0) {
@@ -338,52 +340,121 @@ TEST(Offset, NarrowGapIsHalvedUntilNothingCrosses) {
   EXPECT_NE(none.off.failures[0].find("meets"), std::string::npos) << none.failures();
 }
 
-// A closed column whose top is a fan of six triangles around one saddle vertex p (the origin)
-// with ring nodes at heights far apart: the angle-weighted normal of p points below its fan,
-// into S, whatever the distance. Vertical walls under the ring down to z = -10, a fan bottom.
-MeshArrays saddle_column() {
-  const double deg[6] = {0, 20, 60, 160, 230, 250};
-  const double z[6] = {3, -2, 4, -4, 6, -3};
-  MeshArrays m;
-  m.points.push_back({0, 0, 0});  // 0: p
-  for (int i = 0; i < 6; ++i) m.points.push_back({std::cos(deg[i] * M_PI / 180), std::sin(deg[i] * M_PI / 180), z[i]});
-  for (int i = 0; i < 6; ++i) m.points.push_back({m.points[1 + i][0], m.points[1 + i][1], -10});
-  m.points.push_back({0, 0, -10});  // 13: bottom centre
-  for (index_t i = 0; i < 6; ++i) {
-    const index_t j = (i + 1) % 6;
-    m.add_cell(CellType::triangle, {0, 1 + i, 1 + j});        // top fan
-    m.add_cell(CellType::triangle, {7 + i, 7 + j, 1 + j});    // wall
-    m.add_cell(CellType::triangle, {7 + i, 1 + j, 1 + i});
-    m.add_cell(CellType::triangle, {13, 7 + j, 7 + i});       // bottom
+// A closed column whose top is a fan of triangles around one saddle vertex p (node 0, the
+// origin) with ring nodes (at the given angles in degrees, radius 1) at heights far apart:
+// vertical walls under the ring down to z = -10, a fan bottom around node 2m + 1.
+MeshArrays saddle_column(const std::vector<double>& deg, const std::vector<double>& z) {
+  const auto m = static_cast<index_t>(deg.size());
+  MeshArrays a;
+  a.points.push_back({0, 0, 0});
+  for (index_t i = 0; i < m; ++i) a.points.push_back({std::cos(deg[i] * M_PI / 180), std::sin(deg[i] * M_PI / 180), z[i]});
+  for (index_t i = 0; i < m; ++i) a.points.push_back({a.points[1 + i][0], a.points[1 + i][1], -10});
+  a.points.push_back({0, 0, -10});
+  for (index_t i = 0; i < m; ++i) {
+    const index_t j = (i + 1) % m;
+    a.add_cell(CellType::triangle, {0, 1 + i, 1 + j});              // top fan
+    a.add_cell(CellType::triangle, {1 + m + i, 1 + m + j, 1 + j});  // wall
+    a.add_cell(CellType::triangle, {1 + m + i, 1 + j, 1 + i});
+    a.add_cell(CellType::triangle, {2 * m + 1, 1 + m + j, 1 + m + i});  // bottom
   }
-  return m;
+  return a;
 }
 
-TEST(Offset, SaddleVertexWithoutTheRepairStaysInS) {
-  const MeshArrays tool = saddle_column();
-  {  // The premise, judged on its own: p + s n is inside S for the angle-weighted normal n.
-    const OwnSurface own = own_tool_surface(tool);
-    geo::Vec3 sum{0, 0, 0};
-    for (const Tri& t : own.triangles) {
-      if (t[0] != 0) continue;  // the fan lists p first
-      const geo::Vec3 a = geo::sub(tool.points[t[1]], tool.points[0]), b = geo::sub(tool.points[t[2]], tool.points[0]);
-      const geo::Vec3 c = geo::cross(a, b);
-      sum = geo::add(sum, geo::scale(c, std::atan2(geo::norm(c), geo::dot(a, b)) / geo::norm(c)));
-    }
-    const OwnInside inside(own);
-    for (double s : {1e-6, 1e-3, 0.1, 1.0})
-      ASSERT_EQ(inside.side(geo::scale(sum, s / geo::norm(sum))), OwnSide::inside) << s;
+// The unit normals of p's fan triangles (p = node 0, listed first by saddle_column).
+std::vector<geo::Vec3> fan_normals(const MeshArrays& tool) {
+  std::vector<geo::Vec3> out;
+  for (std::size_t c = 0; c < tool.num_cells(); ++c) {
+    const auto t = tool.cell(c);
+    if (t[0] != 0) continue;
+    const geo::Vec3 n = geo::cross(geo::sub(tool.points[t[1]], tool.points[0]), geo::sub(tool.points[t[2]], tool.points[0]));
+    out.push_back(geo::scale(n, 1 / geo::norm(n)));
   }
-  // The paper without its repair: halving a move into S keeps it in S, so S' fails at p.
-  OffsetCase plain(tool, {.sharp_corner_repair = false});
+  return out;
+}
+
+// The premise of the saddle tests, judged on its own: p + s n is inside S at every scale for
+// p's angle-weighted normal n.
+void expect_normal_points_into_s(const MeshArrays& tool) {
+  geo::Vec3 sum{0, 0, 0};
+  for (std::size_t c = 0; c < tool.num_cells(); ++c) {
+    const auto t = tool.cell(c);
+    if (t[0] != 0) continue;
+    const geo::Vec3 a = geo::sub(tool.points[t[1]], tool.points[0]), b = geo::sub(tool.points[t[2]], tool.points[0]);
+    const geo::Vec3 n = geo::cross(a, b);
+    sum = geo::add(sum, geo::scale(n, std::atan2(geo::norm(n), geo::dot(a, b)) / geo::norm(n)));
+  }
+  const OwnInside inside(own_tool_surface(tool));
+  for (double s : {1e-6, 1e-3, 0.1, 1.0})
+    EXPECT_EQ(inside.side(geo::scale(sum, s / geo::norm(sum))), OwnSide::inside) << "at " << s;
+}
+
+TEST(Offset, SaddleVertexIsPlacedByTheSharpCornerRepair) {
+  const MeshArrays tool = saddle_column({0, 80, 120, 160, 240}, {5, -4, 4, 3, -2});
+  expect_normal_points_into_s(tool);
+  // The paper's recipe alone: the repair places p out of S, and S' is valid.
+  OffsetCase c(tool, {.kernel_direction = false});
+  ASSERT_TRUE(c.off.ok()) << c.failures();
+  EXPECT_EQ(joined(offset_violations(c.tool, c.off)), "");
+  EXPECT_EQ(c.off.sharp_repairs, 1u);
+  EXPECT_EQ(c.off.kernel_moves, 0u);
+  EXPECT_GT(c.off.distance[0], 0);
+  // Without the repair, halving a move into S keeps it in S: a failure that names p.
+  OffsetCase plain(tool, {.sharp_corner_repair = false, .kernel_direction = false});
   ASSERT_FALSE(plain.off.ok());
   EXPECT_EQ(plain.off.sharp_repairs, 0u);
   EXPECT_NE(plain.failures().find("tool node 0 (0, 0, 0)"), std::string::npos) << plain.failures();
   EXPECT_NE(plain.failures().find("inside S"), std::string::npos) << plain.failures();
-  // With it, p is placed by the repair (this saddle is too sharp for any S' to exist near it:
-  // its ring nodes then fail, each named).
+}
+
+TEST(Offset, SaddleVertexMovesAlongItsFacesKernel) {
+  const MeshArrays tool = saddle_column({0, 20, 60, 160, 230, 250}, {3, -2, 4, -4, 6, -3});
+  expect_normal_points_into_s(tool);
   OffsetCase c(tool);
-  EXPECT_GE(c.off.sharp_repairs, 1u);
+  ASSERT_TRUE(c.off.ok()) << c.failures();
+  EXPECT_EQ(joined(offset_violations(c.tool, c.off)), "");
+  EXPECT_GE(c.off.kernel_moves, 1u);
+  // p's move sees every one of its faces from outside.
+  const geo::Vec3 d = geo::sub(c.off.points[0], c.tool.points[0]);
+  for (const geo::Vec3& n : fan_normals(c.tool)) EXPECT_GT(geo::dot(d, n), 0);
+  // The paper's recipe alone finds no S' here (its repaired p lies under one of its faces'
+  // planes): each failure is named.
+  OffsetCase paper(tool, {.kernel_direction = false});
+  EXPECT_GE(paper.off.sharp_repairs, 1u);
+  ASSERT_FALSE(paper.off.ok());
+  EXPECT_NE(paper.failures().find("tool node"), std::string::npos) << paper.failures();
+}
+
+// The repair's rule on its own (offset_repair.hpp): the corner (0, 0, 0) of the unit cube
+// moved to (0.3, 0.3, 0.1), inside; its closest point on S is (0.3, 0.3, 0) on the face z = 0,
+// the projection line goes on along -z.
+TEST(OffsetRepair, NoSecondIntersectionExtendsTheProjectionByAFifth) {
+  OffsetCase c(gen::hex_box({{0, 0, 0}, {1, 1, 1}, {1, 1, 1}}));
+  const auto r = insert::sharp_corner_move(c.ctx->surface.points, c.ctx->guard, c.ctx->tool_tree, 0, {0.3, 0.3, 0.1});
+  ASSERT_TRUE(r.has_value());
+  const geo::Vec3 want{0.3, 0.3, -0.02};
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR((*r)[k], want[k], 1e-12) << k;
+}
+
+TEST(OffsetRepair, SecondIntersectionGivesTheMiddle) {
+  MeshArrays tool = gen::hex_box({{0, 0, 0}, {1, 1, 1}, {1, 1, 1}});
+  gen::append(tool, gen::hex_box({{0, 0, -2}, {1, 1, -0.5}, {1, 1, 1}}));  // 0.5 below the face z = 0
+  OffsetCase c(std::move(tool));
+  const auto r = insert::sharp_corner_move(c.ctx->surface.points, c.ctx->guard, c.ctx->tool_tree, 0, {0.3, 0.3, 0.1});
+  ASSERT_TRUE(r.has_value());
+  const geo::Vec3 want{0.3, 0.3, -0.25};
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR((*r)[k], want[k], 1e-12) << k;
+  // On S itself there is no projection line.
+  EXPECT_FALSE(insert::sharp_corner_move(c.ctx->surface.points, c.ctx->guard, c.ctx->tool_tree, 0, {0.3, 0.3, 0}));
+}
+
+TEST(OffsetRepair, KernelDirectionSeesEveryFaceOrIsNone) {
+  const std::vector<geo::Vec3> corner{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const auto d = insert::kernel_direction(corner, {1, -1, -1});  // starts seeing two faces from behind
+  ASSERT_TRUE(d.has_value());
+  for (const geo::Vec3& n : corner) EXPECT_GT(geo::dot(*d, n), 0.1);
+  EXPECT_NEAR(geo::norm(*d), 1, 1e-12);
+  const std::vector<geo::Vec3> opposite{{0, 0, 1}, {0, 0, -1}};  // no direction sees both
+  EXPECT_FALSE(insert::kernel_direction(opposite, {0, 0, 1}).has_value());
 }
 
 // The checks above can fail: an S' with a node pushed back into S, or one pushed across the
