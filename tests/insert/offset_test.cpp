@@ -9,6 +9,7 @@
 // submarine, two blocks across a narrow gap (halvings), and a saddle vertex whose normal points
 // into S (the sharp-corner repair).
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
 #include <cmath>
 #include <memory>
@@ -478,6 +479,29 @@ TEST(Offset, OwnChecksCatchABrokenOffset) {
   insert::OffsetSurface flat = c.off;
   for (index_t w : c.ctx->S.surface_nodes()) flat.distance[w] = 0;
   EXPECT_NE(joined(offset_violations(c.tool, flat)).find("distance 0 but it moved"), std::string::npos);
+}
+
+// Every tool kind of the catalogue (tet ball, hex cylinder and tube, prism and pyramid+tet
+// cylinders, triangle sphere, ellipsoid, torus, submarine, cone) and the tool of every case
+// kind (the paper's figures, the edge cases: two blocks across a narrow gap, a block in
+// generic position, ...), seeded, as made, rotated or translated: S' exists and meets every
+// invariant. The case prints as its `nhmd generate` command.
+RC_GTEST_PROP(OffsetProperty, EveryToolKindHasAValidOffset, ()) {
+  std::vector<std::string> kinds;
+  for (const gen::Kind& k : gen::all_kinds())
+    if (k.role != gen::Role::target) kinds.emplace_back(k.name);
+  const std::string kind = *rc::gen::elementOf(kinds);
+  gen::Params p;
+  p.seed = *rc::gen::inRange(0u, 1000000u);
+  p.transform = *rc::gen::element<std::string>("none", "translate", "rotate");
+  const std::string what = fmt::format("nhmd generate {} --seed {} --transform {}", kind, p.seed, p.transform);
+  gen::Generated g = gen::generate(*gen::find_kind(kind), p);
+  OffsetCase c(g.tool ? std::move(*g.tool) : std::move(g.mesh));
+  RC_CLASSIFY(c.off.halved_nodes > 0, "halved");
+  RC_CLASSIFY(c.off.sharp_repairs + c.off.kernel_moves > 0, "repaired");
+  if (!c.off.ok()) RC_FAIL(what + c.failures());
+  const auto bad = offset_violations(c.tool, c.off);
+  if (!bad.empty()) RC_FAIL(what + joined(bad));
 }
 
 TEST(Offset, IsDeterministic) {
