@@ -4,7 +4,13 @@
 // the normal pushes into S (sharp corners: cone tips, creases) is repaired as the paper says:
 // projected back onto S, the projection line extended to its second intersection with S and the
 // node put in the middle of the two, or, where there is none, the line extended by 20% and the
-// node put at its end. S' keeps S's faces (quads stay quads), with the same node ids.
+// node put at its end (offset_repair.hpp: how that sentence is read). S' keeps S's faces (quads
+// stay quads), with the same node ids. The normal is the angle-weighted mean of the faces'
+// normals at the node (Thurmer and Wuthrich; a quad's at a corner is that of the corner's two
+// sides); d_m is the shortest side of the node's faces; "outward" is S's orientation for a
+// volume tool, and for a closed shell the side its enclosed volume is positive from.
+// A node is halved if it is a node of an S' triangle that crosses S or another S' triangle, or
+// is itself not strictly outside S; max_halvings per node, then a failure naming it.
 //
 // True when make_offset returns without failures (tests/insert/offset_test.cpp checks each):
 // every S' triangle (quads by the one split rule, and the other triangulation of a warped S'
