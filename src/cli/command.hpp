@@ -20,5 +20,6 @@ Command add_generate(CLI::App& root);
 Command add_check(CLI::App& root);  // cmd_check.cpp: the oracles of reference/
 #endif
 Command add_inside(CLI::App& root);
+Command add_offset(CLI::App& root);  // cmd_offset.cpp: S' (paper 3.3), a debugging aid
 
 }  // namespace nhmd::cli

@@ -277,14 +277,14 @@ OffsetSurface make_offset(const InsertionContext& ctx, const OffsetOptions& opti
             continue;
           }
         }
+        if (m.halved >= options.max_halvings) {
+          out.failures.push_back(fmt::format("tool node {} {}: S' still invalid after {} halvings of its move: {}", v,
+                                             point_text(p0[v]), m.halved, m.why));
+          continue;
+        }
         m.ever_halved = true;
         ++m.halved;
         ++out.halvings;
-        if (m.halved > options.max_halvings) {
-          out.failures.push_back(fmt::format("tool node {} {}: S' still invalid after {} halvings of its move: {}", v,
-                                             point_text(p0[v]), options.max_halvings, m.why));
-          continue;
-        }
         place(v);
       }
       if (!any || !out.failures.empty()) break;

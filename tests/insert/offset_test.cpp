@@ -29,6 +29,8 @@
 #include "insert/offset.hpp"
 #include "insert/offset_repair.hpp"
 #include "reference/cell_tables.hpp"
+#include "io/mesh_io.hpp"
+#include "support/files.hpp"
 #include "support/own_inside.hpp"
 
 namespace nhmd::test {
@@ -502,6 +504,35 @@ RC_GTEST_PROP(OffsetProperty, EveryToolKindHasAValidOffset, ()) {
   if (!c.off.ok()) RC_FAIL(what + c.failures());
   const auto bad = offset_violations(c.tool, c.off);
   if (!bad.empty()) RC_FAIL(what + joined(bad));
+}
+
+// `nhmd offset`: writes S' (the tool's faces over the moved points) and says what it took; a
+// tool without a valid S' names its nodes, exits 1 and writes nothing; an open surface exits 2.
+TEST(OffsetCli, WritesSPrimeOrNamesTheFailingNodes) {
+  const TempDir dir;
+  const std::string tool = dir / "tool.vtk";
+  io::write_mesh(tool, case_tool("case-narrow-gap"));
+  const std::string nhmd = NHMD_CLI;
+  const CommandResult ok = run_command(nhmd + " offset " + shell_quote(tool) + " -o " + shell_quote(dir / "s.vtk") + " 2>&1");
+  ASSERT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_NE(ok.output.find("S' valid"), std::string::npos) << ok.output;
+  const MeshArrays written = io::read_mesh(dir / "s.vtk");
+  OffsetCase c(case_tool("case-narrow-gap"));
+  EXPECT_EQ(written.points, c.off.points);
+  EXPECT_EQ(written.num_cells(), c.off.surface.faces().size());
+  const CommandResult bad =
+      run_command(nhmd + " offset " + shell_quote(tool) + " --max-halvings 0 -o " + shell_quote(dir / "no.vtk") + " 2>&1");
+  EXPECT_EQ(bad.exit_code, 1) << bad.output;
+  EXPECT_NE(bad.output.find("tool node"), std::string::npos) << bad.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "no.vtk"));
+  const std::string open = dir / "open.vtk";
+  MeshArrays one;
+  one.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  one.add_cell(CellType::triangle, {0, 1, 2});
+  io::write_mesh(open, one);
+  const CommandResult refused = run_command(nhmd + " offset " + shell_quote(open) + " 2>&1");
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("not closed"), std::string::npos) << refused.output;
 }
 
 TEST(Offset, IsDeterministic) {
