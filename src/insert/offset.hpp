@@ -16,7 +16,7 @@
 // every S' triangle (quads by the one split rule, and the other triangulation of a warped S'
 // quad) meets no triangle of S (the context's guard triangles, the warped-quad rule) and no
 // other S' triangle except in the nodes and sides they share; every S' node moved lies strictly
-// outside S (ctx.inside); S' is closed and consistently oriented, outward.
+// outside S (ctx.inside); S' is closed and oriented as S is (outward for a volume tool).
 // S' is used by the removal of volume targets (detect_volume.hpp: what lies inside S' goes) and
 // by the extraction (extract.hpp: terminal nodes are moved onto S'); it is not in the output.
 #pragma once

@@ -535,6 +535,21 @@ TEST(OffsetCli, WritesSPrimeOrNamesTheFailingNodes) {
   EXPECT_NE(refused.output.find("not closed"), std::string::npos) << refused.output;
 }
 
+// Two tets touching at one node, one the other's point reflection: the normals of that node's
+// faces cancel, so it has no direction to move; the failure names it.
+TEST(Offset, NodeWhoseFaceNormalsCancelIsAFailure) {
+  MeshArrays tool;
+  tool.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
+  tool.add_cell(CellType::tetrahedron, {0, 1, 2, 3});
+  tool.add_cell(CellType::tetrahedron, {0, 4, 6, 5});
+  ASSERT_GT(geo::orient3d(tool.points[0], tool.points[1], tool.points[2], tool.points[3]) *
+                geo::orient3d(tool.points[0], tool.points[4], tool.points[6], tool.points[5]),
+            0);  // both tets have the same orientation
+  OffsetCase c(tool);
+  ASSERT_FALSE(c.off.ok());
+  EXPECT_NE(c.failures().find("tool node 0 (0, 0, 0): no normal"), std::string::npos) << c.failures();
+}
+
 TEST(Offset, IsDeterministic) {
   OffsetCase a(case_tool("case-narrow-gap")), b(case_tool("case-narrow-gap"));
   EXPECT_EQ(a.off.points, b.off.points);
