@@ -4,13 +4,19 @@
 // the normal pushes into S (sharp corners: cone tips, creases) is repaired as the paper says:
 // projected back onto S, the projection line extended to its second intersection with S and the
 // node put in the middle of the two, or, where there is none, the line extended by 20% and the
-// node put at its end. S' keeps S's faces (quads stay quads), with the same node ids.
+// node put at its end (offset_repair.hpp: how that sentence is read). S' keeps S's faces (quads
+// stay quads), with the same node ids. The normal is the angle-weighted mean of the faces'
+// normals at the node (Thurmer and Wuthrich; a quad's at a corner is that of the corner's two
+// sides); d_m is the shortest side of the node's faces; "outward" is S's orientation for a
+// volume tool, and for a closed shell the side its enclosed volume is positive from.
+// A node is halved if it is a node of an S' triangle that crosses S or another S' triangle, or
+// is itself not strictly outside S; max_halvings per node, then a failure naming it.
 //
 // True when make_offset returns without failures (tests/insert/offset_test.cpp checks each):
 // every S' triangle (quads by the one split rule, and the other triangulation of a warped S'
 // quad) meets no triangle of S (the context's guard triangles, the warped-quad rule) and no
 // other S' triangle except in the nodes and sides they share; every S' node moved lies strictly
-// outside S (ctx.inside); S' is closed and consistently oriented, outward.
+// outside S (ctx.inside); S' is closed and oriented as S is (outward for a volume tool).
 // S' is used by the removal of volume targets (detect_volume.hpp: what lies inside S' goes) and
 // by the extraction (extract.hpp: terminal nodes are moved onto S'); it is not in the output.
 #pragma once
@@ -32,6 +38,12 @@ struct OffsetOptions {
   int max_halvings = 12;  // per node; still crossing after that: a failure
   /// The paper's repair of nodes pushed into S. Off: such a node is halved like a crossing one.
   bool sharp_corner_repair = true;
+  /// Beyond the paper: a node whose normal n does not see each of its faces from outside
+  /// (n . n_f <= 0 for the normal n_f of one of its faces at it: saddles, blades) moves
+  /// fraction * d_m along a direction that does (d . n_f > 0 for each: its faces' outer kernel)
+  /// where one exists, and is then checked, halved and repaired as any other. Its S' star can
+  /// then miss S at every scale; along n it cannot. Off: the paper's normal for every node.
+  bool kernel_direction = true;
 };
 
 struct OffsetSurface {
@@ -49,6 +61,7 @@ struct OffsetSurface {
   std::size_t halved_nodes = 0;   // nodes whose distance was halved at least once
   std::size_t halvings = 0;       // halvings in all
   std::size_t sharp_repairs = 0;  // nodes placed by the sharp-corner repair
+  std::size_t kernel_moves = 0;   // nodes moved along a kernel direction (beyond the paper)
   /// Non-empty: no valid S' was found (each entry names the node(s) and the crossing); S' must
   /// then not be used.
   std::vector<std::string> failures;
