@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 
 #include <fmt/format.h>
@@ -139,8 +140,8 @@ bool star_shaped(CellType t, std::span<const index_t> nodes, std::span<const Vec
 class Checker {
  public:
   Checker(InsertionContext& ctx, const std::vector<TerminalFace>& faces, const SecondSurface& s2,
-          const geo::BoxTree& swept)
-      : ctx_(ctx), faces_(faces), s2_(s2), swept_(swept) {}
+          const geo::BoxTree& swept, double min_quality)
+      : ctx_(ctx), faces_(faces), s2_(s2), swept_(swept), min_quality_(min_quality) {}
 
   // Empty if node v (at its current position in ctx.target_points) keeps every invariant of
   // extract.hpp, else why not (naming the first offender).
@@ -161,6 +162,12 @@ class Checker {
           return fmt::format("kept cell {} ({}) at target node {} is not valid over its whole extent", c, nhmd::name(type), v);
         if (!star_shaped(type, nodes, corners_))
           return fmt::format("kept cell {} ({}) at target node {} is not star-shaped from its centroid", c, nhmd::name(type), v);
+        if (min_quality_ > 0) {
+          const double q = geo::scaled_jacobian_bound(type, corners_);
+          if (q < min_quality_ && q < input_quality(c))
+            return fmt::format("kept cell {} ({}) at target node {} has scaled Jacobian {} < {}", c, nhmd::name(type), v,
+                               q, min_quality_);
+        }
       } else if (dim == 2) {
         const std::size_t k = corners_.size();
         for (std::size_t i = 0; i < k; ++i)
@@ -213,11 +220,23 @@ class Checker {
     for (int i = 0; i < 3; ++i) s.p[i] = ctx_.target_points[ids[i]];
     return s;
   }
+  // The cell's scaled Jacobian bound at the input positions (computed once, on demand).
+  [[nodiscard]] double input_quality(index_t c) const {
+    auto [it, fresh] = input_quality_.try_emplace(c, 0.0);
+    if (fresh) {
+      std::vector<Vec3> p;
+      for (index_t u : ctx_.target.cell(c)) p.push_back(ctx_.target.points[u]);
+      it->second = geo::scaled_jacobian_bound(ctx_.target.cell_types[c], p);
+    }
+    return it->second;
+  }
   InsertionContext& ctx_;
   const std::vector<TerminalFace>& faces_;
   const SecondSurface& s2_;
   const geo::BoxTree& swept_;
+  double min_quality_ = 0;
   mutable std::vector<Vec3> corners_;
+  mutable std::map<index_t, double> input_quality_;
 };
 
 }  // namespace
@@ -288,35 +307,46 @@ Extraction extract_offset(InsertionContext& ctx, const OffsetSurface& offset, co
     boxes.push_back(b);
   }
   const geo::BoxTree swept(boxes);
-  const Checker check(ctx, faces, s2, swept);
+  const Checker check(ctx, faces, s2, swept, options.min_quality);
 
   // S'' where it is found must already hold the invariants: otherwise nothing moves.
   for (index_t v : s2.nodes)
     if (std::string why = check.violation(v); !why.empty()) ex.failures.push_back("before any move: " + why);
   if (!ex.ok()) return ex;
 
+  // level[k]: the halvings of node k's accepted move (0: onto S'), or -1: not moved. Pass 0
+  // tries every node from the full move down; a retry pass tries the nodes not yet on S' again,
+  // only farther than where they are, now that their neighbours have moved.
+  std::vector<int> level(s2.nodes.size(), -1);
+  const int passes = options.move ? 1 + std::max(0, options.retry_passes) : 0;
+  for (int pass = 0; pass < passes; ++pass) {
+    bool changed = false;
+    for (std::size_t k = 0; k < s2.nodes.size(); ++k) {
+      if (reach[k] == 0 || level[k] == 0) continue;
+      const index_t v = s2.nodes[k];
+      const Point3 before = ctx.target_points[v];
+      const int last = level[k] < 0 ? options.max_shortenings : level[k] - 1;
+      double t = reach[k];
+      bool accepted = false;
+      for (int h = 0; h <= last && !accepted; ++h, t *= 0.5) {
+        ctx.target_points[v] = geo::add(input[v], geo::scale(dir[k], t));
+        if (ctx.target_points[v] == input[v]) break;
+        accepted = check.violation(v).empty();
+        if (accepted) level[k] = h;
+      }
+      if (accepted) changed = true;
+      else ctx.target_points[v] = before;
+    }
+    if (!changed) break;
+  }
   std::vector<bool> moved_cell(ctx.target.num_cells(), false);
   for (std::size_t k = 0; k < s2.nodes.size(); ++k) {
-    const index_t v = s2.nodes[k];
-    if (!options.move) break;
-    if (reach[k] == 0) {
-      ++ex.moves_dropped;
+    if (level[k] < 0) {
+      ex.moves_dropped += options.move;
       continue;
     }
-    bool accepted = false;
-    double t = reach[k];
-    for (int h = 0; h <= options.max_shortenings && !accepted; ++h, t *= 0.5) {
-      ctx.target_points[v] = geo::add(input[v], geo::scale(dir[k], t));
-      if (ctx.target_points[v] == input[v]) break;
-      accepted = check.violation(v).empty();
-      if (accepted) ++(h == 0 ? ex.moves_full : ex.moves_shortened);
-    }
-    if (!accepted) {
-      ctx.target_points[v] = input[v];
-      ++ex.moves_dropped;
-      continue;
-    }
-    ex.moved_nodes.push_back(v);
+    ++(level[k] == 0 ? ex.moves_full : ex.moves_shortened);
+    ex.moved_nodes.push_back(s2.nodes[k]);
     for (index_t c : s2.node_cells[k]) moved_cell[c] = true;
   }
   for (index_t c = 0; c < moved_cell.size(); ++c)

@@ -28,6 +28,15 @@ class InsertionContext;
 struct ExtractionOptions {
   double max_ray = 3.0;      // bound of a move, in shortest terminal-face sides at the node
   int max_shortenings = 4;   // halvings of a move before it is dropped
+  /// Beyond the paper: passes over the nodes not yet on S' after the first (id order), each
+  /// trying them again farther than where they are, now that their neighbours have moved. 0:
+  /// the paper's single projection.
+  int retry_passes = 2;
+  /// Beyond the paper: a move is also refused where it leaves a kept 3D cell on the node with a
+  /// scaled Jacobian (geo::scaled_jacobian_bound, min J / max J over the whole cell) below this
+  /// and below the cell's own input value. A measurement, not a verdict (validity stays exact);
+  /// 0: off.
+  double min_quality = 0.1;
   bool move = true;          // false: S'' is the terminal faces where they are (no extraction)
 };
 

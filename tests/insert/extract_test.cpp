@@ -68,15 +68,25 @@ MeshArrays kept_mesh(const Case& k) {
 
 struct Shares {
   std::size_t nodes = 0, full = 0, shortened = 0, dropped = 0;
+  double min_quality = 1, mean_quality = 1;  // scaled Jacobian bound of the modified 3D cells
+  double detect_ms = 0, extract_ms = 0;
 };
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
 
 // Runs the removal and the extraction and checks every property of extract.hpp on its own.
 Shares expect_extraction_properties(Case& k, const ExtractionOptions& options = {}) {
   SCOPED_TRACE(k.name);
   const MeshArrays& t = k.target;
+  const auto t0 = std::chrono::steady_clock::now();
   insert::detect_undesired_volume(*k.ctx, k.offset, 0);
+  const double detect_ms = ms_since(t0);
   const insert::Detection& det = k.ctx->detection;
+  const auto t1 = std::chrono::steady_clock::now();
   const Extraction ex = insert::extract_offset(*k.ctx, k.offset, options);
+  const double extract_ms = ms_since(t1);
   EXPECT_TRUE(ex.ok()) << (ex.failures.empty() ? "" : ex.failures.front());
   const std::vector<geo::Point3>& pts = k.ctx->target_points;
   EXPECT_EQ(pts.size(), t.points.size());
@@ -165,7 +175,22 @@ Shares expect_extraction_properties(Case& k, const ExtractionOptions& options = 
   const Extraction again = insert::extract_offset(*k.ctx, k.offset, options);
   EXPECT_EQ(k.ctx->target_points, first);
   EXPECT_EQ(again.moved_nodes, ex.moved_nodes);
-  return {s2_nodes.size(), ex.moves_full, ex.moves_shortened, ex.moves_dropped};
+  Shares s{s2_nodes.size(), ex.moves_full, ex.moves_shortened, ex.moves_dropped};
+  s.detect_ms = detect_ms;
+  s.extract_ms = extract_ms;
+  double sum = 0;
+  std::size_t n3 = 0;
+  for (TargetCell c : ex.modified_cells) {
+    if (dimension(t.cell_types[c.value]) != 3) continue;
+    std::vector<geo::Vec3> corners;
+    for (index_t v : t.cell(c.value)) corners.push_back(pts[v]);
+    const double q = geo::scaled_jacobian_bound(t.cell_types[c.value], corners);
+    s.min_quality = std::min(s.min_quality, q);
+    sum += q;
+    ++n3;
+  }
+  if (n3) s.mean_quality = sum / static_cast<double>(n3);
+  return s;
 }
 
 MeshArrays ball(double r = 0.3, int subdivisions = 1) {
@@ -190,13 +215,12 @@ std::string percent(std::size_t part, std::size_t all) {
 TEST(ExtractOffset, PaperCasesMoveOntoSPrimeAndKeepEveryCellValid) {
   for (const char* kind : {"paper-fig11", "paper-fig8", "case-cone-tip", "case-coarser-tool"}) {
     auto k = volume::catalog_case(kind);
-    const auto start = std::chrono::steady_clock::now();
     const Shares s = expect_extraction_properties(*k);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     EXPECT_GT(s.full, 0u);
-    std::cout << fmt::format("{}: {} S'' nodes, moved fully {}, shortened {}, dropped {} (checks included: {:.0f} ms)\n",
+    std::cout << fmt::format("{}: {} S'' nodes, moved fully {}, shortened {}, dropped {}; modified cells' scaled "
+                             "Jacobian min {:.3f} mean {:.3f}; removal {:.1f} ms, extraction {:.1f} ms\n",
                              kind, s.nodes, percent(s.full, s.nodes), percent(s.shortened, s.nodes),
-                             percent(s.dropped, s.nodes), ms);
+                             percent(s.dropped, s.nodes), s.min_quality, s.mean_quality, s.detect_ms, s.extract_ms);
   }
 }
 
