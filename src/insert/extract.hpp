@@ -1,17 +1,31 @@
 // S'', the extraction of S' by the target's cells (paper 3.3): each terminal node of the
 // removal is moved onto S' along the mean normal of its terminal faces (the faces of kept 3D
-// cells that a removed cell also has, oriented out of the kept cell: into the gap). Kept cells
-// that use a moved node are modified target cells (origin 1 in the output).
+// cells that a removed cell also has, oriented out of the kept cell: into the gap; the mean is
+// angle-weighted, Thurmer and Wuthrich). Directions and ray hits are taken at the input
+// positions (the paper projects all nodes at once); the moves are then tried in node id order,
+// each checked at the current positions of every node, so a later move re-checks the cells and
+// faces of the earlier ones. Kept cells that use a moved node are modified target cells
+// (origin 1 in the output). Nodes of the removal's interface that lie on no terminal face (a
+// kept cell touching the hole along an edge or at a node only) do not move.
 //
 // Policy where the paper is silent (each counted in Extraction): the move goes to the nearest
 // hit of the ray with S' within a bound (max_ray times the node's shortest terminal-face side);
-// no hit: the node stays. A move that would make a kept cell invalid anywhere
-// (geo::whole_cell_validity, exact) or make kept cells overlap, or put S'' across S, is halved
-// up to max_shortenings times and otherwise dropped (the node stays where it was).
+// no hit: the node stays. A move is accepted only if, exactly: the node stays strictly outside
+// S (ctx.inside); every kept 3D cell using it is valid over its whole extent
+// (geo::whole_cell_validity) and star-shaped from its centroid (the overlap oracle's view of a
+// cell, reference/overlap.hpp, and the input check's cell_not_star_shaped); its kept 2D cells
+// have no three consecutive collinear corners and its lines keep a length; its S'' faces meet
+// no guard triangle of S (their quads by both triangulations) and no other S'' face except in
+// what they share (quads by the split rule, geo::improper_intersection). Otherwise the move is
+// halved up to max_shortenings times and otherwise dropped (the node stays where it was). Beyond
+// the paper, switchable: retry passes and a quality floor (ExtractionOptions).
 //
-// True afterwards (tests/insert/extract_test.cpp): every kept cell is valid over its whole
-// extent at ctx.target_points; S'' (the terminal faces at the moved positions) meets no guard
-// triangle of S and no other S'' face except in what they share; every S'' node lies outside S.
+// True afterwards (tests/insert/extract_test.cpp, with the oracles of reference/ on the kept
+// cells): every kept cell is valid over its whole extent at ctx.target_points and no two kept
+// cells overlap; S'' (the terminal faces at the moved positions) meets no guard triangle of S
+// and no other S'' face except in what they share; every S'' node lies outside S.
+// Not checked here (part 3, issue 14): the target's own boundary faces at a moved node (a tool
+// inside the target leaves its terminal nodes inside it, where no boundary face is).
 #pragma once
 #include <cstddef>
 #include <string>
@@ -48,7 +62,7 @@ struct Extraction {
   std::vector<TargetCell> modified_cells;   // kept cells using a moved node, ascending
   std::size_t moves_full = 0;       // onto S'
   std::size_t moves_shortened = 0;  // part of the way (a full move would break a kept cell)
-  std::size_t moves_dropped = 0;    // no hit within the bound, or no shortened move was valid
+  std::size_t moves_dropped = 0;    // no direction, no hit within the bound, or no shortened move was valid
   /// Non-empty: an invariant above does not hold even with no move (e.g. an input S'' that
   /// meets S); nothing built on it is a result.
   std::vector<std::string> failures;

@@ -13,6 +13,7 @@
 #include "generators/box.hpp"
 #include "generators/tet_ball.hpp"
 #include "insert/detect_volume.hpp"
+#include "support/insert_cases.hpp"
 #include "volume_cases.hpp"
 
 namespace nhmd::test {
@@ -265,6 +266,23 @@ TEST(DetectVolume, AnOrphanSurfaceCellIsJudgedByItself) {
   const Detection& d = k.ctx->detection;
   EXPECT_TRUE(d.removed(TargetCell(t.num_cells() - 2)));
   EXPECT_FALSE(d.removed(TargetCell(t.num_cells() - 1)));
+}
+
+TEST(DetectVolume, EveryToolType) {
+  std::vector<std::unique_ptr<Case>> cases;
+  cases.push_back(std::make_unique<Case>("hex cube", gen::hex_box(box8()), hex_tool({0.3, 0.32, 0.34}, {0.7, 0.66, 0.69}, {3, 3, 3})));
+  cases.push_back(std::make_unique<Case>("warped hex block", gen::hex_box(box8()),
+                                         volume::jittered(hex_tool({0.3, 0.32, 0.34}, {0.7, 0.66, 0.69}, {2, 3, 2}), 0.01, 5)));
+  cases.push_back(std::make_unique<Case>("triangle shell", gen::tet_box(box8(0.05, 9), 6), uv_sphere({0.52, 0.49, 0.5}, 0.27, 7, 11)));
+  for (auto& k : cases) expect_removal_properties(*k);
+}
+
+TEST(DetectVolume, RotatedCases) {
+  for (const char* kind : {"paper-fig11", "paper-fig8"})
+    for (std::uint64_t seed : {2, 3}) {
+      auto k = volume::catalog_case(kind, 1.1, "rotate", seed);
+      expect_removal_properties(*k);
+    }
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include "geometry/cell_validity.hpp"
 #include "insert/detect_volume.hpp"
 #include "insert/extract.hpp"
+#include "support/insert_cases.hpp"
 #include "volume_cases.hpp"
 
 #ifdef NHMD_HAVE_REFERENCE
@@ -77,11 +78,11 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 }
 
 // Runs the removal and the extraction and checks every property of extract.hpp on its own.
-Shares expect_extraction_properties(Case& k, const ExtractionOptions& options = {}) {
+Shares expect_extraction_properties(Case& k, const ExtractionOptions& options = {}, int extra_layers = 0) {
   SCOPED_TRACE(k.name);
   const MeshArrays& t = k.target;
   const auto t0 = std::chrono::steady_clock::now();
-  insert::detect_undesired_volume(*k.ctx, k.offset, 0);
+  insert::detect_undesired_volume(*k.ctx, k.offset, extra_layers);
   const double detect_ms = ms_since(t0);
   const insert::Detection& det = k.ctx->detection;
   const auto t1 = std::chrono::steady_clock::now();
@@ -213,15 +214,22 @@ std::string percent(std::size_t part, std::size_t all) {
 }
 
 TEST(ExtractOffset, PaperCasesMoveOntoSPrimeAndKeepEveryCellValid) {
-  for (const char* kind : {"paper-fig11", "paper-fig8", "case-cone-tip", "case-coarser-tool"}) {
-    auto k = volume::catalog_case(kind);
-    const Shares s = expect_extraction_properties(*k);
-    EXPECT_GT(s.full, 0u);
-    std::cout << fmt::format("{}: {} S'' nodes, moved fully {}, shortened {}, dropped {}; modified cells' scaled "
-                             "Jacobian min {:.3f} mean {:.3f}; removal {:.1f} ms, extraction {:.1f} ms\n",
-                             kind, s.nodes, percent(s.full, s.nodes), percent(s.shortened, s.nodes),
-                             percent(s.dropped, s.nodes), s.min_quality, s.mean_quality, s.detect_ms, s.extract_ms);
-  }
+  // With the options' defaults, and with the paper's recipe alone (one projection pass, no
+  // quality floor), where only the exact checks stand between a move and a broken cell.
+  ExtractionOptions paper;
+  paper.retry_passes = 0;
+  paper.min_quality = 0;
+  for (const char* kind : {"paper-fig11", "paper-fig8", "case-cone-tip", "case-coarser-tool"})
+    for (const bool defaults : {true, false}) {
+      auto k = volume::catalog_case(kind);
+      const Shares s = expect_extraction_properties(*k, defaults ? ExtractionOptions{} : paper);
+      EXPECT_GT(s.full, 0u);
+      std::cout << fmt::format("{} ({}): {} S'' nodes, moved fully {}, shortened {}, dropped {}; modified cells' "
+                               "scaled Jacobian min {:.3f} mean {:.3f}; removal {:.1f} ms, extraction {:.1f} ms\n",
+                               kind, defaults ? "defaults" : "paper only", s.nodes, percent(s.full, s.nodes),
+                               percent(s.shortened, s.nodes), percent(s.dropped, s.nodes), s.min_quality,
+                               s.mean_quality, s.detect_ms, s.extract_ms);
+    }
 }
 
 TEST(ExtractOffset, EveryTargetType) {
@@ -269,9 +277,24 @@ TEST(ExtractOffset, AFarOffsetIsShortenedOrDroppedWhereItWouldBreakCells) {
   Case k("far offset", gen::hex_box(box8()), ball(0.2), 1.9);
   ExtractionOptions o;
   o.max_ray = 6;
+  o.min_quality = 0;  // the exact checks alone
   const Shares s = expect_extraction_properties(k, o);
   EXPECT_GT(s.shortened + s.dropped, 0u);
   EXPECT_GT(s.full + s.shortened, 0u);
+}
+
+TEST(ExtractOffset, LongRaysFromABigHoleConverge) {
+  // Two extra layers make the hole wide around a small S'; with long rays the nodes of S''
+  // converge onto it, and S'' faces would cross one another where nothing else stops them.
+  for (const double factor : {1.1, 1.5}) {
+    Case k("big hole", gen::hex_box(box8()), ball(0.15), factor);
+    ExtractionOptions o;
+    o.max_ray = 12;
+    o.min_quality = 0;
+    o.retry_passes = 0;
+    const Shares s = expect_extraction_properties(k, o, 2);
+    EXPECT_GT(s.full + s.shortened, 0u);
+  }
 }
 
 TEST(ExtractOffset, NoMoveLeavesTheInputPositions) {
@@ -311,6 +334,22 @@ TEST(ExtractOffset, AnSDoublePrimeThatMeetsSIsAFailureAndNothingMoves) {
   EXPECT_NE(ex.failures.front().find("before any move"), std::string::npos) << ex.failures.front();
   EXPECT_EQ(k->ctx->target_points, k->target.points);
   EXPECT_TRUE(ex.moved_nodes.empty());
+}
+
+TEST(ExtractOffset, EveryToolType) {
+  std::vector<std::unique_ptr<Case>> cases;
+  cases.push_back(std::make_unique<Case>("hex cube", gen::hex_box(box8()), hex_tool({0.3, 0.32, 0.34}, {0.7, 0.66, 0.69}, {3, 3, 3})));
+  cases.push_back(std::make_unique<Case>("warped hex block", gen::hex_box(box8()),
+                                         volume::jittered(hex_tool({0.3, 0.32, 0.34}, {0.7, 0.66, 0.69}, {2, 3, 2}), 0.01, 5)));
+  cases.push_back(std::make_unique<Case>("triangle shell", gen::tet_box(box8(0.05, 9), 6), uv_sphere({0.52, 0.49, 0.5}, 0.27, 7, 11)));
+  for (auto& k : cases) expect_extraction_properties(*k);
+}
+
+TEST(ExtractOffset, RotatedCases) {
+  for (const char* kind : {"paper-fig11", "paper-fig8"}) {
+    auto k = volume::catalog_case(kind, 1.1, "rotate", 2);
+    expect_extraction_properties(*k);
+  }
 }
 
 }  // namespace

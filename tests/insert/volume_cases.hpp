@@ -63,13 +63,35 @@ struct Case {
         ctx(std::make_unique<insert::InsertionContext>(target, tool, "tool")), offset(scaled_offset(*ctx, f)) {}
 };
 
-/// A catalogue case (generators/catalog.hpp) with its default parameters and seed 1.
-inline std::unique_ptr<Case> catalog_case(const std::string& kind, double factor = 1.1) {
+/// A catalogue case (generators/catalog.hpp) with its default parameters, `seed`, and
+/// `transform` ("none", "rotate": the seeded exact rotation of both meshes).
+inline std::unique_ptr<Case> catalog_case(const std::string& kind, double factor = 1.1,
+                                          const std::string& transform = "none", std::uint64_t seed = 1) {
   const gen::Kind* k = gen::find_kind(kind);
   if (!k) throw std::invalid_argument("no kind " + kind);
   gen::Params p;
+  p.seed = seed;
+  p.transform = transform;
   gen::Generated g = gen::generate(*k, p);
-  return std::make_unique<Case>(kind, std::move(g.mesh), std::move(*g.tool), factor);
+  const std::string name = transform == "none" ? kind : kind + " " + transform + " seed " + std::to_string(seed);
+  return std::make_unique<Case>(name, std::move(g.mesh), std::move(*g.tool), factor);
+}
+
+/// `m` with every node moved by a seeded offset of up to `amount` per coordinate (a hex
+/// block's boundary quads become warped: the warped-quad rule applies to S and S').
+inline MeshArrays jittered(MeshArrays m, double amount, std::uint64_t seed) {
+  std::uint64_t x = seed * 0x9E3779B97F4A7C15ull + 1;
+  auto next = [&] {  // splitmix64, uniform in [-1, 1)
+    x += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = x;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * 0x1p-52 - 1.0;
+  };
+  for (auto& p : m.points)
+    for (double& c : p) c += amount * next();
+  return m;
 }
 
 /// The tests' own view of S and of S' (same polygons, scaled points), as triangles that a kept
