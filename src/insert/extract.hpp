@@ -52,6 +52,9 @@ struct ExtractionOptions {
   /// 0: off.
   double min_quality = 0.1;
   bool move = true;          // false: S'' is the terminal faces where they are (no extraction)
+  /// Per target node (empty: 1 for all), the share of its move it may make: the pipeline's
+  /// "move less" remedy (insert_volume.cpp) for nodes of pockets the front could not fill.
+  std::vector<double> move_scale;
 };
 
 struct Extraction {
