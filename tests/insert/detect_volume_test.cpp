@@ -285,5 +285,15 @@ TEST(DetectVolume, RotatedCases) {
     }
 }
 
+TEST(DetectVolume, SeededRandomCases) {
+  // Explicit seeds (each case's name, printed on failure, starts with its seed); explore more
+  // with NHMD_RANDOM_CASES=N and NHMD_RANDOM_FIRST_SEED=S in the environment.
+  const auto [first, count] = volume::random_seeds(16);
+  for (std::uint64_t seed = first; seed < first + count; ++seed) {
+    auto k = volume::random_case(seed);
+    expect_removal_properties(*k);
+  }
+}
+
 }  // namespace
 }  // namespace nhmd::test

@@ -352,5 +352,15 @@ TEST(ExtractOffset, RotatedCases) {
   }
 }
 
+TEST(ExtractOffset, SeededRandomCases) {
+  // Explicit seeds (each case's name, printed on failure, starts with its seed); explore more
+  // with NHMD_RANDOM_CASES=N and NHMD_RANDOM_FIRST_SEED=S in the environment.
+  const auto [first, count] = volume::random_seeds(10);
+  for (std::uint64_t seed = first; seed < first + count; ++seed) {
+    auto k = volume::random_case(seed);
+    expect_extraction_properties(*k);
+  }
+}
+
 }  // namespace
 }  // namespace nhmd::test

@@ -8,17 +8,24 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "generators/box.hpp"
 #include "generators/catalog.hpp"
+#include "generators/rng.hpp"
+#include "generators/shells.hpp"
+#include "generators/tet_ball.hpp"
+#include "generators/transform.hpp"
 #include "geometry/box_tree.hpp"
 #include "geometry/intersect.hpp"
 #include "insert/context.hpp"
 #include "insert/offset.hpp"
+#include "support/insert_cases.hpp"
 #include "support/own_inside.hpp"
 
 namespace nhmd::test::volume {
@@ -92,6 +99,60 @@ inline MeshArrays jittered(MeshArrays m, double amount, std::uint64_t seed) {
   for (auto& p : m.points)
     for (double& c : p) c += amount * next();
   return m;
+}
+
+/// The seeds a random-case test runs: (first, count), 1 and `count` unless NHMD_RANDOM_FIRST_SEED
+/// or NHMD_RANDOM_CASES say otherwise.
+inline std::pair<std::uint64_t, std::uint64_t> random_seeds(std::uint64_t count) {
+  const char* f = std::getenv("NHMD_RANDOM_FIRST_SEED");
+  const char* n = std::getenv("NHMD_RANDOM_CASES");
+  return {f ? std::strtoull(f, nullptr, 10) : 1, n ? std::strtoull(n, nullptr, 10) : count};
+}
+
+/// A seeded random case: an 8^3 box of one target type (hex jittered, tet 5- or 6-split, prism,
+/// hybrid), a tool of one type (tet ball, rotated hex block, UV-sphere triangle shell) of random
+/// size and position, at least 1.5 target cells (and its S') away from the box's boundary, and
+/// S' scaled by a random factor in [1.05, 1.25]. The name says all of it, seed first.
+inline std::unique_ptr<Case> random_case(std::uint64_t seed) {
+  gen::Rng rng(gen::mix64(seed));
+  gen::BoxSpec box;
+  box.cells = {8, 8, 8};
+  box.jitter = rng.uniform(0.0, 0.1);
+  box.seed = seed;
+  const char* target_names[] = {"hex", "tet-5", "tet-6", "prism", "hybrid"};
+  const int target_type = static_cast<int>(rng.below(5));
+  MeshArrays target = target_type == 0   ? gen::hex_box(box)
+                      : target_type == 1 ? gen::tet_box(box, 5)
+                      : target_type == 2 ? gen::tet_box(box, 6)
+                      : target_type == 3 ? gen::prism_box(box)
+                                         : gen::hybrid_box(box);
+  const char* tool_names[] = {"tet ball", "rotated hex block", "triangle shell"};
+  const int tool_type = static_cast<int>(rng.below(3));
+  const double factor = rng.uniform(1.05, 1.25);
+  const double size = rng.uniform(0.12, 0.28);                       // radius or half side
+  const double reach = (tool_type == 1 ? size * std::sqrt(3.0) : size) * factor;
+  const double room = std::max(0.0, 0.5 - 1.5 * 0.125 - reach);
+  const std::array<double, 3> c{0.5 + rng.uniform(-room, room), 0.5 + rng.uniform(-room, room),
+                                0.5 + rng.uniform(-room, room)};
+  MeshArrays tool;
+  if (tool_type == 0) {
+    gen::BallSpec b;
+    b.center = c;
+    b.radius = size;
+    b.subdivisions = 1;
+    tool = gen::tet_ball(b);
+  } else if (tool_type == 1) {
+    const int n = 2 + static_cast<int>(rng.below(2));
+    tool = hex_tool({c[0] - size, c[1] - size, c[2] - size}, {c[0] + size, c[1] + size, c[2] + size}, {n, n, n});
+    gen::rotate(tool, gen::seeded_rotation(seed), c);
+  } else {
+    tool = uv_sphere(c, size, 5 + static_cast<int>(rng.below(4)), 6 + static_cast<int>(rng.below(7)));
+  }
+  const std::string name = "random seed " + std::to_string(seed) + ": " + target_names[target_type] + " box (jitter " +
+                           std::to_string(box.jitter) + "), " + tool_names[tool_type] + " size " + std::to_string(size) +
+                           " at (" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) +
+                           "), S' factor " + std::to_string(factor);
+  return std::make_unique<Case>(name, std::move(target), std::move(tool), factor);
 }
 
 /// The tests' own view of S and of S' (same polygons, scaled points), as triangles that a kept
