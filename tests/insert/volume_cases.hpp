@@ -8,17 +8,24 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "generators/box.hpp"
 #include "generators/catalog.hpp"
+#include "generators/rng.hpp"
+#include "generators/shells.hpp"
+#include "generators/tet_ball.hpp"
+#include "generators/transform.hpp"
 #include "geometry/box_tree.hpp"
 #include "geometry/intersect.hpp"
 #include "insert/context.hpp"
 #include "insert/offset.hpp"
+#include "support/insert_cases.hpp"
 #include "support/own_inside.hpp"
 
 namespace nhmd::test::volume {
@@ -63,13 +70,89 @@ struct Case {
         ctx(std::make_unique<insert::InsertionContext>(target, tool, "tool")), offset(scaled_offset(*ctx, f)) {}
 };
 
-/// A catalogue case (generators/catalog.hpp) with its default parameters and seed 1.
-inline std::unique_ptr<Case> catalog_case(const std::string& kind, double factor = 1.1) {
+/// A catalogue case (generators/catalog.hpp) with its default parameters, `seed`, and
+/// `transform` ("none", "rotate": the seeded exact rotation of both meshes).
+inline std::unique_ptr<Case> catalog_case(const std::string& kind, double factor = 1.1,
+                                          const std::string& transform = "none", std::uint64_t seed = 1) {
   const gen::Kind* k = gen::find_kind(kind);
   if (!k) throw std::invalid_argument("no kind " + kind);
   gen::Params p;
+  p.seed = seed;
+  p.transform = transform;
   gen::Generated g = gen::generate(*k, p);
-  return std::make_unique<Case>(kind, std::move(g.mesh), std::move(*g.tool), factor);
+  const std::string name = transform == "none" ? kind : kind + " " + transform + " seed " + std::to_string(seed);
+  return std::make_unique<Case>(name, std::move(g.mesh), std::move(*g.tool), factor);
+}
+
+/// `m` with every node moved by a seeded offset of up to `amount` per coordinate (a hex
+/// block's boundary quads become warped: the warped-quad rule applies to S and S').
+inline MeshArrays jittered(MeshArrays m, double amount, std::uint64_t seed) {
+  std::uint64_t x = seed * 0x9E3779B97F4A7C15ull + 1;
+  auto next = [&] {  // splitmix64, uniform in [-1, 1)
+    x += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = x;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * 0x1p-52 - 1.0;
+  };
+  for (auto& p : m.points)
+    for (double& c : p) c += amount * next();
+  return m;
+}
+
+/// The seeds a random-case test runs: (first, count), 1 and `count` unless NHMD_RANDOM_FIRST_SEED
+/// or NHMD_RANDOM_CASES say otherwise.
+inline std::pair<std::uint64_t, std::uint64_t> random_seeds(std::uint64_t count) {
+  const char* f = std::getenv("NHMD_RANDOM_FIRST_SEED");
+  const char* n = std::getenv("NHMD_RANDOM_CASES");
+  return {f ? std::strtoull(f, nullptr, 10) : 1, n ? std::strtoull(n, nullptr, 10) : count};
+}
+
+/// A seeded random case: an 8^3 box of one target type (hex jittered, tet 5- or 6-split, prism,
+/// hybrid), a tool of one type (tet ball, rotated hex block, UV-sphere triangle shell) of random
+/// size and position, at least 1.5 target cells (and its S') away from the box's boundary, and
+/// S' scaled by a random factor in [1.05, 1.25]. The name says all of it, seed first.
+inline std::unique_ptr<Case> random_case(std::uint64_t seed) {
+  gen::Rng rng(gen::mix64(seed));
+  gen::BoxSpec box;
+  box.cells = {8, 8, 8};
+  box.jitter = rng.uniform(0.0, 0.1);
+  box.seed = seed;
+  const char* target_names[] = {"hex", "tet-5", "tet-6", "prism", "hybrid"};
+  const int target_type = static_cast<int>(rng.below(5));
+  MeshArrays target = target_type == 0   ? gen::hex_box(box)
+                      : target_type == 1 ? gen::tet_box(box, 5)
+                      : target_type == 2 ? gen::tet_box(box, 6)
+                      : target_type == 3 ? gen::prism_box(box)
+                                         : gen::hybrid_box(box);
+  const char* tool_names[] = {"tet ball", "rotated hex block", "triangle shell"};
+  const int tool_type = static_cast<int>(rng.below(3));
+  const double factor = rng.uniform(1.05, 1.25);
+  const double size = rng.uniform(0.12, 0.28);                       // radius or half side
+  const double reach = (tool_type == 1 ? size * std::sqrt(3.0) : size) * factor;
+  const double room = std::max(0.0, 0.5 - 1.5 * 0.125 - reach);
+  const std::array<double, 3> c{0.5 + rng.uniform(-room, room), 0.5 + rng.uniform(-room, room),
+                                0.5 + rng.uniform(-room, room)};
+  MeshArrays tool;
+  if (tool_type == 0) {
+    gen::BallSpec b;
+    b.center = c;
+    b.radius = size;
+    b.subdivisions = 1;
+    tool = gen::tet_ball(b);
+  } else if (tool_type == 1) {
+    const int n = 2 + static_cast<int>(rng.below(2));
+    tool = hex_tool({c[0] - size, c[1] - size, c[2] - size}, {c[0] + size, c[1] + size, c[2] + size}, {n, n, n});
+    gen::rotate(tool, gen::seeded_rotation(seed), c);
+  } else {
+    tool = uv_sphere(c, size, 5 + static_cast<int>(rng.below(4)), 6 + static_cast<int>(rng.below(7)));
+  }
+  const std::string name = "random seed " + std::to_string(seed) + ": " + target_names[target_type] + " box (jitter " +
+                           std::to_string(box.jitter) + "), " + tool_names[tool_type] + " size " + std::to_string(size) +
+                           " at (" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) +
+                           "), S' factor " + std::to_string(factor);
+  return std::make_unique<Case>(name, std::move(target), std::move(tool), factor);
 }
 
 /// The tests' own view of S and of S' (same polygons, scaled points), as triangles that a kept
