@@ -57,7 +57,7 @@ struct VolumeConnection {
   std::vector<FillerCell> cells;  // in the order made; their added points are ctx.added_points
   std::size_t side_triangles = 0, side_quads = 0;  // step 1 (a fan counts its triangles)
   std::size_t pockets_primitive = 0;  // pockets that were one cell
-  std::size_t pockets_star = 0;       // pockets filled from an added point
+  std::size_t pockets_star = 0;       // pockets filled from an added point (or, a remedy, a node)
   std::size_t pockets_s3 = 0;         // step 3: pockets over S''' faces
   /// Remedies (beyond the paper; none with paper_only): pockets that needed another interior
   /// point than the first candidate, pockets split before they could be filled, side faces

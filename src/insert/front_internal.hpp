@@ -2,6 +2,7 @@
 // (step 1, the side faces) and front_pockets.cpp (steps 2 and 3, the pockets). Internal to
 // src/insert.
 #pragma once
+#include <cstdint>
 #include <map>
 #include <set>
 #include <string>
@@ -32,6 +33,7 @@ struct SideFaces {
   std::vector<index_t> path;      // local S''' ids from m(p) to m(q)
   std::vector<FrontFace> faces;
   bool ok = true;                 // every face passed the guard
+  std::vector<FillerGuard::Handle> handles;  // of the faces in the guard (when ok)
 };
 
 class FrontBuilder {
@@ -51,10 +53,25 @@ class FrontBuilder {
   /// S''' walk m(p) .. m(q) (local ids).
   [[nodiscard]] std::pair<std::vector<FrontFace>, std::vector<index_t>> side(WorkNode p, WorkNode q) const;
   // Steps 2 and 3 (front_pockets.cpp).
+  /// How a pocket was filled: not, by one cell, by the star from the kernel point (the
+  /// paper's), or (remedies) the star from a pocket node or from another point.
+  enum class Filled : std::uint8_t { no, cell, star, node_star, other_point };
+  struct Pocket {  // step 2, per S'' face
+    Filled how = Filled::no;
+    std::vector<FrontFace> faces;            // outward
+    std::vector<FillerGuard::Handle> cells;  // its cells in the guard
+    std::vector<std::size_t> region;         // the S''' faces it encloses
+    std::string why;                         // why not, when not
+  };
   void fill_s2_pockets();
+  [[nodiscard]] bool fill_s2_pocket(std::size_t index);
+  void withdraw(std::size_t index);
+  [[nodiscard]] bool split_side_quad(SideFaces& s);
   void fill_s3_pockets();
-  /// Fills a closed pocket (faces outward); "" on success, else why not.
-  [[nodiscard]] std::string fill(const std::vector<FrontFace>& pocket, bool& star);
+  /// Fills a closed pocket (faces outward): how, or Filled::no and why not.
+  [[nodiscard]] Filled fill(const std::vector<FrontFace>& pocket, std::string& why);
+  void count(Filled how);
+  void compact_added_points();
   [[nodiscard]] bool accept_all(const std::vector<FillerCell>& cells);
   void fail(const FrontFace& where, const std::vector<FrontFace>& pocket, const std::string& why);
   [[nodiscard]] std::string describe(const FrontFace& f) const;
@@ -70,6 +87,7 @@ class FrontBuilder {
   std::map<std::pair<WorkNode, WorkNode>, SideFaces> sides_;  // key (min, max)
   std::vector<char> s3_claimed_;   // per S''' face: in a pocket of step 2
   std::vector<FillerGuard::Handle> cells_;  // accepted 3D cells, in order
+  std::vector<Pocket> pockets_;            // per S'' face
 };
 
 }  // namespace nhmd::insert::detail

@@ -57,10 +57,9 @@ bool FrontBuilder::accept_all(const std::vector<FillerCell>& cells) {
   return true;
 }
 
-std::string FrontBuilder::fill(const std::vector<FrontFace>& pocket, bool& star) {
-  star = false;
+FrontBuilder::Filled FrontBuilder::fill(const std::vector<FrontFace>& pocket, std::string& why) {
   if (const auto cell = primitive_cell(pocket)) {
-    if (accept_all({*cell})) return "";
+    if (accept_all({*cell})) return Filled::cell;
   }
   // The star: candidate points, the kernel's centre first.
   std::vector<std::array<geo::Point3, 3>> tris;
@@ -94,94 +93,158 @@ std::string FrontBuilder::fill(const std::vector<FrontFace>& pocket, bool& star)
       nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
       for (WorkNode v : nodes) {
         const auto cells = node_star_cells(pocket, v);
-        if (!cells.empty() && accept_all(cells)) {
-          ++out_.remedy_point;
-          return "";
-        }
+        if (!cells.empty() && accept_all(cells)) return Filled::node_star;
       }
     }
     ctx_.added_points.push_back(candidates[i]);
     const WorkNode apex = ctx_.work.added(static_cast<index_t>(ctx_.added_points.size() - 1));
-    if (accept_all(star_cells(pocket, apex))) {
-      star = true;
-      out_.remedy_point += i > 0;
-      return "";
-    }
+    if (accept_all(star_cells(pocket, apex))) return i == 0 ? Filled::star : Filled::other_point;
     ctx_.added_points.pop_back();
   }
-  return fmt::format("no valid cell, and no valid star from {} point(s) (kernel depth {:.3g})", candidates.size(),
-                     k.depth);
+  why = fmt::format("no valid cell, and no valid star from {} point(s) (kernel depth {:.3g})", candidates.size(),
+                    k.depth);
+  return Filled::no;
+}
+
+void FrontBuilder::count(Filled how) {
+  (how == Filled::cell ? out_.pockets_primitive : out_.pockets_star) += 1;
+  out_.remedy_point += how == Filled::node_star || how == Filled::other_point;
+}
+
+bool FrontBuilder::split_side_quad(SideFaces& s) {
+  const FillerGuard::Handle quad = s.handles.at(0);
+  guard_.set_active(quad, false);
+  for (std::size_t k = 0; k < 2; ++k)
+    if (try_sides(s, fan(s.p, s.q, s.path, k))) {
+      ++out_.remedy_side;
+      --out_.side_quads;
+      out_.side_triangles += 2;
+      return true;
+    }
+  guard_.set_active(quad, true);
+  return false;
+}
+
+bool FrontBuilder::fill_s2_pocket(std::size_t index) {
+  const FrontFace& F = s2_[index];
+  Pocket& st = pockets_[index];
+  st = Pocket{};
+  std::vector<FrontFace>& pocket = st.faces;
+  pocket = {reversed(F)};
+  std::map<std::pair<index_t, index_t>, int> walk;  // directed S''' edges, opposite pairs cancelled
+  bool sides_ok = true;
+  for (int i = 0; i < F.size; ++i) {
+    const WorkNode p = F.nodes[i], q = F.nodes[(i + 1) % F.size];
+    sides_ok = sides_ok && sides_.at(std::minmax(p, q)).ok;
+    auto [faces, path] = side(p, q);
+    pocket.insert(pocket.end(), faces.begin(), faces.end());
+    for (std::size_t j = 0; j + 1 < path.size(); ++j) {
+      auto back = walk.find({path[j + 1], path[j]});
+      if (back != walk.end() && back->second > 0) {
+        if (--back->second == 0) walk.erase(back);
+      } else {
+        ++walk[{path[j], path[j + 1]}];
+      }
+    }
+  }
+  if (!sides_ok) {
+    st.why = "a side face of its edges crosses a kept cell, the tool or another filler";
+    return false;
+  }
+  // The enclosed S''' faces: across each walk edge a -> b, the face with b -> a, and what a
+  // flood fill reaches from there without crossing a walk edge.
+  std::set<std::size_t> in_region;
+  std::deque<std::size_t> todo;
+  std::string why;
+  for (const auto& [e, n] : walk) {
+    if (n != 1) why = "its walk on S''' runs along one edge twice";
+    auto it = s3s_.face_of_edge.find({e.second, e.first});
+    if (it == s3s_.face_of_edge.end()) {
+      why = "its walk on S''' runs along a border of S'''";
+      continue;
+    }
+    if (in_region.insert(it->second).second) todo.push_back(it->second);
+  }
+  auto walk_edge = [&](index_t a, index_t b) { return walk.count({a, b}) || walk.count({b, a}); };
+  std::vector<std::size_t> region;
+  while (why.empty() && !todo.empty()) {
+    const std::size_t k = todo.front();
+    todo.pop_front();
+    region.push_back(k);
+    if (s3_claimed_[k]) why = "an S''' face it encloses is in another pocket";
+    const FrontFace& f = s3_[k];
+    for (int i = 0; i < f.size; ++i) {
+      const index_t a = s3s_.local.at(f.nodes[i]), b = s3s_.local.at(f.nodes[(i + 1) % f.size]);
+      if (walk.count({a, b})) why = "its walk on S''' does not bound a region on its inner side";
+      if (walk_edge(a, b)) continue;
+      auto it = s3s_.face_of_edge.find({b, a});
+      if (it != s3s_.face_of_edge.end() && in_region.insert(it->second).second) todo.push_back(it->second);
+    }
+  }
+  std::sort(region.begin(), region.end());
+  for (std::size_t k : region) pocket.push_back(reversed(s3_[k]));
+  cancel_opposite(pocket);
+  if (why.empty()) why = closed_manifold(pocket);
+  if (!why.empty()) {
+    st.why = why.rfind("edge", 0) == 0 ? "not closed: " + why : why;
+    return false;
+  }
+  const std::size_t before = cells_.size();
+  const Filled how = fill(pocket, st.why);
+  if (how == Filled::no) return false;
+  st.how = how;
+  st.cells.assign(cells_.begin() + static_cast<std::ptrdiff_t>(before), cells_.end());
+  st.region = region;
+  for (std::size_t k : region) s3_claimed_[k] = 1;
+  return true;
+}
+
+void FrontBuilder::withdraw(std::size_t index) {
+  Pocket& st = pockets_[index];
+  for (FillerGuard::Handle h : st.cells) guard_.set_active(h, false);
+  for (std::size_t k : st.region) s3_claimed_[k] = 0;
+  st = Pocket{};
 }
 
 void FrontBuilder::fill_s2_pockets() {
-  for (const FrontFace& F : s2_) {
-    std::vector<FrontFace> pocket = {reversed(F)};
-    std::map<std::pair<index_t, index_t>, int> walk;  // directed S''' edges, opposite pairs cancelled
-    bool sides_ok = true;
-    for (int i = 0; i < F.size; ++i) {
-      const WorkNode p = F.nodes[i], q = F.nodes[(i + 1) % F.size];
-      sides_ok = sides_ok && sides_.at(std::minmax(p, q)).ok;
-      auto [faces, path] = side(p, q);
-      pocket.insert(pocket.end(), faces.begin(), faces.end());
-      for (std::size_t j = 0; j + 1 < path.size(); ++j) {
-        auto back = walk.find({path[j + 1], path[j]});
-        if (back != walk.end() && back->second > 0) {
-          if (--back->second == 0) walk.erase(back);
-        } else {
-          ++walk[{path[j], path[j + 1]}];
-        }
+  pockets_.assign(s2_.size(), Pocket{});
+  std::map<std::pair<WorkNode, WorkNode>, std::vector<std::size_t>> faces_at;  // S'' edge -> its faces
+  for (std::size_t i = 0; i < s2_.size(); ++i)
+    for (int k = 0; k < s2_[i].size; ++k)
+      faces_at[std::minmax(s2_[i].nodes[k], s2_[i].nodes[(k + 1) % s2_[i].size])].push_back(i);
+  for (std::size_t i = 0; i < s2_.size(); ++i) (void)fill_s2_pocket(i);
+  // Beyond the paper (remedy_side): a pocket that could not be filled has its side quads split
+  // into two triangles (an inner face need not be a quad), the pockets on their other side
+  // are withdrawn, and all of them are filled again; a few rounds.
+  for (int round = 0; !paper_only_ && round < 3; ++round) {
+    std::set<std::size_t> again;
+    for (std::size_t i = 0; i < s2_.size(); ++i) {
+      if (pockets_[i].how != Filled::no) continue;
+      const FrontFace& F = s2_[i];
+      for (int k = 0; k < F.size; ++k) {
+        const auto key = std::minmax(F.nodes[k], F.nodes[(k + 1) % F.size]);
+        SideFaces& s = sides_.at(key);
+        if (!s.ok || s.faces.size() != 1 || s.faces[0].size != 4 || !split_side_quad(s)) continue;
+        for (std::size_t j : faces_at.at(key)) again.insert(j);
       }
+      again.insert(i);
     }
-    if (!sides_ok) {
-      fail(F, pocket, "a side face of its edges crosses a kept cell, the tool or another filler");
+    bool changed = false;
+    for (std::size_t j : again) {
+      changed = changed || pockets_[j].how == Filled::no;
+      if (pockets_[j].how != Filled::no) withdraw(j);
+    }
+    if (again.empty()) break;
+    for (std::size_t j : again) (void)fill_s2_pocket(j);
+    (void)changed;
+  }
+  for (std::size_t i = 0; i < s2_.size(); ++i) {
+    const Pocket& st = pockets_[i];
+    if (st.how == Filled::no) {
+      fail(s2_[i], st.faces, st.why);
       continue;
     }
-    // The enclosed S''' faces: across each walk edge a -> b, the face with b -> a, and what a
-    // flood fill reaches from there without crossing a walk edge.
-    std::vector<std::size_t> region;
-    std::set<std::size_t> in_region;
-    std::deque<std::size_t> todo;
-    std::string why;
-    for (const auto& [e, n] : walk) {
-      if (n != 1) why = "its walk on S''' runs along one edge twice";
-      auto it = s3s_.face_of_edge.find({e.second, e.first});
-      if (it == s3s_.face_of_edge.end()) {
-        why = "its walk on S''' runs along a border of S'''";
-        continue;
-      }
-      if (in_region.insert(it->second).second) todo.push_back(it->second);
-    }
-    auto walk_edge = [&](index_t a, index_t b) { return walk.count({a, b}) || walk.count({b, a}); };
-    while (why.empty() && !todo.empty()) {
-      const std::size_t k = todo.front();
-      todo.pop_front();
-      region.push_back(k);
-      if (s3_claimed_[k]) why = "an S''' face it encloses is in another pocket";
-      const FrontFace& f = s3_[k];
-      for (int i = 0; i < f.size; ++i) {
-        const index_t a = s3s_.local.at(f.nodes[i]), b = s3s_.local.at(f.nodes[(i + 1) % f.size]);
-        if (walk.count({a, b})) why = "its walk on S''' does not bound a region on its inner side";
-        if (walk_edge(a, b)) continue;
-        auto it = s3s_.face_of_edge.find({b, a});
-        if (it != s3s_.face_of_edge.end() && in_region.insert(it->second).second) todo.push_back(it->second);
-      }
-    }
-    std::sort(region.begin(), region.end());
-    for (std::size_t k : region) pocket.push_back(reversed(s3_[k]));
-    cancel_opposite(pocket);
-    if (why.empty()) why = closed_manifold(pocket);
-    if (!why.empty()) {
-      fail(F, pocket, why.rfind("edge", 0) == 0 ? "not closed: " + why : why);
-      continue;
-    }
-    bool star = false;
-    why = fill(pocket, star);
-    if (!why.empty()) {
-      fail(F, pocket, why);
-      continue;
-    }
-    for (std::size_t k : region) s3_claimed_[k] = 1;
-    (star ? out_.pockets_star : out_.pockets_primitive) += 1;
+    count(st.how);
   }
 }
 
@@ -245,14 +308,31 @@ void FrontBuilder::fill_s3_pockets() {
     if (touches_failed) continue;
     cancel_opposite(pocket);
     std::string why = closed_manifold(pocket);
-    bool star = false;
-    if (why.empty()) why = fill(pocket, star);
-    if (!why.empty()) {
+    Filled how = Filled::no;
+    if (why.empty()) how = fill(pocket, why);
+    if (how == Filled::no) {
       fail(where, pocket, "(a pocket over S''' faces) " + why);
       continue;
     }
     ++out_.pockets_s3;
+    out_.remedy_point += how == Filled::node_star || how == Filled::other_point;
   }
+}
+
+// Points of withdrawn stars are dropped and the others renumbered in the order the cells use
+// them, so that every added point is a node of a cell.
+void FrontBuilder::compact_added_points() {
+  std::map<index_t, index_t> renumber;
+  std::vector<geo::Point3> kept;
+  for (FillerCell& c : out_.cells)
+    for (int i = 0; i < num_nodes(c.type); ++i) {
+      if (!ctx_.work.is_added(c.nodes[i])) continue;
+      const index_t old = ctx_.work.added_id(c.nodes[i]);
+      auto [it, fresh] = renumber.emplace(old, static_cast<index_t>(kept.size()));
+      if (fresh) kept.push_back(ctx_.added_points[old]);
+      c.nodes[i] = ctx_.work.added(it->second);
+    }
+  ctx_.added_points = std::move(kept);
 }
 
 void FrontBuilder::run() {
@@ -268,6 +348,7 @@ void FrontBuilder::run() {
       std::copy(n.begin(), n.end(), c.nodes.begin());
       out_.cells.push_back(c);
     }
+  compact_added_points();
   std::sort(out_.stuck_nodes.begin(), out_.stuck_nodes.end());
   out_.stuck_nodes.erase(std::unique(out_.stuck_nodes.begin(), out_.stuck_nodes.end()), out_.stuck_nodes.end());
 }

@@ -39,8 +39,26 @@ FrontBuilder::FrontBuilder(InsertionContext& ctx, const std::vector<FrontFace>& 
 
 void FrontBuilder::map_nodes() {
   for (const FrontFace& f : s2_)
-    for (int i = 0; i < f.size; ++i)
-      if (!m_.count(f.nodes[i])) m_[f.nodes[i]] = s3s_.surface.closest_node(ctx_.point(f.nodes[i]));
+    for (int i = 0; i < f.size; ++i) {
+      const WorkNode p = f.nodes[i];
+      if (m_.count(p)) continue;
+      const index_t closest = s3s_.surface.closest_node(ctx_.point(p));
+      m_[p] = closest;
+      if (paper_only_) continue;
+      // Beyond the paper (remedy_side): where the segment from p to its closest S''' node
+      // crosses S'', the tool or a kept cell, the closest node that p sees instead.
+      const auto sees = [&](index_t a) {
+        const std::array<WorkNode, 2> seg = {p, s3s_.work[a]};
+        return guard_.valid(CellType::line, seg);
+      };
+      if (sees(closest)) continue;
+      for (index_t a : s3s_.surface.closest_nodes(ctx_.point(p), 16))
+        if (sees(a)) {
+          m_[p] = a;
+          ++out_.remedy_side;
+          break;
+        }
+    }
 }
 
 // The polygon p, q, n_L, .., n_0 as triangles: n_0 .. n_split on p, n_split .. n_L on q, and
@@ -66,9 +84,10 @@ bool FrontBuilder::try_sides(SideFaces& s, const std::vector<FrontFace>& faces) 
     const CellType t = f.size == 3 ? CellType::triangle : CellType::quadrilateral;
     if (!guard_.valid(t, std::span<const WorkNode>(f.nodes.data(), f.size))) return false;
   }
+  s.handles.clear();
   for (const FrontFace& f : faces)
-    (void)guard_.accept(f.size == 3 ? CellType::triangle : CellType::quadrilateral,
-                        std::span<const WorkNode>(f.nodes.data(), f.size));
+    s.handles.push_back(guard_.accept(f.size == 3 ? CellType::triangle : CellType::quadrilateral,
+                                      std::span<const WorkNode>(f.nodes.data(), f.size)));
   s.faces = faces;
   return true;
 }
@@ -123,6 +142,12 @@ void FrontBuilder::make_sides() {
       }
       s.ok = try_sides(s, {one});
       if (!s.ok) s.faces = {one};
+      // Beyond the paper (remedy_side): a quad the guard refuses as two triangles, either way.
+      for (std::size_t k = 0; !s.ok && !paper_only_ && L == 1 && k < 2; ++k)
+        if (try_sides(s, fan(p, q, s.path, k))) {
+          s.ok = true;
+          ++out_.remedy_side;
+        }
     } else {
       out_.remedy_side += split_quad;
       // Each inner path node to the nearer of p and q (a split quad: its diagonal from the
@@ -144,6 +169,25 @@ void FrontBuilder::make_sides() {
           for (const std::size_t k : {split + d, split - d})
             if (!s.ok && k <= L && try_sides(s, fan(p, q, s.path, k))) {
               s.ok = true;
+              ++out_.remedy_side;
+            }
+      }
+      if (!s.ok && !paper_only_) {
+        // Remedy: another path, over the S''' edges that p or q sees by a valid triangle, and
+        // on it the first split that the guard accepts.
+        const auto seen = [&](index_t from, index_t to) {
+          for (const WorkNode apex : {p, q}) {
+            const std::array<WorkNode, 3> t = {apex, s3s_.work[to], s3s_.work[from]};
+            if (guard_.valid(t)) return true;
+          }
+          return false;
+        };
+        const std::vector<index_t> other = s3s_.surface.shortest_path(m_.at(p), m_.at(q), seen);
+        if (other.size() >= 2 && other != s.path)
+          for (std::size_t k = 0; !s.ok && k < other.size(); ++k)
+            if (try_sides(s, fan(p, q, other, k))) {
+              s.ok = true;
+              s.path = other;
               ++out_.remedy_side;
             }
       }

@@ -45,27 +45,36 @@ struct FrontRun {
   std::unique_ptr<insert::InsertionContext> ctx;
   std::vector<FrontFace> s2, s3;
   insert::VolumeConnection result;
+  int rooms = 0;  // room rounds run
 };
 
-FrontRun run_front(const FrontCase& c, bool paper_only = false) {
+// S'' from the detection's terminal faces, S''' = S, and the front; where it fails, the room
+// rounds the pipeline runs (make_room around the stuck nodes, at most `rooms` times).
+FrontRun run_front(const FrontCase& c, bool paper_only = false, int rooms = 0) {
   FrontRun r;
   r.ctx = std::make_unique<insert::InsertionContext>(c.target, c.tool, "tool");
   insert::InsertionContext& ctx = *r.ctx;
   insert::detect_undesired(ctx, 0);
-  (void)ctx.index_work_region();
-  for (const insert::TerminalFace& f : ctx.detection.terminal_faces) {
-    FrontFace ff;
-    ff.size = f.size;
-    for (int i = 0; i < f.size; ++i) ff.nodes[i] = ctx.work.target(f.nodes[i]);
-    r.s2.push_back(ff);
+  for (int round = 0;; ++round) {
+    (void)ctx.index_work_region();
+    r.s2.clear();
+    r.s3.clear();
+    for (const insert::TerminalFace& f : ctx.detection.terminal_faces) {
+      FrontFace ff;
+      ff.size = f.size;
+      for (int i = 0; i < f.size; ++i) ff.nodes[i] = ctx.work.target(f.nodes[i]);
+      r.s2.push_back(ff);
+    }
+    for (const auto& f : ctx.S.faces()) {
+      FrontFace ff;
+      ff.size = f.size;
+      for (int i = 0; i < f.size; ++i) ff.nodes[i] = ctx.work.tool(f.nodes[i]);
+      r.s3.push_back(ff);
+    }
+    r.result = insert::connect_volume(ctx, r.s2, r.s3, paper_only);
+    r.rooms = round;
+    if (r.result.ok() || round == rooms || insert::make_room(ctx, r.result.stuck_nodes) == 0) break;
   }
-  for (const auto& f : ctx.S.faces()) {
-    FrontFace ff;
-    ff.size = f.size;
-    for (int i = 0; i < f.size; ++i) ff.nodes[i] = ctx.work.tool(f.nodes[i]);
-    r.s3.push_back(ff);
-  }
-  r.result = insert::connect_volume(ctx, r.s2, r.s3, paper_only);
   return r;
 }
 
@@ -193,18 +202,18 @@ std::vector<std::string> front_problems(const FrontRun& r, const MeshArrays& too
   return bad;
 }
 
-void expect_fills(const FrontCase& c, const char* what) {
-  const FrontRun r = run_front(c);
+void expect_fills(const FrontCase& c, const char* what, int rooms = 0) {
+  const FrontRun r = run_front(c, false, rooms);
   const auto bad = front_problems(r, c.tool);
   EXPECT_TRUE(bad.empty()) << what << ": " << joined(bad, 12);
   const auto& v = r.result;
   std::map<CellType, int> per;
   for (const auto& cell : v.cells) ++per[cell.type];
   std::printf("%s: S'' %zu faces, S''' %zu; sides %zu tri %zu quad; pockets %zu cell %zu star %zu s3; remedies point %zu side %zu; "
-              "cells hex %d prism %d pyr %d tet %d; failures %zu\n",
+              "cells hex %d prism %d pyr %d tet %d; failures %zu; room rounds %d\n",
               what, r.s2.size(), r.s3.size(), v.side_triangles, v.side_quads, v.pockets_primitive, v.pockets_star,
               v.pockets_s3, v.remedy_point, v.remedy_side, per[CellType::hexahedron], per[CellType::prism],
-              per[CellType::pyramid], per[CellType::tetrahedron], v.failures.size());
+              per[CellType::pyramid], per[CellType::tetrahedron], v.failures.size(), r.rooms);
 }
 
 gen::BoxSpec box(int n) {
@@ -213,8 +222,7 @@ gen::BoxSpec box(int n) {
   return b;
 }
 
-// Known failure (the front still leaves pockets it cannot fill here): kept in the suite, disabled.
-TEST(VolumeFront, DISABLED_TetSphereInHexBox) {  // the paper's Fig. 11
+TEST(VolumeFront, TetSphereInHexBox) {  // the paper's Fig. 11
   gen::BallSpec ball;
   ball.subdivisions = 2;
   expect_fills({gen::hex_box(box(8)), gen::tet_ball(ball)}, "hex box, tet sphere");
@@ -232,13 +240,33 @@ TEST(VolumeFront, HexCubeInPrismBox) {
   expect_fills({gen::prism_box(box(6)), hex_tool({0.3, 0.3, 0.3}, {0.7, 0.7, 0.7}, {3, 3, 3})}, "prism box, hex cube");
 }
 
-// Known failure, as above.
-TEST(VolumeFront, DISABLED_TetSphereInHybridBox) {
+// The hybrid box's staircase (pyramids and tets split from cell centres) is jagged where the
+// offset and the extraction would smooth it: side faces there cross S'', the front reports
+// the stuck nodes, and one room round (make_room, as the pipeline runs it) gets past them.
+TEST(VolumeFront, TetSphereInHybridBox) {
   gen::BoxSpec b = box(9);
   b.seed = 7;
   gen::BallSpec ball;
-  ball.subdivisions = 1;
-  expect_fills({gen::hybrid_box(b), gen::tet_ball(ball)}, "hybrid box, tet sphere");
+  ball.subdivisions = 2;
+  expect_fills({gen::hybrid_box(b), gen::tet_ball(ball)}, "hybrid box, tet sphere", 2);
+}
+
+TEST(VolumeFront, HexCubeInHybridBox) {
+  gen::BoxSpec b = box(9);
+  b.seed = 7;
+  expect_fills({gen::hybrid_box(b), hex_tool({0.3, 0.3, 0.3}, {0.7, 0.7, 0.7}, {2, 2, 2})}, "hybrid box, hex cube");
+}
+
+TEST(VolumeFront, TriangleShellInHybridBox) {
+  gen::BoxSpec b = box(9);
+  b.seed = 3;
+  expect_fills({gen::hybrid_box(b), gen::tri_sphere({0.5, 0.5, 0.5}, 0.3, 2)}, "hybrid box, triangle sphere", 2);
+}
+
+TEST(VolumeFront, TetSphereInPrismBox) {
+  gen::BallSpec ball;
+  ball.subdivisions = 2;
+  expect_fills({gen::prism_box(box(7)), gen::tet_ball(ball)}, "prism box, tet sphere");
 }
 
 }  // namespace
