@@ -9,7 +9,11 @@
 // filler of an insertion lies) covers every candidate.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
+
+#include "generators/folded_hex.hpp"
+#include "geometry/cell_validity.hpp"
 
 #include "insert/context.hpp"
 #include "insert/detect.hpp"
@@ -186,6 +190,104 @@ TEST(FillerGuard, QuadsAndVolumeCellsAreCheckedThroughTheirPieces) {
   EXPECT_TRUE(g.valid(s.work(through_q)));
   g.accept(CellType::quadrilateral, w(q_above));
   EXPECT_FALSE(g.valid(s.work(through_q)));
+}
+
+// 3D cells (the volume front, paper 3.3): whole-cell validity, containment, and standing on a
+// tool face, a kept face (add_kept_face) or an earlier 3D filler only from the other side.
+TEST(FillerGuard, VolumeCellsAreValidOverTheirWholeExtent) {
+  GuardScene s;
+  const std::array<WorkNode, 4> tet{s.node({0, 0, 2}), s.node({1, 0, 2}), s.node({0, 1, 2}), s.node({0, 0, 3})};
+  // A hex with all eight corners positive whose interior folds (generators/folded_hex.hpp),
+  // moved to x = 20.
+  const MeshArrays folded = gen::folded_hex(2026);
+  std::array<WorkNode, 8> twisted{};
+  for (int i = 0; i < 8; ++i) {
+    auto q = folded.points[folded.cell(0)[i]];
+    q[0] += 20;
+    twisted[i] = s.node(q);
+  }
+  FillerGuard& g = s.guard();
+  auto w = [&](auto a) {
+    for (auto& n : a) n = s.work(n);
+    return a;
+  };
+  EXPECT_TRUE(g.valid(CellType::tetrahedron, w(tet)));
+  auto inverted = w(tet);
+  std::swap(inverted[1], inverted[2]);
+  EXPECT_FALSE(g.valid(CellType::tetrahedron, inverted));
+  const auto hex = w(twisted);
+  std::array<geo::Vec3, 8> p{};
+  for (int i = 0; i < 8; ++i) p[i] = s.ctx().point(hex[i]);
+  ASSERT_NE(geo::whole_cell_validity(CellType::hexahedron, p), geo::CellValidity::valid);
+  EXPECT_FALSE(g.valid(CellType::hexahedron, hex));
+}
+
+TEST(FillerGuard, VolumeCellsMustNotContainAnything) {
+  GuardScene s;
+  // A tet around the whole tool tet (x in [5, 6]), one around the kept quad (z = 0 over
+  // [0, 1]^2), one beside both; then one around an accepted filler tet.
+  const std::array<WorkNode, 4> around_tool{s.node({4, -1, -1}), s.node({9, -1, -1}), s.node({4, 4, -1}),
+                                            s.node({4, -1, 4})};
+  const std::array<WorkNode, 4> around_quad{s.node({-1, -1, -1}), s.node({4, -1, -1}), s.node({-1, 4, -1}),
+                                            s.node({-1, -1, 2})};
+  const std::array<WorkNode, 4> beside{s.node({10, 0, 0}), s.node({11, 0, 0}), s.node({10, 1, 0}),
+                                       s.node({10, 0, 1})};
+  const std::array<WorkNode, 4> small{s.node({30.2, 0.2, 0.2}), s.node({30.4, 0.2, 0.2}), s.node({30.2, 0.4, 0.2}),
+                                      s.node({30.2, 0.2, 0.4})};
+  const std::array<WorkNode, 4> big{s.node({29, -1, -1}), s.node({33, -1, -1}), s.node({29, 3, -1}),
+                                    s.node({29, -1, 3})};
+  FillerGuard& g = s.guard();
+  auto w = [&](auto a) {
+    for (auto& n : a) n = s.work(n);
+    return a;
+  };
+  EXPECT_FALSE(g.valid(CellType::tetrahedron, w(around_tool)));
+  EXPECT_FALSE(g.valid(CellType::tetrahedron, w(around_quad)));
+  EXPECT_TRUE(g.valid(CellType::tetrahedron, w(beside)));
+  ASSERT_TRUE(g.valid(CellType::tetrahedron, w(big)));
+  const FillerGuard::Handle h = g.accept(CellType::tetrahedron, w(small));
+  EXPECT_FALSE(g.valid(CellType::tetrahedron, w(big)));
+  g.set_active(h, false);
+  EXPECT_TRUE(g.valid(CellType::tetrahedron, w(big)));
+  // With the kept quad removed, nothing is inside the second one.
+  s.ctx().detection.cell_removal[0] = insert::Removal::room;
+  EXPECT_TRUE(g.valid(CellType::tetrahedron, w(around_quad)));
+}
+
+TEST(FillerGuard, VolumeCellsStandOnToolAndKeptFacesFromOutside) {
+  GuardScene s;
+  // The tool tet's face z = 0 is (0 2 1), outward (down). A kept quad face at z = 5 over
+  // [0, 1]^2, oriented down (into the gap below it).
+  const WorkNode below = s.node({5.2, 0.2, -0.5}), inside = s.node({5.2, 0.2, 0.2});
+  const std::array<WorkNode, 4> kq{s.node({0, 0, 5}), s.node({0, 1, 5}), s.node({1, 1, 5}), s.node({1, 0, 5})};
+  const WorkNode under = s.node({0.5, 0.5, 4}), over = s.node({0.5, 0.5, 6});
+  const std::array<WorkNode, 4> t40{s.node({40, 0, 0}), s.node({41, 0, 0}), s.node({40, 1, 0}), s.node({40, 0, 1})};
+  const WorkNode up40 = s.node({40.2, 0.2, 0.4}), down40 = s.node({40.2, 0.2, -1});
+  FillerGuard& g = s.guard();
+  const WorkNode t0 = s.tool(0), t1 = s.tool(1), t2 = s.tool(2);
+  // On the tool face from outside: the cell's face (0 2 1) is the tool's reversed.
+  EXPECT_TRUE(g.valid(CellType::tetrahedron, std::array<WorkNode, 4>{t0, t2, t1, s.work(below)}));
+  EXPECT_FALSE(g.valid(CellType::tetrahedron, std::array<WorkNode, 4>{t0, t1, t2, s.work(inside)}));
+  std::array<WorkNode, 4> q{};
+  for (int i = 0; i < 4; ++i) q[i] = s.work(kq[i]);
+  g.add_kept_face(q);
+  // A pyramid under the kept quad with it as its base, reversed (the base face (0 3 2 1) is
+  // outward, up): valid. Over it (the kept cell's side): refused.
+  EXPECT_TRUE(g.valid(CellType::pyramid, std::array<WorkNode, 5>{q[0], q[1], q[2], q[3], s.work(under)}));
+  EXPECT_FALSE(g.valid(CellType::pyramid, std::array<WorkNode, 5>{q[0], q[3], q[2], q[1], s.work(over)}));
+  // Half of the quad met by a tet's triangle: refused (a quad is met by a quad).
+  EXPECT_FALSE(g.valid(CellType::tetrahedron, std::array<WorkNode, 4>{q[0], q[1], q[2], s.work(under)}));
+  // A triangle through the kept face: refused.
+  EXPECT_FALSE(g.valid(std::array<WorkNode, 3>{s.work(under), s.work(over), q[0]}) &&
+               g.valid(std::array<WorkNode, 3>{s.work(under), s.work(over), q[1]}));
+  // Two tets on one triangle: from the other side accepted, from the same side refused.
+  const std::array<WorkNode, 4> a{s.work(t40[0]), s.work(t40[1]), s.work(t40[2]), s.work(t40[3])};
+  const std::array<WorkNode, 4> same{a[0], a[1], a[2], s.work(up40)};
+  const std::array<WorkNode, 4> other{a[0], a[2], a[1], s.work(down40)};
+  ASSERT_TRUE(g.valid(CellType::tetrahedron, a));
+  (void)g.accept(CellType::tetrahedron, a);
+  EXPECT_FALSE(g.valid(CellType::tetrahedron, same));
+  EXPECT_TRUE(g.valid(CellType::tetrahedron, other));
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <set>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -267,6 +268,59 @@ TEST(VolumeFront, TetSphereInPrismBox) {
   gen::BallSpec ball;
   ball.subdivisions = 2;
   expect_fills({gen::prism_box(box(7)), gen::tet_ball(ball)}, "prism box, tet sphere");
+}
+
+// The paper's recipe alone (paper_only): no remedy is counted, and what it cannot fill is
+// reported face by face (the S'' face's nodes with their coordinates), with the failing
+// pockets for --violations and the stuck nodes for a room round.
+TEST(VolumeFront, PaperOnlyRunsNoRemedyAndReportsWhatItCannotFill) {
+  const FrontRun cube = run_front({gen::hex_box(box(6)), hex_tool({0.3, 0.3, 0.3}, {0.7, 0.7, 0.7}, {2, 2, 2})}, true);
+  EXPECT_TRUE(front_problems(cube, hex_tool({0.3, 0.3, 0.3}, {0.7, 0.7, 0.7}, {2, 2, 2})).empty());
+  gen::BallSpec ball;
+  ball.subdivisions = 2;
+  const FrontCase sphere{gen::hex_box(box(8)), gen::tet_ball(ball)};
+  const FrontRun r = run_front(sphere, true);
+  for (const FrontRun* run : {&cube, &r}) {
+    EXPECT_EQ(run->result.remedy_point, 0u);
+    EXPECT_EQ(run->result.remedy_split, 0u);
+    EXPECT_EQ(run->result.remedy_side, 0u);
+  }
+  const auto& v = r.result;
+  ASSERT_FALSE(v.ok()) << "the plain recipe filled the unextracted Fig. 11 gap: pick a harder case for this test";
+  EXPECT_EQ(v.failed_pockets.size(), v.failures.size());
+  std::set<index_t> named;
+  for (std::size_t i = 0; i < v.failures.size(); ++i) {
+    EXPECT_NE(v.failures[i].find("target node "), std::string::npos) << v.failures[i];
+    EXPECT_NE(v.failures[i].find(" ("), std::string::npos) << v.failures[i];  // coordinates
+    EXPECT_FALSE(v.failed_pockets[i].why.empty());
+    EXPECT_GE(v.failed_pockets[i].faces.size(), 4u);
+    // The pocket's first face is its S'' face, reversed; its nodes are the stuck ones.
+    const FrontFace& f = v.failed_pockets[i].faces.front();
+    for (int k = 0; k < f.size; ++k) {
+      ASSERT_TRUE(r.ctx->work.is_target(f.nodes[k]));
+      named.insert(r.ctx->work.target_id(f.nodes[k]));
+    }
+  }
+  EXPECT_EQ(std::vector<index_t>(named.begin(), named.end()), v.stuck_nodes);
+  // The remedies fill the same case.
+  EXPECT_TRUE(run_front(sphere).result.ok());
+}
+
+// The same inputs give the same cells and the same added points, bit for bit.
+TEST(VolumeFront, Deterministic) {
+  gen::BoxSpec b = box(9);
+  b.seed = 7;
+  gen::BallSpec ball;
+  ball.subdivisions = 2;
+  const FrontCase c{gen::hybrid_box(b), gen::tet_ball(ball)};
+  const FrontRun r1 = run_front(c), r2 = run_front(c);
+  ASSERT_EQ(r1.result.cells.size(), r2.result.cells.size());
+  for (std::size_t i = 0; i < r1.result.cells.size(); ++i) {
+    EXPECT_EQ(r1.result.cells[i].type, r2.result.cells[i].type);
+    EXPECT_EQ(r1.result.cells[i].nodes, r2.result.cells[i].nodes);
+  }
+  EXPECT_EQ(r1.ctx->added_points, r2.ctx->added_points);
+  EXPECT_FALSE(r1.ctx->added_points.empty());
 }
 
 }  // namespace
