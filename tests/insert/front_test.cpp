@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -203,18 +204,35 @@ std::vector<std::string> front_problems(const FrontRun& r, const MeshArrays& too
   return bad;
 }
 
+// One line per case: counts, remedies, and the quality of the cells made (min and mean of
+// the whole-cell scaled Jacobian per type, a measure in floating point).
+void print_summary(const FrontRun& r, const char* what) {
+  const auto& v = r.result;
+  std::map<CellType, int> per;
+  std::map<CellType, std::pair<double, double>> quality;  // min, sum
+  for (const auto& cell : v.cells) {
+    std::vector<geo::Vec3> p;
+    for (int i = 0; i < num_nodes(cell.type); ++i) p.push_back(r.ctx->point(cell.nodes[i]));
+    const double q = geo::scaled_jacobian_bound(cell.type, p);
+    auto [it, fresh] = quality.emplace(cell.type, std::pair<double, double>{q, 0});
+    it->second.first = std::min(it->second.first, q);
+    it->second.second += q;
+    ++per[cell.type];
+  }
+  std::string qs;
+  for (const auto& [t, mq] : quality) qs += fmt::format(" {} {:.3f}/{:.3f}", name(t), mq.first, mq.second / per[t]);
+  std::printf("%s: S'' %zu faces, S''' %zu; sides %zu tri %zu quad; pockets %zu cell %zu star %zu s3; remedies point %zu side %zu; "
+              "cells hex %d prism %d pyr %d tet %d; failures %zu; room rounds %d; min/mean scaled J:%s\n",
+              what, r.s2.size(), r.s3.size(), v.side_triangles, v.side_quads, v.pockets_primitive, v.pockets_star,
+              v.pockets_s3, v.remedy_point, v.remedy_side, per[CellType::hexahedron], per[CellType::prism],
+              per[CellType::pyramid], per[CellType::tetrahedron], v.failures.size(), r.rooms, qs.c_str());
+}
+
 void expect_fills(const FrontCase& c, const char* what, int rooms = 0) {
   const FrontRun r = run_front(c, false, rooms);
   const auto bad = front_problems(r, c.tool);
   EXPECT_TRUE(bad.empty()) << what << ": " << joined(bad, 12);
-  const auto& v = r.result;
-  std::map<CellType, int> per;
-  for (const auto& cell : v.cells) ++per[cell.type];
-  std::printf("%s: S'' %zu faces, S''' %zu; sides %zu tri %zu quad; pockets %zu cell %zu star %zu s3; remedies point %zu side %zu; "
-              "cells hex %d prism %d pyr %d tet %d; failures %zu; room rounds %d\n",
-              what, r.s2.size(), r.s3.size(), v.side_triangles, v.side_quads, v.pockets_primitive, v.pockets_star,
-              v.pockets_s3, v.remedy_point, v.remedy_side, per[CellType::hexahedron], per[CellType::prism],
-              per[CellType::pyramid], per[CellType::tetrahedron], v.failures.size(), r.rooms);
+  print_summary(r, what);
 }
 
 gen::BoxSpec box(int n) {
@@ -268,6 +286,92 @@ TEST(VolumeFront, TetSphereInPrismBox) {
   gen::BallSpec ball;
   ball.subdivisions = 2;
   expect_fills({gen::prism_box(box(7)), gen::tet_ball(ball)}, "prism box, tet sphere");
+}
+
+// A hex shell between two spheres around c (a cubed sphere: each face of a cube in n x n
+// quads, projected onto radii r_in and r_out), and its inner faces, oriented towards c: the
+// S'' that the offset and the extraction make, a layer parallel to the tool's surface.
+struct Shell {
+  MeshArrays hexes;
+  std::vector<std::array<index_t, 4>> inner;  // target node ids, oriented towards c
+};
+Shell cubed_sphere_shell(const std::array<double, 3>& c, double r_in, double r_out, int n) {
+  Shell s;
+  std::map<std::array<int, 4>, index_t> id;  // (i, j, k, layer) on the cube [-n, n]^3
+  auto node = [&](std::array<int, 3> g, int layer) {
+    auto [it, fresh] = id.emplace(std::array<int, 4>{g[0], g[1], g[2], layer}, static_cast<index_t>(s.hexes.points.size()));
+    if (fresh) {
+      const double len = std::sqrt(double(g[0]) * g[0] + double(g[1]) * g[1] + double(g[2]) * g[2]);
+      const double r = layer == 0 ? r_in : r_out;
+      s.hexes.points.push_back({c[0] + r * g[0] / len, c[1] + r * g[1] / len, c[2] + r * g[2] / len});
+    }
+    return it->second;
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side : {-n, n})
+      for (int a = -n; a < n; a += 2)
+        for (int b = -n; b < n; b += 2) {
+          auto g = [&](int u, int v) {
+            std::array<int, 3> p{};
+            p[axis] = side;
+            p[(axis + 1) % 3] = u;
+            p[(axis + 2) % 3] = v;
+            return p;
+          };
+          const std::array<std::array<int, 3>, 4> q = {g(a, b), g(a + 2, b), g(a + 2, b + 2), g(a, b + 2)};
+          std::array<index_t, 4> in{}, out{};
+          for (int k = 0; k < 4; ++k) {
+            in[k] = node(q[k], 0);
+            out[k] = node(q[k], 1);
+          }
+          // Towards c: (p1 - p0) x (p2 - p0) . (p0 - c) < 0, else reversed.
+          const auto& p = s.hexes.points;
+          const geo::Vec3 nrm = geo::cross(geo::sub(p[in[1]], p[in[0]]), geo::sub(p[in[2]], p[in[0]]));
+          if (geo::dot(nrm, geo::sub(p[in[0]], c)) > 0) {
+            std::swap(in[1], in[3]);
+            std::swap(out[1], out[3]);
+          }
+          s.inner.push_back(in);
+          // The hex on the inner quad: face (0 3 2 1) outward = towards c = the inner quad.
+          s.hexes.add_cell(CellType::hexahedron, {in[0], in[3], in[2], in[1], out[0], out[3], out[2], out[1]});
+        }
+  return s;
+}
+
+// The front between a cubed-sphere shell (its inner faces are S'') and a tet ball of radius
+// 0.3 (S''' = S): nearly parallel surfaces at a distance of a fraction of the cells, as the
+// extraction leaves them.
+TEST(VolumeFront, ParallelLayersAsAfterTheExtraction) {
+  // (n, gap): the gap exceeds the sagitta of the shell's quads, so that S'' does not cut S.
+  for (const auto& [n, gap] : {std::pair{4, 0.05}, {8, 0.02}, {12, 0.01}}) {
+    {
+      gen::BallSpec ball;
+      ball.subdivisions = 2;
+      Shell shell = cubed_sphere_shell({0.5, 0.5, 0.5}, 0.3 + gap, 0.45, n);
+      FrontRun r;
+      const MeshArrays tool = gen::tet_ball(ball);
+      r.ctx = std::make_unique<insert::InsertionContext>(shell.hexes, tool, "tool");
+      insert::detect_undesired(*r.ctx, 0);
+      ASSERT_TRUE(r.ctx->detection.terminal_faces.empty());
+      (void)r.ctx->index_work_region();
+      for (const auto& q : shell.inner) {
+        FrontFace f;
+        f.size = 4;
+        for (int k = 0; k < 4; ++k) f.nodes[k] = r.ctx->work.target(q[k]);
+        r.s2.push_back(f);
+      }
+      for (const auto& f : r.ctx->S.faces()) {
+        FrontFace ff;
+        ff.size = f.size;
+        for (int i = 0; i < f.size; ++i) ff.nodes[i] = r.ctx->work.tool(f.nodes[i]);
+        r.s3.push_back(ff);
+      }
+      r.result = insert::connect_volume(*r.ctx, r.s2, r.s3, false);
+      const std::string what = fmt::format("cubed shell n={} gap={}, tet sphere", n, gap);
+      EXPECT_TRUE(front_problems(r, tool).empty()) << what << ": " << joined(front_problems(r, tool), 12);
+      print_summary(r, what.c_str());
+    }
+  }
 }
 
 // The paper's recipe alone (paper_only): no remedy is counted, and what it cannot fill is
