@@ -6,10 +6,11 @@
 // fillers twice with opposite orientations, every S'' and S''' face once, reversed, a quad by a
 // quad), the fillers' volume is the gap's (face-fan volumes of tests/support/mesh_checks, to
 // 1e-12 relative), and no filler reaches into the tool (every added point and every cell's
-// centroid outside S by the tests' own exact inside test, tests/support/own_inside.hpp).
-// Borrowed from the code under test, said here: whole_cell_validity (src/geometry) decides
-// validity, as the guard does; the reference oracles judge it independently in the pipeline's
-// tests.
+// centroid outside S by the tests' own exact inside test, tests/support/own_inside.hpp, and no
+// cell face crossing S's triangles).
+// Borrowed from the code under test, said here: whole_cell_validity and improper_intersection
+// (src/geometry) decide validity and crossings, as the guard does; the reference oracles judge
+// them independently in the pipeline's tests.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,6 +27,7 @@
 #include "generators/shells.hpp"
 #include "generators/tet_ball.hpp"
 #include "geometry/cell_validity.hpp"
+#include "geometry/overlap.hpp"
 #include "insert/context.hpp"
 #include "insert/detect.hpp"
 #include "insert/front.hpp"
@@ -195,6 +197,33 @@ std::vector<std::string> front_problems(const FrontRun& r, const MeshArrays& too
   const OwnInside inside(surf);
   for (std::size_t k = 0; k < ctx.added_points.size(); ++k)
     if (inside.side(ctx.added_points[k]) != OwnSide::outside) bad.push_back(fmt::format("added point {} not outside the tool", k));
+  // No cell face crosses S (both triangulations of a quad face; exact, geo::improper_intersection,
+  // borrowed from src/geometry as tests/support/insert_cases.hpp says for its own checks).
+  std::vector<geo::IdSimplex> tool_tris;
+  for (const auto& t : surf.triangles) {
+    geo::IdSimplex s{3, {ctx.work.tool(t[0]).value, ctx.work.tool(t[1]).value, ctx.work.tool(t[2]).value}, {}};
+    for (int i = 0; i < 3; ++i) s.p[i] = surf.points[t[i]];
+    tool_tris.push_back(s);
+  }
+  std::size_t crossing = 0;
+  for (const auto& [key, uses] : faces) {
+    const std::vector<index_t>& f = uses[0];
+    std::vector<std::array<int, 3>> tris = {{0, 1, 2}};
+    if (f.size() == 4) tris = {{0, 1, 2}, {0, 2, 3}, {1, 2, 3}, {1, 3, 0}};
+    for (const auto& t : tris) {
+      geo::IdSimplex s{3, {f[t[0]], f[t[1]], f[t[2]]}, {}};
+      for (int i = 0; i < 3; ++i) s.p[i] = cells.points[s.ids[i]];
+      geo::Box3 b = geo::bounding_box(s.p[0], s.p[1], s.p[2]);
+      for (const auto& u : tool_tris) {
+        if (!b.overlaps(geo::bounding_box(u.p[0], u.p[1], u.p[2]))) continue;
+        // A cell standing on a tool face (the face matching above decides how it meets it).
+        if (std::all_of(u.ids.begin(), u.ids.end(), [&](index_t v) { return std::find(f.begin(), f.end(), v) != f.end(); }))
+          continue;
+        crossing += geo::improper_intersection(s, u);
+      }
+    }
+  }
+  if (crossing > 0) bad.push_back(fmt::format("{} cell face triangle(s) cross the tool's surface", crossing));
   for (const auto& c : r.result.cells) {
     std::array<double, 3> g{0, 0, 0};
     for (int i = 0; i < num_nodes(c.type); ++i)
