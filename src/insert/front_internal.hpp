@@ -73,7 +73,10 @@ class FrontBuilder {
   void count(Filled how);
   void compact_added_points();
   [[nodiscard]] bool accept_all(const std::vector<FillerCell>& cells);
-  void fail(const FrontFace& where, const std::vector<FrontFace>& pocket, const std::string& why);
+  /// Records a failure at `where` (an S'' face; for a void of step 3, an S''' face of it); the
+  /// stuck nodes are where's target nodes, or with whole_pocket every target node of the pocket.
+  void fail(const FrontFace& where, const std::vector<FrontFace>& pocket, const std::string& why,
+            bool whole_pocket = false);
   [[nodiscard]] std::string describe(const FrontFace& f) const;
 
   InsertionContext& ctx_;

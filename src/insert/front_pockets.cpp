@@ -36,11 +36,17 @@ std::string FrontBuilder::describe(const FrontFace& f) const {
   return s;
 }
 
-void FrontBuilder::fail(const FrontFace& where, const std::vector<FrontFace>& pocket, const std::string& why) {
+void FrontBuilder::fail(const FrontFace& where, const std::vector<FrontFace>& pocket, const std::string& why,
+                        bool whole_pocket) {
   out_.failures.push_back(fmt::format("pocket over the face ({}): {}", describe(where), why));
   out_.failed_pockets.push_back({pocket, why});
-  for (int i = 0; i < where.size; ++i)
-    if (ctx_.work.is_target(where.nodes[i])) out_.stuck_nodes.push_back(ctx_.work.target_id(where.nodes[i]));
+  const auto blame = [&](const FrontFace& f) {
+    for (int i = 0; i < f.size; ++i)
+      if (ctx_.work.is_target(f.nodes[i])) out_.stuck_nodes.push_back(ctx_.work.target_id(f.nodes[i]));
+  };
+  blame(where);
+  if (whole_pocket)
+    for (const FrontFace& f : pocket) blame(f);
 }
 
 bool FrontBuilder::accept_all(const std::vector<FillerCell>& cells) {
@@ -227,16 +233,11 @@ void FrontBuilder::fill_s2_pockets() {
         if (!s.ok || s.faces.size() != 1 || s.faces[0].size != 4 || !split_side_quad(s)) continue;
         for (std::size_t j : faces_at.at(key)) again.insert(j);
       }
-      again.insert(i);
-    }
-    bool changed = false;
-    for (std::size_t j : again) {
-      changed = changed || pockets_[j].how == Filled::no;
-      if (pockets_[j].how != Filled::no) withdraw(j);
     }
     if (again.empty()) break;
+    for (std::size_t j : again)
+      if (pockets_[j].how != Filled::no) withdraw(j);
     for (std::size_t j : again) (void)fill_s2_pocket(j);
-    (void)changed;
   }
   for (std::size_t i = 0; i < s2_.size(); ++i) {
     const Pocket& st = pockets_[i];
@@ -311,7 +312,7 @@ void FrontBuilder::fill_s3_pockets() {
     Filled how = Filled::no;
     if (why.empty()) how = fill(pocket, why);
     if (how == Filled::no) {
-      fail(where, pocket, "(a pocket over S''' faces) " + why);
+      fail(where, pocket, "(a pocket over S''' faces) " + why, true);
       continue;
     }
     ++out_.pockets_s3;

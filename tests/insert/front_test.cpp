@@ -25,7 +25,9 @@
 
 #include "generators/box.hpp"
 #include "generators/shells.hpp"
+#include "generators/rng.hpp"
 #include "generators/tet_ball.hpp"
+#include "generators/transform.hpp"
 #include "geometry/cell_validity.hpp"
 #include "geometry/overlap.hpp"
 #include "insert/context.hpp"
@@ -233,6 +235,14 @@ std::vector<std::string> front_problems(const FrontRun& r, const MeshArrays& too
   return bad;
 }
 
+// S'' edges in one face only (0: S'' is closed, as part 2 needs).
+std::size_t s2_open_edges(const std::vector<FrontFace>& s2) {
+  std::map<std::pair<index_t, index_t>, int> uses;
+  for (const auto& f : s2)
+    for (int i = 0; i < f.size; ++i) ++uses[std::minmax(f.nodes[i].value, f.nodes[(i + 1) % f.size].value)];
+  return static_cast<std::size_t>(std::count_if(uses.begin(), uses.end(), [](const auto& u) { return u.second == 1; }));
+}
+
 // One line per case: counts, remedies, and the quality of the cells made (min and mean of
 // the whole-cell scaled Jacobian per type, a measure in floating point).
 void print_summary(const FrontRun& r, const char* what) {
@@ -401,6 +411,71 @@ TEST(VolumeFront, ParallelLayersAsAfterTheExtraction) {
       print_summary(r, what.c_str());
     }
   }
+}
+
+// Seeded random cases (target types hex, tet (5 and 6 per hex), prism, hybrid x tools tet
+// ball, hex cube, triangle sphere; box of 9-12 cells per axis, tool radius, centre and
+// rotation random, three cells of room to the box's boundary): each either fills exactly with
+// every property above, after at most one room round, or fails with its failures reported and
+// stuck nodes named. The seed is printed with each case (NHMD_FRONT_SEED=N runs one). With S''
+// unmoved (no offset, no extraction), the gap is one to two cells wide and side faces from
+// far S'' nodes can cross one another: 12 of these 15 fill today (the three others: side
+// faces that cross, reported); the floor below keeps that from getting worse. The figure the
+// issue asks for (1000 cases per type through the pipeline, after the extraction) is the
+// pipeline's.
+TEST(VolumeFront, SeededRandomCases) {
+  const char* targets[] = {"hex", "tet5", "tet6", "prism", "hybrid"};
+  const char* tools[] = {"tet ball", "hex cube", "triangle sphere"};
+  int filled = 0, cases = 0;
+  const char* only = std::getenv("NHMD_FRONT_SEED");  // one case, to look at it
+  for (std::uint64_t seed = 1; seed <= 15; ++seed) {
+    if (only != nullptr && std::to_string(seed) != only) continue;
+    gen::Rng rng(gen::mix64(seed));
+    const int t = static_cast<int>(rng.below(5)), k = static_cast<int>(rng.below(3));
+    gen::BoxSpec b = box(9 + static_cast<int>(rng.below(4)));
+    b.seed = seed;
+    MeshArrays target = t == 0   ? gen::hex_box(b)
+                        : t == 1 ? gen::tet_box(b, 5)
+                        : t == 2 ? gen::tet_box(b, 6)
+                        : t == 3 ? gen::prism_box(b)
+                                 : gen::hybrid_box(b);
+    const double h = 1.0 / b.cells[0];
+    // Three cells and the offset of the centre between the tool and the box's boundary, so that
+    // the hole (cells touching the tool, one room round) stays inside: S'' closed, part 2.
+    const double r = rng.uniform(1.5 * h, 0.5 - 3.3 * h);
+    const std::array<double, 3> c = {rng.uniform(0.5 - 0.3 * h, 0.5 + 0.3 * h), rng.uniform(0.5 - 0.3 * h, 0.5 + 0.3 * h),
+                                     rng.uniform(0.5 - 0.3 * h, 0.5 + 0.3 * h)};
+    MeshArrays tool;
+    if (k == 0) {
+      gen::BallSpec ball;
+      ball.center = c;
+      ball.radius = r;
+      tool = gen::tet_ball(ball);
+    } else if (k == 1) {
+      const double a = r / std::sqrt(3.0);
+      tool = hex_tool({c[0] - a, c[1] - a, c[2] - a}, {c[0] + a, c[1] + a, c[2] + a}, {2, 2, 2});
+    } else {
+      tool = gen::tri_sphere(c, r, 2);
+    }
+    gen::rotate(tool, gen::seeded_rotation(seed), c);
+    const std::string what = fmt::format("seed {}: {} box {}^3, {} r={:.3f}", seed, targets[t], b.cells[0], tools[k], r);
+    const FrontRun run = run_front({target, tool}, false, 1);
+    ASSERT_EQ(s2_open_edges(run.s2), 0u) << what << ": S'' is not closed (the case belongs to part 3)";
+    ++cases;
+    if (run.result.ok()) {
+      ++filled;
+      const auto bad = front_problems(run, tool);
+      EXPECT_TRUE(bad.empty()) << what << ": " << joined(bad, 12);
+    } else {
+      EXPECT_EQ(run.result.failed_pockets.size(), run.result.failures.size()) << what;
+      EXPECT_FALSE(run.result.stuck_nodes.empty()) << what;
+      std::printf("%s: not filled: %s\n", what.c_str(), run.result.failures.front().c_str());
+      if (std::getenv("NHMD_FRONT_DEBUG") != nullptr) (void)front_problems(run, tool);
+    }
+    print_summary(run, what.c_str());
+  }
+  std::printf("seeded random cases: %d of %d filled\n", filled, cases);
+  EXPECT_GE(filled, 12) << "fewer of the seeded cases fill than when this test was written (12 of 15)";
 }
 
 // The paper's recipe alone (paper_only): no remedy is counted, and what it cannot fill is
