@@ -3,7 +3,7 @@
 # corpus.regenerate, which re-runs every provenance command and fails if a committed byte differs.
 # Our own checks (always): the generator tests' mesh checks and the insertion tests' guarantee
 # check; the reference oracles too when they are built.
-add_executable(nhmd_corpus_case check_case.cpp manifest.cpp case_paths.cpp run.cpp judge.cpp)
+add_executable(nhmd_corpus_case check_case.cpp manifest.cpp case_paths.cpp run.cpp judge.cpp gate.cpp boundary_cells.cpp)
 target_include_directories(nhmd_corpus_case PRIVATE ${PROJECT_SOURCE_DIR})
 # Our own checks come from the test-support library (tests/support: insert_cases, mesh_checks).
 target_link_libraries(nhmd_corpus_case PRIVATE nhmd::test_support nhmd::core nhmd::generators fmt::fmt
@@ -42,3 +42,24 @@ endforeach()
 
 add_test(NAME corpus.regenerate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regenerate.sh --check $<TARGET_FILE:nhmd>)
 set_tests_properties(corpus.regenerate PROPERTIES LABELS "corpus;smoke" TIMEOUT 300)
+
+# Unit tests of the corpus's own checks (the boundary-cells property, the per-row gate) and of
+# the committed Gmsh-made meshes (corpus/gmsh).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_executable(nhmd_corpus_tests tests/boundary_cells_test.cpp tests/gate_test.cpp tests/gmsh_cases_test.cpp
+                                 boundary_cells.cpp gate.cpp)
+target_include_directories(nhmd_corpus_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(nhmd_corpus_tests PRIVATE nhmd::test_support nhmd::core nhmd::generators GTest::gtest_main
+                      fmt::fmt)
+target_compile_definitions(nhmd_corpus_tests PRIVATE NHMD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(nhmd_corpus_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "corpus;smoke")
+
+# corpus/gmsh/regenerate.sh --check: the committed Gmsh meshes come out byte for byte from their
+# .geo files with the Gmsh they were made with (4.8.4); with another Gmsh it skips (exit 77).
+find_program(NHMD_GMSH_EXE gmsh)
+if(NHMD_GMSH_EXE)
+  add_test(NAME corpus.gmsh-regenerate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gmsh/regenerate.sh --check)
+  set_tests_properties(corpus.gmsh-regenerate PROPERTIES LABELS "corpus;gmsh" TIMEOUT 300 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "GMSH=${NHMD_GMSH_EXE}")
+endif()

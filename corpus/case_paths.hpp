@@ -1,6 +1,7 @@
 // Where a manifest's file names point: the one place that knows the corpus folder, the
 // repository's data folder (--data) and the scratch folder of generated files. A file name
-// starts with cases/ or regressions/ (in the corpus), gen/ (made by the row's provenance
+// starts with cases/, regressions/ or gmsh/ (in the corpus; gmsh/: made by Gmsh from the .geo
+// files there, corpus/gmsh/regenerate.sh), gen/ (made by the row's provenance
 // command in the scratch folder) or data/ (the repository's data/ folder).
 #pragma once
 #include <filesystem>

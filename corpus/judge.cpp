@@ -10,6 +10,8 @@
 #include <sstream>
 #include <vector>
 
+#include "boundary_cells.hpp"
+#include "gate.hpp"
 #include "geometry/cell_validity.hpp"
 #include "io/file_util.hpp"
 #include "io/mesh_io.hpp"
@@ -59,12 +61,15 @@ bool box_inside(const std::array<double, 3>& in_lo, const std::array<double, 3>&
 
 namespace {
 
-// Volume targets (3D cells) are refused by `nhmd insert` with exit 3 until "insertion part 2"
-// lands. While this is true, a volume-target row asserts exactly that refusal (exit 3, no
-// output file, no temporary left behind) and prints one SKIP line per listed property. The day
-// part 2 lands, the refusal check fails on purpose ("no longer refuses"): set this to false in
-// the same commit, and every volume row is then checked in full, like the line and surface rows.
-constexpr bool volume_targets_refused = true;
+// Until volume insertion (issue 13, part 2) lands, `nhmd insert` refuses every volume target
+// with exit 3 and this message; a judged volume row then fails, and says why.
+bool refused_as_volume_target(const InsertRun& run) {
+  return run.exit_code == 3 && run.stderr_text.find("volume targets") != std::string::npos;
+}
+const char* const volume_not_landed =
+    "nhmd insert refuses volume targets (exit 3): volume insertion (issue 13, part 2) has not landed. This "
+    "volume row is not pending: it is judged on everything its expect lists, and fails until "
+    "part 2 lands (these rows: ctest -L volume -LE pending)";
 
 std::string first_lines(const std::string& text, int n = 6) {
   std::string s;
@@ -148,23 +153,34 @@ void judge_insertion(Failures& fail, const CaseRow& row, const CaseInputs& in, c
   };
 
   const bool volume_target = target.dimension() == 3;
-  if (volume_target && volume_targets_refused) {
-    // What is true today: the refusal, exactly. The properties wait for insertion part 2.
-    const bool refused = run.exit_code == 3 && run.stderr_text.find("volume targets") != std::string::npos;
-    fail.check(refused, "insertion into a volume target is refused today (exit 3, insertion part 2)",
-               refused ? "" : fmt::format("exit {}: nhmd insert no longer refuses volume targets: if part 2 has "
-                                          "landed, set volume_targets_refused = false in corpus/judge.cpp so "
-                                          "that the row's properties are checked{}",
-                                          run.exit_code, first_lines(run.stderr_text)));
-    no_output(run, "refused");
-    if (row.expects_error())
-      std::cout << "SKIP " << row.expect << ": insertion into a volume target is refused today (exit 3) before "
-                << "the tool is read as a surface; checked when insertion part 2 lands\n";
+  const bool label_ok = row.has_label("volume") == volume_target;
+  fail.check(label_ok, "manifest: the label 'volume' is on exactly the volume-target rows",
+             label_ok        ? ""
+             : volume_target ? "this row's target has 3D cells: add 'volume' to its labels"
+                             : "this row's target has no 3D cells: drop 'volume' from its labels");
+  if (volume_target && !row.expects_error()) {
+    // The per-row gate (gate.hpp): pending rows are those whose tool meets or leaves the
+    // target's boundary (issue 14); the boxes decide soundly in one direction each.
+    const Clearance cl = clearance(target, tool);
+    if (row.has_label("pending") && row.has_label("narrow"))
+      fail.check(true, "gate: pending, a narrow region (part 3, issue 14)", cl.detail);
+    else if (row.has_label("pending"))
+      fail.check(!cl.clear, "gate: pending, the tool is not clear of the target's boundary cells (part 3, issue 14)",
+                 cl.clear ? cl.detail + ": the tool lies inside, one cell from the boundary; this row belongs to "
+                                        "part 2: drop 'pending' from its labels"
+                          : cl.detail);
+    else if (!cl.tool_box_inside)
+      fail.check(false, "gate: judged, the tool lies inside the target",
+                 cl.detail + ": the tool leaves the target's box, so it meets the boundary: label the row 'pending' "
+                             "(part 3, issue 14)");
+    else if (cl.clear)
+      fail.check(true, "gate: judged, the tool lies inside, clear of the target's boundary cells", cl.detail);
     else
-      for (const std::string& p : props)
-        std::cout << "SKIP " << p << ": insertion into a volume target is refused today (exit 3, no output); "
-                  << "checked when insertion part 2 lands\n";
-    return;
+      std::cout << "NOTE gate: judged; the boxes cannot confirm that the tool is clear of the boundary cells ("
+                << cl.detail << "; a rotated row follows its unrotated case)\n";
+    if (!row.has_label("pending") && cl.clear && !cl.offset_clear)
+      std::cout << "NOTE gate: the tool is clear of the boundary cells, but S' (0.5 d_m) may reach them by the "
+                   "boxes: the paper's removal by S' may open the hole to the boundary here\n";
   }
 
   if (row.expects_error()) {
@@ -177,7 +193,9 @@ void judge_insertion(Failures& fail, const CaseRow& row, const CaseInputs& in, c
     }
     const int expected = std::stoi(exit_word.substr(5));
     fail.check(run.exit_code == expected, fmt::format("nhmd insert exits {}", expected),
-               fmt::format("exit {}{}", run.exit_code, first_lines(run.stderr_text)));
+               volume_target && refused_as_volume_target(run)
+                   ? std::string(volume_not_landed)
+                   : fmt::format("exit {}{}", run.exit_code, first_lines(run.stderr_text)));
     no_output(run, "error");
     if (row.expect.find("tool-not-closed") != std::string::npos)
       fail.check(run.stderr_text.find("open") != std::string::npos, "the message says the tool is open",
@@ -191,20 +209,31 @@ void judge_insertion(Failures& fail, const CaseRow& row, const CaseInputs& in, c
   if (row.has_label("pending")) {
     // A known failure: the row's expect is the correct behaviour, which nhmd does not reach
     // yet. What must hold today is that the failure is reported and nothing is written; the
-    // day the insertion succeeds this check fails, and the fixing commit drops the label.
-    const bool reported = run.exit_code == 1 && run.stderr_text.find("breaks a guarantee") != std::string::npos;
-    fail.check(reported, "pending (known failure): nhmd insert reports the broken guarantee and exits 1",
-               reported ? std::string()
+    // day the insertion succeeds this check fails, and the fixing commit drops the label. A
+    // volume row is pending on part 3 (issue 14): refused (exit 3) or reported (exit 1).
+    const bool reported =
+        volume_target ? (run.exit_code == 1 || run.exit_code == 3) && !run.stderr_text.empty()
+                      : run.exit_code == 1 && run.stderr_text.find("breaks a guarantee") != std::string::npos;
+    fail.check(reported,
+               volume_target ? "pending (part 3, issue 14): nhmd insert refuses (exit 3) or reports (exit 1), with a message"
+                             : "pending (known failure): nhmd insert reports the broken guarantee and exits 1",
+               reported ? first_lines(run.stderr_text, 1)
                         : fmt::format("exit {}: if the insertion now succeeds, drop 'pending' from this row{}",
                                       run.exit_code, first_lines(run.stderr_text, 4)));
     no_output(run, "known failure");
     for (const std::string& p : props) std::cout << "SKIP " << p << ": pending (known failure, reported, not written)\n";
     return;
   }
+  const bool not_landed = volume_target && refused_as_volume_target(run);
   fail.check(run.exit_code == 0, "nhmd insert exits 0",
-             run.exit_code == 0 ? "" : fmt::format("exit {}; evidence:{}", run.exit_code, first_lines(run.stderr_text, 12)));
+             run.exit_code == 0 ? ""
+             : not_landed       ? std::string(volume_not_landed)
+                                : fmt::format("exit {}; evidence:{}", run.exit_code, first_lines(run.stderr_text, 12)));
   if (run.exit_code != 0) {
-    for (const std::string& p : props) std::cout << "FAIL " << p << ": no output to check (nhmd insert failed)\n";
+    no_output(run, "failed");
+    for (const std::string& p : props)
+      std::cout << "FAIL " << p << ": no output to check ("
+                << (not_landed ? "volume insertion has not landed" : "nhmd insert failed") << ")\n";
     fail.count += static_cast<int>(props.size());
     return;
   }
@@ -246,6 +275,23 @@ void judge_insertion(Failures& fail, const CaseRow& row, const CaseInputs& in, c
 
   judge_volumes(fail, props, volume_target, out, target, tool);
   ev.by_property.erase("volume");  // the reference's volume_mismatch: judged per expectation above
+
+  // The boundary cells of a volume target's file (boundary_cells.hpp): judged where the row
+  // lists the property, reported as INFO where it does not; listed without any, it is an error
+  // of the manifest (a property that cannot fail).
+  const bool lists_boundary = std::find(props.begin(), props.end(), "boundary-cells") != props.end();
+  if (has_boundary_cells(target)) {
+    const BoundaryCellVerdict bc = check_boundary_cells(target, out);
+    const std::string counts = fmt::format("{} target boundary cells, {} required in the output, {} output cells from the "
+                                           "target",
+                                           bc.target_cells, bc.required, bc.output_cells);
+    if (lists_boundary)
+      fail.check(bc.violations.empty(), "boundary-cells", counts + joined(bc.violations));
+    else if (!bc.violations.empty())
+      std::cout << "INFO boundary-cells (not in this row's expect) broken: " << counts << joined(bc.violations) << "\n";
+  } else if (lists_boundary) {
+    fail.check(false, "boundary-cells", "the target's file holds no 2D or 1D cells beside its 3D cells: drop the property");
+  }
 
   for (const std::string& p : std::vector<std::string>{"tool-kept", "outside", "conforming", "valid"}) {
     const auto it = ev.by_property.find(p);

@@ -68,7 +68,8 @@ const std::vector<std::string>& known_properties() {
   static const std::vector<std::string> p = {"tool-kept",     "outside",
                                              "conforming",    "valid",
                                              "volume=target", "volume=target-enclosed",
-                                             "volume=union",  "deterministic"};
+                                             "volume=union",  "deterministic",
+                                             "boundary-cells"};
   return p;
 }
 
