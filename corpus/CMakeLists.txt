@@ -63,3 +63,11 @@ if(NHMD_GMSH_EXE)
   set_tests_properties(corpus.gmsh-regenerate PROPERTIES LABELS "corpus;gmsh" TIMEOUT 300 SKIP_RETURN_CODE 77
                        ENVIRONMENT "GMSH=${NHMD_GMSH_EXE}")
 endif()
+
+# The real `nhmd check` passes every Gmsh-made mesh (targets with their boundary cells, tools).
+file(GLOB _gmsh_meshes RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/gmsh ${CMAKE_CURRENT_SOURCE_DIR}/gmsh/*.msh)
+foreach(_msh IN LISTS _gmsh_meshes)
+  string(REPLACE ".msh" "" _name "${_msh}")
+  add_test(NAME corpus.gmsh-check.${_name} COMMAND nhmd check ${CMAKE_CURRENT_SOURCE_DIR}/gmsh/${_msh})
+  set_tests_properties(corpus.gmsh-check.${_name} PROPERTIES LABELS "corpus;gmsh;smoke" TIMEOUT 120)
+endforeach()
