@@ -1,7 +1,9 @@
 // Judging a corpus case: its input meshes (reference oracles when built, the tests' own mesh
 // checks) and what the real `nhmd insert` did against the row's expect: the error exit code
 // and no output, or exit 0 and every listed property of its output. Each check prints one
-// PASS/FAIL/SKIP/NOTE line. Volume balances are decided exactly by reference/volume.hpp.
+// PASS/FAIL/SKIP/NOTE line. Volume balances are decided exactly by reference/volume.hpp; the
+// per-row gate of volume targets (judged or pending) is checked against gate.hpp, and the
+// boundary cells of a volume target's file by boundary_cells.hpp.
 #pragma once
 #include <filesystem>
 #include <functional>
