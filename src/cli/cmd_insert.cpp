@@ -77,7 +77,7 @@ nlohmann::json report_json(const InsertArgs& a, const insert::InsertReport& r, d
       if (s.cells) q[std::string(name(ct))] = {{"cells", s.cells}, {"min_scaled_jacobian", s.min}, {"mean_scaled_jacobian", s.mean}};
     }
     j["volume"] = {{"offset", {{"halved_nodes", r.offset_halved_nodes}, {"halvings", r.offset_halvings},
-                               {"sharp_corner_repairs", r.offset_sharp_repairs}}},
+                               {"sharp_corner_repairs", r.offset_sharp_repairs}, {"kernel_direction_moves", r.offset_kernel_moves}}},
                    {"extraction", {{"moved_nodes", r.moved_nodes}, {"moved_onto_offset", r.moves_full},
                                    {"moved_part_way", r.moves_shortened}, {"not_moved", r.moves_dropped}}},
                    {"front", {{"side_triangles", r.side_triangles}, {"side_quads", r.side_quads},

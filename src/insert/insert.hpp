@@ -51,7 +51,7 @@ struct InsertReport {
   std::size_t strip_triangles = 0, path_triangles = 0, apex_not_closest = 0, groups_split = 0, lines_not_to_closest = 0;
   // Volume targets (paper 3.3): the offset S', the extraction S'', the front.
   bool volume_target = false;
-  std::size_t offset_halved_nodes = 0, offset_halvings = 0, offset_sharp_repairs = 0;
+  std::size_t offset_halved_nodes = 0, offset_halvings = 0, offset_sharp_repairs = 0, offset_kernel_moves = 0;
   std::size_t moved_nodes = 0, moves_full = 0, moves_shortened = 0, moves_dropped = 0;
   std::size_t side_triangles = 0, side_quads = 0;
   std::size_t pockets_primitive = 0, pockets_star = 0, pockets_s3 = 0, added_points = 0;

@@ -116,10 +116,13 @@ void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& 
   InsertReport& r = result.report;
   r.volume_target = true;
   phases.start("offset");
-  const OffsetSurface offset = make_offset(ctx);
+  OffsetOptions oo;
+  oo.kernel_direction = !options.paper_only;  // beyond the paper (offset.hpp)
+  const OffsetSurface offset = make_offset(ctx, oo);
   r.offset_halved_nodes = offset.halved_nodes;
   r.offset_halvings = offset.halvings;
   r.offset_sharp_repairs = offset.sharp_repairs;
+  r.offset_kernel_moves = offset.kernel_moves;
   if (!offset.ok()) {
     for (const auto& f : offset.failures) r.failures.push_back("offset S': " + f);
     return;

@@ -170,10 +170,14 @@ TEST(InsertSurface, SphereObjAtItsEquatorUsesTheNextClosestNodeWhereNeeded) {
   expect_equator_uses_next_closest(sphere);
 }
 
-TEST(Insert, VolumeTargetIsRefused) {
+TEST(Insert, VolumeToolNearTheTargetBoundaryIsReportedNotAResult) {
+  // Every cell of a 2x2x2 box touches its boundary: the removal reaches it (part 3, issue 14).
   const MeshArrays target = hex_tool({0, 0, 0}, {1, 1, 1}, {2, 2, 2});
   const MeshArrays tool = uv_sphere({0.5, 0.5, 0.5}, 0.2, 4, 6);
-  EXPECT_THROW((void)insert_mesh(target, tool, {}), UsageError);
+  const auto r = insert_mesh(target, tool, {});
+  ASSERT_FALSE(r.report.ok());
+  EXPECT_NE(r.report.failures.front().find("target's boundary"), std::string::npos) << r.report.failures.front();
+  EXPECT_TRUE(r.report.volume_target);
 }
 
 TEST(Insert, OpenToolIsRejected) {
