@@ -245,6 +245,7 @@ std::vector<Violation> insertion_violations(const MeshArrays& target, const Mesh
   std::map<index_t, int> t_line_uses;
   for (index_t c = 0; c < target.num_cells(); ++c) {
     const auto n = target.cell(c);
+    if (dimension(target.cell_types[c]) == 3) continue;  // surface edges are those of 2D cells
     if (target.cell_types[c] == CellType::line) {
       ++t_line_uses[n[0]];
       ++t_line_uses[n[1]];
@@ -266,6 +267,7 @@ std::vector<Violation> insertion_violations(const MeshArrays& target, const Mesh
   std::map<index_t, int> o_line_uses;
   for (std::size_t c = ncs; c < out.num_cells(); ++c) {
     const auto n = out.cell(c);
+    if (dimension(out.cell_types[c]) == 3) continue;  // surface edges are those of 2D cells
     if (out.cell_types[c] == CellType::line) {
       ++o_line_uses[n[0]];
       ++o_line_uses[n[1]];
