@@ -285,6 +285,15 @@ TEST(DetectVolume, RotatedCases) {
     }
 }
 
+TEST(DetectVolume, WithTheOffsetOfMakeOffset) {
+  // S' as the pipeline makes it (offset.hpp: 0.5 d_m along the normals, halved where needed).
+  for (const char* kind : {"paper-fig11", "paper-fig8", "case-cone-tip", "case-coarser-tool"}) {
+    auto k = volume::catalog_case(kind, 0.0);
+    ASSERT_TRUE(k->offset.ok()) << kind;
+    expect_removal_properties(*k);
+  }
+}
+
 TEST(DetectVolume, SeededRandomCases) {
   // Explicit seeds (each case's name, printed on failure, starts with its seed); explore more
   // with NHMD_RANDOM_CASES=N and NHMD_RANDOM_FIRST_SEED=S in the environment.

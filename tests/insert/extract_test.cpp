@@ -352,6 +352,19 @@ TEST(ExtractOffset, RotatedCases) {
   }
 }
 
+TEST(ExtractOffset, WithTheOffsetOfMakeOffset) {
+  // S' as the pipeline makes it (offset.hpp: 0.5 d_m along the normals, halved where needed).
+  for (const char* kind : {"paper-fig11", "paper-fig8", "case-cone-tip", "case-coarser-tool"}) {
+    auto k = volume::catalog_case(kind, 0.0);
+    ASSERT_TRUE(k->offset.ok()) << kind;
+    const Shares s = expect_extraction_properties(*k);
+    std::cout << fmt::format("{} (make_offset): {} S'' nodes, moved fully {}, shortened {}, dropped {}; modified "
+                             "cells' scaled Jacobian min {:.3f} mean {:.3f}; removal {:.1f} ms, extraction {:.1f} ms\n",
+                             kind, s.nodes, percent(s.full, s.nodes), percent(s.shortened, s.nodes),
+                             percent(s.dropped, s.nodes), s.min_quality, s.mean_quality, s.detect_ms, s.extract_ms);
+  }
+}
+
 TEST(ExtractOffset, SeededRandomCases) {
   // Explicit seeds (each case's name, printed on failure, starts with its seed); explore more
   // with NHMD_RANDOM_CASES=N and NHMD_RANDOM_FIRST_SEED=S in the environment.

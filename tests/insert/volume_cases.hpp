@@ -65,9 +65,11 @@ struct Case {
   double factor = 1.1;
   std::unique_ptr<insert::InsertionContext> ctx;
   insert::OffsetSurface offset;
+  /// factor > 0: S' is S scaled by it (scaled_offset); 0: S' is make_offset's (offset.hpp).
   Case(std::string n, MeshArrays t, MeshArrays s, double f = 1.1)
       : name(std::move(n)), target(std::move(t)), tool(std::move(s)), factor(f),
-        ctx(std::make_unique<insert::InsertionContext>(target, tool, "tool")), offset(scaled_offset(*ctx, f)) {}
+        ctx(std::make_unique<insert::InsertionContext>(target, tool, "tool")),
+        offset(f > 0 ? scaled_offset(*ctx, f) : insert::make_offset(*ctx)) {}
 };
 
 /// A catalogue case (generators/catalog.hpp) with its default parameters, `seed`, and
@@ -183,15 +185,14 @@ struct OwnGuard {
   }
 };
 
-/// The tool's own surface with its surface points scaled as scaled_offset does (the test's S').
+/// The tool's own surface (its polygons from the oracles' tables) over the case's S' points.
 inline OwnSurface own_offset_surface(const Case& c) {
   OwnSurface s = own_tool_surface(c.tool);
-  const geo::Point3 centre = surface_centre(c.ctx->S);
   std::vector<bool> on(s.points.size(), false);
   for (const auto& f : s.faces)
     for (index_t v : f) on[v] = true;
   for (std::size_t v = 0; v < s.points.size(); ++v)
-    if (on[v]) s.points[v] = scaled(s.points[v], centre, c.factor);
+    if (on[v]) s.points[v] = c.offset.points[v];
   return s;
 }
 
