@@ -172,12 +172,15 @@ class Checker {
         if (geo::collinear(s.p[0], s.p[1], s.p[2]))
           return fmt::format("S'' face {} at target node {} is degenerate", fi, v);
         std::string why;
-        swept_.for_each_overlap(geo::bounding_box(s.p[0], s.p[1], s.p[2]), [&](index_t gi) {
+        const geo::Box3 box = geo::bounding_box(s.p[0], s.p[1], s.p[2]);
+        swept_.for_each_overlap(box, [&](index_t gi) {
           if (!why.empty() || gi == fi) return;
           const int no = face_triangles(faces_[gi], false, other);
           for (int j = 0; j < no && why.empty(); ++j) {
+            // Every other face is non-degenerate: checked before any move and whenever one of
+            // its nodes moved (the precondition of improper_intersection).
             const geo::IdSimplex o = simplex(other[j]);
-            if (geo::collinear(o.p[0], o.p[1], o.p[2])) continue;  // judged when its own node moves
+            if (!box.overlaps(geo::bounding_box(o.p[0], o.p[1], o.p[2]))) continue;
             if (geo::improper_intersection(s, o))
               why = fmt::format("S'' face {} at target node {} meets S'' face {}", fi, v, gi);
           }
