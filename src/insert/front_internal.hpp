@@ -49,6 +49,8 @@ class FrontBuilder {
   [[nodiscard]] std::vector<FrontFace> fan(WorkNode p, WorkNode q, const std::vector<index_t>& path,
                                            std::size_t split) const;
   [[nodiscard]] bool try_sides(SideFaces& s, const std::vector<FrontFace>& faces);
+  void build_side(SideFaces& s, bool split_quad);
+  void remap_nodes();
   /// The side faces of S'' edge p -> q, oriented for the face in which it runs p -> q, and the
   /// S''' walk m(p) .. m(q) (local ids).
   [[nodiscard]] std::pair<std::vector<FrontFace>, std::vector<index_t>> side(WorkNode p, WorkNode q) const;

@@ -126,74 +126,138 @@ void FrontBuilder::make_sides() {
         if (in.size() == 2) split_quads.insert(std::minmax(r, p));
         if (out.size() == 2) split_quads.insert(std::minmax(p, q));
       }
-  for (auto& [key, s] : sides_) {
-    if (!s.ok) continue;
-    const WorkNode p = s.p, q = s.q;
-    const std::size_t L = s.path.size() - 1;
-    const bool split_quad = split_quads.count(key) > 0;
-    if (L == 0 || (L == 1 && !split_quad)) {
-      FrontFace one;
-      if (L == 0) {
-        one.size = 3;
-        one.nodes = {p, q, s3s_.work[s.path[0]], WorkNode{}};
-      } else {
-        one.size = 4;
-        one.nodes = {p, q, s3s_.work[s.path[1]], s3s_.work[s.path[0]]};
-      }
-      s.ok = try_sides(s, {one});
-      if (!s.ok) s.faces = {one};
-      // Beyond the paper (remedy_side): a quad the guard refuses as two triangles, either way.
-      for (std::size_t k = 0; !s.ok && !paper_only_ && L == 1 && k < 2; ++k)
-        if (try_sides(s, fan(p, q, s.path, k))) {
-          s.ok = true;
-          ++out_.remedy_side;
-        }
-    } else {
-      out_.remedy_side += split_quad;
-      // Each inner path node to the nearer of p and q (a split quad: its diagonal from the
-      // S''' node nearer to the other S'' node's end).
-      const geo::Point3 &pp = ctx_.point(p), &pq = ctx_.point(q);
-      std::size_t split = 0;
-      if (L == 1) {
-        const geo::Point3 &a = ctx_.point(s3s_.work[s.path[0]]), &b = ctx_.point(s3s_.work[s.path[1]]);
-        split = geo::distance2(pp, b) < geo::distance2(pq, a) ? 1 : 0;
-      }
-      for (std::size_t k = 1; k < L; ++k) {
-        const geo::Point3& a = ctx_.point(s3s_.work[s.path[k]]);
-        split += geo::distance2(a, pp) < geo::distance2(a, pq);
-      }
-      s.ok = try_sides(s, fan(p, q, s.path, split));
-      if (!s.ok && !paper_only_) {
-        // Remedy: the other splits, nearest to the plain one first.
-        for (std::size_t d = 1; !s.ok && d <= L; ++d)
-          for (const std::size_t k : {split + d, split - d})
-            if (!s.ok && k <= L && try_sides(s, fan(p, q, s.path, k))) {
-              s.ok = true;
-              ++out_.remedy_side;
-            }
-      }
-      if (!s.ok && !paper_only_) {
-        // Remedy: another path, over the S''' edges that p or q sees by a valid triangle, and
-        // on it the first split that the guard accepts.
-        const auto seen = [&](index_t from, index_t to) {
-          for (const WorkNode apex : {p, q}) {
-            const std::array<WorkNode, 3> t = {apex, s3s_.work[to], s3s_.work[from]};
-            if (guard_.valid(t)) return true;
-          }
-          return false;
-        };
-        const std::vector<index_t> other = s3s_.surface.shortest_path(m_.at(p), m_.at(q), seen);
-        if (other.size() >= 2 && other != s.path)
-          for (std::size_t k = 0; !s.ok && k < other.size(); ++k)
-            if (try_sides(s, fan(p, q, other, k))) {
-              s.ok = true;
-              s.path = other;
-              ++out_.remedy_side;
-            }
-      }
-      if (!s.ok) s.faces = fan(p, q, s.path, split);
-    }
+  for (auto& [key, s] : sides_)
+    if (s.ok) build_side(s, split_quads.count(key) > 0);
+  if (!paper_only_) remap_nodes();
+  for (const auto& [key, s] : sides_)
     for (const FrontFace& sf : s.faces) (sf.size == 3 ? out_.side_triangles : out_.side_quads) += 1;
+}
+
+// The side faces of s along s.path (not empty), each through the guard; s.ok says if they passed.
+void FrontBuilder::build_side(SideFaces& s, bool split_quad) {
+  const WorkNode p = s.p, q = s.q;
+  const std::size_t L = s.path.size() - 1;
+  if (L == 0 || (L == 1 && !split_quad)) {
+    FrontFace one;
+    if (L == 0) {
+      one.size = 3;
+      one.nodes = {p, q, s3s_.work[s.path[0]], WorkNode{}};
+    } else {
+      one.size = 4;
+      one.nodes = {p, q, s3s_.work[s.path[1]], s3s_.work[s.path[0]]};
+    }
+    s.ok = try_sides(s, {one});
+    if (!s.ok) s.faces = {one};
+    // Beyond the paper (remedy_side): a quad the guard refuses as two triangles, either way.
+    for (std::size_t k = 0; !s.ok && !paper_only_ && L == 1 && k < 2; ++k)
+      if (try_sides(s, fan(p, q, s.path, k))) {
+        s.ok = true;
+        ++out_.remedy_side;
+      }
+  } else {
+    out_.remedy_side += split_quad;
+    // Each inner path node to the nearer of p and q (a split quad: its diagonal from the
+    // S''' node nearer to the other S'' node's end).
+    const geo::Point3 &pp = ctx_.point(p), &pq = ctx_.point(q);
+    std::size_t split = 0;
+    if (L == 1) {
+      const geo::Point3 &a = ctx_.point(s3s_.work[s.path[0]]), &b = ctx_.point(s3s_.work[s.path[1]]);
+      split = geo::distance2(pp, b) < geo::distance2(pq, a) ? 1 : 0;
+    }
+    for (std::size_t k = 1; k < L; ++k) {
+      const geo::Point3& a = ctx_.point(s3s_.work[s.path[k]]);
+      split += geo::distance2(a, pp) < geo::distance2(a, pq);
+    }
+    s.ok = try_sides(s, fan(p, q, s.path, split));
+    if (!s.ok && !paper_only_) {
+      // Remedy: the other splits, nearest to the plain one first.
+      for (std::size_t d = 1; !s.ok && d <= L; ++d)
+        for (const std::size_t k : {split + d, split - d})
+          if (!s.ok && k <= L && try_sides(s, fan(p, q, s.path, k))) {
+            s.ok = true;
+            ++out_.remedy_side;
+          }
+    }
+    if (!s.ok && !paper_only_) {
+      // Remedy: another path, over the S''' edges that p or q sees by a valid triangle, and
+      // on it the first split that the guard accepts.
+      const auto seen = [&](index_t from, index_t to) {
+        for (const WorkNode apex : {p, q}) {
+          const std::array<WorkNode, 3> t = {apex, s3s_.work[to], s3s_.work[from]};
+          if (guard_.valid(t)) return true;
+        }
+        return false;
+      };
+      const std::vector<index_t> other = s3s_.surface.shortest_path(m_.at(p), m_.at(q), seen);
+      if (other.size() >= 2 && other != s.path)
+        for (std::size_t k = 0; !s.ok && k < other.size(); ++k)
+          if (try_sides(s, fan(p, q, other, k))) {
+            s.ok = true;
+            s.path = other;
+            ++out_.remedy_side;
+          }
+    }
+    if (!s.ok) s.faces = fan(p, q, s.path, split);
+  }
+}
+
+// Beyond the paper (remedy_side): where the side faces of an edge cross (most often the side
+// faces of a neighbouring edge, from S'' nodes far from S'''), one of its ends is mapped to
+// another of its closest S''' nodes and every side face at that end is made again; kept if
+// they all pass, else everything is put back.
+void FrontBuilder::remap_nodes() {
+  std::map<WorkNode, std::vector<std::pair<WorkNode, WorkNode>>> edges_at;
+  for (const auto& [key, s] : sides_) {
+    edges_at[key.first].push_back(key);
+    edges_at[key.second].push_back(key);
+  }
+  for (auto& [key, bad] : sides_) {
+    if (bad.ok) continue;
+    for (const WorkNode p : {key.first, key.second}) {
+      if (bad.ok) break;
+      const index_t before = m_.at(p);
+      for (const index_t a : s3s_.surface.closest_nodes(ctx_.point(p), 6)) {
+        if (a == before) continue;
+        std::vector<SideFaces> saved;
+        for (const auto& k : edges_at.at(p)) {
+          SideFaces& s = sides_.at(k);
+          saved.push_back(s);
+          if (s.ok)
+            for (FillerGuard::Handle h : s.handles) guard_.set_active(h, false);
+        }
+        const std::size_t remedies = out_.remedy_side;
+        m_[p] = a;
+        bool all = true;
+        for (const auto& k : edges_at.at(p)) {
+          SideFaces& s = sides_.at(k);
+          s.path = s3s_.surface.shortest_path(m_.at(s.p), m_.at(s.q));
+          s.handles.clear();
+          s.faces.clear();
+          s.ok = !s.path.empty();
+          if (s.ok) build_side(s, false);
+          all = all && s.ok;
+        }
+        if (all) {
+          out_.remedy_side = remedies + 1;
+          break;
+        }
+        // Put everything back.
+        for (const auto& k : edges_at.at(p)) {
+          SideFaces& s = sides_.at(k);
+          if (s.ok)
+            for (FillerGuard::Handle h : s.handles) guard_.set_active(h, false);
+        }
+        std::size_t i = 0;
+        for (const auto& k : edges_at.at(p)) {
+          SideFaces& s = sides_.at(k);
+          s = saved[i++];
+          if (s.ok)
+            for (FillerGuard::Handle h : s.handles) guard_.set_active(h, true);
+        }
+        m_[p] = before;
+        out_.remedy_side = remedies;
+      }
+    }
   }
 }
 

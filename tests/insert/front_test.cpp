@@ -419,8 +419,8 @@ TEST(VolumeFront, ParallelLayersAsAfterTheExtraction) {
 // every property above, after at most one room round, or fails with its failures reported and
 // stuck nodes named. The seed is printed with each case (NHMD_FRONT_SEED=N runs one). With S''
 // unmoved (no offset, no extraction), the gap is one to two cells wide and side faces from
-// far S'' nodes can cross one another: 12 of these 15 fill today (the three others: side
-// faces that cross, reported); the floor below keeps that from getting worse. The figure the
+// far S'' nodes can cross one another: 13 of these 15 fill today (the two others, tet boxes:
+// side faces that cross, reported); the floor below keeps that from getting worse. The figure the
 // issue asks for (1000 cases per type through the pipeline, after the extraction) is the
 // pipeline's.
 TEST(VolumeFront, SeededRandomCases) {
@@ -475,7 +475,7 @@ TEST(VolumeFront, SeededRandomCases) {
     print_summary(run, what.c_str());
   }
   std::printf("seeded random cases: %d of %d filled\n", filled, cases);
-  EXPECT_GE(filled, 12) << "fewer of the seeded cases fill than when this test was written (12 of 15)";
+  EXPECT_GE(filled, 13) << "fewer of the seeded cases fill than when this test was written (13 of 15)";
 }
 
 // The paper's recipe alone (paper_only): no remedy is counted, and what it cannot fill is
