@@ -60,8 +60,9 @@ struct VolumeConnection {
   std::size_t pockets_star = 0;       // pockets filled from an added point (or, a remedy, a node)
   std::size_t pockets_s3 = 0;         // step 3: pockets over S''' faces
   /// Remedies (beyond the paper; none with paper_only): pockets that needed another interior
-  /// point than the first candidate, pockets split before they could be filled, side faces
-  /// that were not along the plain shortest path.
+  /// point than the first candidate (or the star from one of their nodes), pockets split
+  /// before they could be filled (no split is made yet: 0), side faces that were not the
+  /// plain ones (another mapped node, fan split or path; a quad as two triangles).
   std::size_t remedy_point = 0, remedy_split = 0, remedy_side = 0;
   std::vector<std::string> failures;   // one line per failure, naming the place
   std::vector<FailedPocket> failed_pockets;

@@ -5,7 +5,9 @@
 // closed 2-manifold pocket is one cell when its faces form one (pocket_cells.hpp), else a
 // star from an added point of its kernel (kernel.hpp). Step 3: what is still unfilled,
 // bounded by S''' faces no pocket took and faces made before, filled the same way.
-// Beyond the paper (remedy_point, off with paper_only): other star points than the first.
+// Beyond the paper (off with paper_only): the star from a node of the pocket or from other
+// points than the kernel's (remedy_point); where a pocket fails, its side quads split into
+// triangles and the pockets next to them filled again (remedy_side, a few rounds).
 #include <algorithm>
 #include <deque>
 
