@@ -2,6 +2,7 @@
 #include "insert/filler_guard.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "geometry/cell_validity.hpp"
 #include "geometry/intersect.hpp"
@@ -19,6 +20,14 @@ std::array<index_t, 3> sorted(std::array<index_t, 3> t, int size) {
   if (size == 2) t[2] = invalid_index;
   std::sort(t.begin(), t.end());
   return t;
+}
+
+// How many pieces may wait outside a box tree of n before it is rebuilt: every query scans
+// them one by one, every rebuild costs n log n. 32 sqrt(n) (at least 256) instead of a third
+// of n: the volume front between a 3456-quad S'' and a 1280-triangle S''' (12k cells) took
+// 4.98 s instead of 5.88 s (paired runs, load 9). The verdicts do not depend on it.
+std::size_t tail_limit(std::size_t n) {
+  return std::max<std::size_t>(256, static_cast<std::size_t>(32 * std::sqrt(static_cast<double>(n))));
 }
 
 // Two triangles with the same node set: true if b is a rotation of a (the same orientation).
@@ -91,7 +100,7 @@ void FillerGuard::add_kept_face(std::span<const WorkNode> face) {
     kept_piece_face_.push_back(fi);
     kept_boxes_.push_back(box_of(s));
   }
-  if (kept_pieces_.size() - kept_in_tree_ > std::max<std::size_t>(64, kept_in_tree_ / 3)) {
+  if (kept_pieces_.size() - kept_in_tree_ > tail_limit(kept_in_tree_)) {
     kept_tree_ = geo::BoxTree(kept_boxes_);
     kept_in_tree_ = kept_pieces_.size();
   }
@@ -255,8 +264,8 @@ FillerGuard::Handle FillerGuard::accept(CellType type, std::span<const WorkNode>
     piece_solid_.push_back(dimension(type) == 3 ? 1 : 0);
   }
   // The pieces accepted last are scanned one by one; the others are in a box tree, rebuilt
-  // when that tail outgrows a third of it.
-  if (pieces_.size() - in_tree_ > std::max<std::size_t>(64, in_tree_ / 3)) {
+  // when that tail outgrows tail_limit.
+  if (pieces_.size() - in_tree_ > tail_limit(in_tree_)) {
     piece_tree_ = geo::BoxTree(piece_boxes_);
     in_tree_ = pieces_.size();
   }
