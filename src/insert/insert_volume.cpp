@@ -165,12 +165,18 @@ void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& 
     phases.start("extract", again.empty() ? "" : "extract" + again);
     ExtractionOptions eo;
     eo.move = options.extract;
+    if (options.paper_only) {  // the paper's single pass, no quality floor (extract.hpp)
+      eo.retry_passes = 0;
+      eo.min_quality = 0;
+    }
     eo.move_scale = move_scale;
     s2 = extract_offset(ctx, offset, eo);
     if (!s2.ok()) {
       for (const auto& f : s2.failures) r.failures.push_back("extraction S'': " + f);
       break;
     }
+    phases.start("work region", again.empty() ? "" : "work region" + again);
+    ctx.index_work_region();  // the kept 1D/2D cells near the hole, for the filler guard
     phases.start("connect volume", again.empty() ? "" : "connect volume" + again);
     const std::vector<FrontFace> s2_faces = target_side_faces(ctx, s2);
     front = connect_volume(ctx, s2_faces, s3, options.paper_only);
