@@ -11,6 +11,7 @@
 #include "generators/surfaces.hpp"
 #include "generators/tet_ball.hpp"
 #include "generators/transform.hpp"
+#include "generators/volume_case.hpp"
 
 namespace nhmd::gen {
 namespace {
@@ -218,6 +219,13 @@ Generated make_case_coarser_tool(const Params& p) {
   return pair(hex_box(t.spec), tri_sphere(at(t, 8, 8, 8), 0.3, p.subdivisions.value_or(0)));
 }
 
+// ---- the random volume case (generators/volume_case.hpp): --seed draws it, --param fixes fields ----
+Generated make_volume_case(const Params& p) {
+  const VolumeCaseSpec spec = draw_volume_case(p.seed, volume_constraints_from_params(p.case_params));
+  VolumeCase c = build_volume_case(spec);
+  return pair(std::move(c.target), std::move(c.tool));
+}
+
 constexpr std::string_view kBox = "--lo --hi --cells --jitter";
 constexpr std::string_view kCyl = "--center --axis --radius --length --block --rings --layers";
 
@@ -257,6 +265,7 @@ const Kind kKinds[] = {
     {"case-smaller-than-cell", Role::insertion_case, "sphere inside one target cell: no target node inside, cell overlaps", "--cells --subdivisions", make_case_smaller_than_cell},
     {"case-finer-tool", Role::insertion_case, "4^3 hex box, fine tet ball (cells ~ 1/10 of a target cell)", "--cells --radius", make_case_finer_tool},
     {"case-coarser-tool", Role::insertion_case, "16^3 hex box, icosahedron of 20 big triangles", "--cells --subdivisions", make_case_coarser_tool},
+    {"volume-case", Role::insertion_case, "random volume case (issue 13): hex/tet/prism/hybrid box, one of 8 tools strictly inside, drawn from --seed (distribution: generators/volume_case.hpp)", "--param target= tool= cells=a,b,c split= jitter= res= elongation= rotation=a,b,c,d size= at=x,y,z (any subset; the rest drawn)", make_volume_case},
 };
 
 }  // namespace

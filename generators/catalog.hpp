@@ -4,6 +4,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -27,6 +28,9 @@ struct Params {
   /// Applied last to every mesh of the kind: "none", "rotate" (seeded exact rational
   /// rotation about the centre of the first mesh's box) or "translate" (seeded shift).
   std::string transform = "none";
+  /// `--param KEY=VALUE` words, for kinds with parameters of their own (volume-case: see
+  /// generators/volume_case.hpp); a kind that reads none ignores them.
+  std::map<std::string, std::string> case_params;
 };
 
 enum class Role : std::uint8_t { target, tool, insertion_case };

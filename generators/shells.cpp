@@ -134,6 +134,55 @@ MeshArrays tri_submarine(const SubmarineSpec& sp) {
   return m;
 }
 
+MeshArrays mixed_submarine(const SubmarineSpec& sp) {
+  MeshArrays tri = tri_submarine(sp);  // same nodes: bow 0, rings, stern last
+  MeshArrays m;
+  m.points = std::move(tri.points);
+  const auto stern = static_cast<index_t>(m.points.size() - 1);
+  auto ring = [&](int i, int j) { return static_cast<index_t>(1 + (j % sp.around) + sp.around * (i - 1)); };
+  // The orientation of tri_submarine's triangles, their pairs joined into quads.
+  for (int j = 0; j < sp.around; ++j) m.add_cell(CellType::triangle, {0, ring(1, j + 1), ring(1, j)});
+  for (int i = 1; i + 1 < sp.along; ++i)
+    for (int j = 0; j < sp.around; ++j)
+      m.add_cell(CellType::quadrilateral, {ring(i, j), ring(i, j + 1), ring(i + 1, j + 1), ring(i + 1, j)});
+  for (int j = 0; j < sp.around; ++j)
+    m.add_cell(CellType::triangle, {ring(sp.along - 1, j), ring(sp.along - 1, j + 1), stern});
+  return m;
+}
+
+MeshArrays quad_sphere(const std::array<double, 3>& c, double r, int n) {
+  if (n < 1 || n > 64 || !(r > 0)) throw std::invalid_argument("quad sphere: need 1 <= n <= 64 and radius > 0");
+  MeshArrays m;
+  // Nodes of the cube [-n, n]^3's surface grid (even integer steps), shared by the faces that meet.
+  std::map<std::array<int, 3>, index_t> ids;
+  auto node = [&](std::array<int, 3> g) {
+    auto [it, fresh] = ids.try_emplace(g, static_cast<index_t>(m.points.size()));
+    if (fresh) {
+      const P p = normalized({static_cast<double>(g[0]), static_cast<double>(g[1]), static_cast<double>(g[2])});
+      m.points.push_back({c[0] + r * p[0], c[1] + r * p[1], c[2] + r * p[2]});
+    }
+    return it->second;
+  };
+  // Face (axis a, side s): u = axis a+1, v = axis a+2 (cyclic), u x v = +e_a, so the quad
+  // (i,j) (i+1,j) (i+1,j+1) (i,j+1) is outward on the + side and reversed on the - side.
+  for (int a = 0; a < 3; ++a)
+    for (int side : {-1, 1})
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          auto g = [&](int ii, int jj) {
+            std::array<int, 3> q{};
+            q[a] = side * n;
+            q[(a + 1) % 3] = 2 * ii - n;
+            q[(a + 2) % 3] = 2 * jj - n;
+            return node(q);
+          };
+          const index_t p0 = g(i, j), p1 = g(i + 1, j), p2 = g(i + 1, j + 1), p3 = g(i, j + 1);
+          if (side > 0) m.add_cell(CellType::quadrilateral, {p0, p1, p2, p3});
+          else m.add_cell(CellType::quadrilateral, {p0, p3, p2, p1});
+        }
+  return m;
+}
+
 MeshArrays tri_cone(const std::array<double, 3>& b, double radius, double height, int segments) {
   if (segments < 3 || !(radius > 0 && height > 0)) throw std::invalid_argument("cone: bad dimensions");
   MeshArrays m;

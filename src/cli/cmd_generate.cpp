@@ -23,6 +23,7 @@ struct GenerateArgs {
   gen::Params params;
   std::vector<double> lo, hi, center;
   std::vector<int> cells;
+  std::vector<std::string> case_params;
   double jitter = 0, radius = 0, inner_radius = 0, length = 0;
   int split = 0, axis = 0, subdivisions = 0, block = 0, rings = 0, layers = 0, around = 0, spacing = 0;
 };
@@ -74,6 +75,7 @@ Command add_generate(CLI::App& root) {
   auto* o_layers = app->add_option("--layers", a->layers, "Cell layers along the axis");
   auto* o_around = app->add_option("--around", a->around, "Segments around (tube, torus, cone, submarine)");
   auto* o_spacing = app->add_option("--spacing", a->spacing, "line-network: keep every N-th grid line");
+  app->add_option("--param", a->case_params, "KEY=VALUE words of kinds with parameters of their own (volume-case; see --list)");
   return {app, [=]() {
             if (a->list) {
               print_kinds();
@@ -118,6 +120,13 @@ Command add_generate(CLI::App& root) {
             if (o_layers->count()) p.layers = a->layers;
             if (o_around->count()) p.around = a->around;
             if (o_spacing->count()) p.spacing = a->spacing;
+            for (const std::string& w : a->case_params) {
+              const auto eq = w.find('=');
+              if (eq == std::string::npos || eq == 0)
+                throw UsageError(fmt::format("generate: --param {}: expected KEY=VALUE", w));
+              if (!p.case_params.emplace(w.substr(0, eq), w.substr(eq + 1)).second)
+                throw UsageError(fmt::format("generate: --param {}: {} given twice", w, w.substr(0, eq)));
+            }
             gen::Generated g;
             try {
               g = gen::generate(*kind, p);

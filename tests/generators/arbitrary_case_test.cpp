@@ -16,7 +16,8 @@ using namespace nhmd::gen_test;
 std::vector<std::string> quick_kinds() {
   std::vector<std::string> k;
   for (const auto& n : case_kind_names())
-    if (n != "paper-fig11" && n != "case-partly-outside" && n != "case-finer-tool") k.push_back(n);
+    if (n != "paper-fig11" && n != "case-partly-outside" && n != "case-finer-tool" && n != "volume-case")
+      k.push_back(n);
   return k;
 }
 
@@ -43,7 +44,7 @@ TEST(ArbitraryCase, ShowsTheCommandThatRemakesIt) {
   c.params.seed = 4;
   c.params.transform = "rotate";
   EXPECT_EQ(c.command(), "nhmd generate case-narrow-gap --seed 4 --transform rotate -o target.vtk --tool-output tool.vtk");
-  EXPECT_EQ(case_kind_names().size(), 16u);  // 6 paper examples + 10 edge cases
+  EXPECT_EQ(case_kind_names().size(), 17u);  // 6 paper examples + 10 edge cases + volume-case
 }
 
 }  // namespace

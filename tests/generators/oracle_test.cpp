@@ -22,8 +22,11 @@ TEST(GeneratorOracles, EveryKindPassesOverSeeds) {
   for (const Kind& kind : all_kinds()) {
     // TetGen output does not depend on the seed, and the overlap oracle takes about a second
     // on a tet ball: one run for the kinds that call TetGen, 6 seeds (2 per transform) else.
+    // volume-case draws a new case per seed (often a tet ball): one run here, its tools over
+    // every pair in volume_case_test.cpp.
     const bool tetgen = kind.name == "tet-ball" || kind.name == "paper-fig11" ||
-                        kind.name == "case-partly-outside" || kind.name == "case-finer-tool";
+                        kind.name == "case-partly-outside" || kind.name == "case-finer-tool" ||
+                        kind.name == "volume-case";
     const int seeds = tetgen ? 1 : 6;
     for (int seed = 1; seed <= seeds; ++seed)
       for (const char* transform : {"none", "rotate", "translate"}) {
