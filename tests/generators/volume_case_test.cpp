@@ -12,6 +12,7 @@
 #include <set>
 
 #include "generators/arbitrary_case.hpp"
+#include "check/input_check.hpp"
 #include "generators/shells.hpp"
 #include "io/mesh_io.hpp"
 #include "support/files.hpp"
@@ -136,6 +137,17 @@ TEST(VolumeCase, EveryTargetTypeWithEveryToolType) {
         case ToolType::mixed_shell: EXPECT_GT(m[4], 0u); EXPECT_GT(m[5], 0u); EXPECT_EQ(m[4] + m[5], all); break;
       }
     }
+}
+
+TEST(VolumeCase, InputsPassTheInputCheckOfInsert) {
+  // What nhmd insert checks first (src/check): a generated case is never refused.
+  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+    const VolumeCaseSpec s = draw_volume_case(seed);
+    const VolumeCase c = build_volume_case(s);
+    const check::InputCheck t = check::check_target(c.target, "target"), u = check::check_tool(c.tool, "tool");
+    EXPECT_TRUE(t.ok()) << s.command() << "\n" << check::describe(t);
+    EXPECT_TRUE(u.ok()) << s.command() << "\n" << check::describe(u);
+  }
 }
 
 TEST(VolumeCase, TheDrawIsDeterministicAndDependsOnTheSeed) {
