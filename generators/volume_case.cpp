@@ -210,13 +210,13 @@ std::map<std::string, std::string> VolumeCaseSpec::params() const {
           {"at", join(at)}};
 }
 
-std::string VolumeCaseSpec::command() const {
+std::string VolumeCaseSpec::command(std::string_view target_file, std::string_view tool_file) const {
   std::string c = fmt::format("nhmd generate volume-case --seed {} --param", seed);
   // A fixed, readable order (not the map's).
   const auto p = params();
   for (const char* k : {"target", "tool", "cells", "split", "jitter", "res", "elongation", "rotation", "size", "at"})
     c += fmt::format(" {}={}", k, p.at(k));
-  return c + " -o target.vtk --tool-output tool.vtk";
+  return c + fmt::format(" -o {} --tool-output {}", target_file, tool_file);
 }
 
 VolumeCaseConstraints volume_constraints_from_params(const std::map<std::string, std::string>& p) {

@@ -87,9 +87,10 @@ struct VolumeCaseSpec {
 
   /// "" if every field is in its range, else what is wrong.
   [[nodiscard]] std::string validate() const;
-  /// `nhmd generate volume-case --seed N --param k=v ... -o target.vtk --tool-output tool.vtk`:
-  /// every field given, so it remakes this spec whatever the draw of the seed.
-  [[nodiscard]] std::string command() const;
+  /// `nhmd generate volume-case --seed N --param k=v ... -o TARGET --tool-output TOOL`: every
+  /// field given, so it remakes this spec whatever the draw of the seed.
+  [[nodiscard]] std::string command(std::string_view target_file = "target.vtk",
+                                    std::string_view tool_file = "tool.vtk") const;
   /// The same fields as key=value words (the --param values of command()).
   [[nodiscard]] std::map<std::string, std::string> params() const;
   friend bool operator==(const VolumeCaseSpec&, const VolumeCaseSpec&) = default;

@@ -33,7 +33,7 @@ endif()
 
 file(GLOB _areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(area IN LISTS _areas)
-  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} OR area STREQUAL "support")
+  if(NOT IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} OR area STREQUAL "support" OR area STREQUAL "campaign")
     continue()
   endif()
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
@@ -67,6 +67,14 @@ foreach(area IN LISTS _areas)
   gtest_discover_tests(${exe} DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS "${area}" ENVIRONMENT "RC_PARAMS=seed=${NHMD_RC_SEED}")
 endforeach()
+
+# The volume campaign (issue 13's figures): a driver, not a test program; scripts/volume-campaign.sh
+# runs it. CTest runs it on a few cases per target type so that it keeps working.
+if(TARGET nhmd::reference)
+  add_executable(nhmd_volume_campaign campaign/volume_campaign.cpp)
+  target_link_libraries(nhmd_volume_campaign PRIVATE nhmd::core nhmd::generators nhmd::reference fmt::fmt
+                        nlohmann_json::nlohmann_json)
+endif()
 
 # The installed package as a consumer sees it: examples/check_mesh built against
 # `cmake --install` into a temporary prefix (examples/test_package.cmake).
