@@ -326,4 +326,38 @@ VolumeCaseSpec draw_volume_case(std::uint64_t seed, const VolumeCaseConstraints&
   throw std::invalid_argument(fmt::format("volume-case seed {}: no placement in {} draws (last: {})", seed, attempts, last));
 }
 
+VolumeCaseSpec volume_case_from_bytes(std::span<const std::uint8_t> bytes) {
+  std::size_t at = 0;
+  auto u8 = [&]() -> unsigned { return at < bytes.size() ? bytes[at++] : (++at, 0u); };
+  auto u16 = [&]() -> unsigned { const unsigned hi = u8(); return hi << 8 | u8(); };
+  VolumeCaseSpec s;
+  s.target = all_target_types[u8() % all_target_types.size()];
+  s.tool = all_tool_types[u8() % all_tool_types.size()];
+  for (int& c : s.cells) c = 4 + static_cast<int>(u8() % 7);
+  s.split = u8() % 2 ? 5 : 6;
+  s.jitter = static_cast<int>(u8() % 11);
+  s.res = 1 + static_cast<int>(u8() % 3);
+  s.elongation = 1000 + static_cast<int>(u16() % 501);
+  for (int& q : s.rotation) q = static_cast<int>(u8() % 11) - 5;
+  if (s.rotation == std::array<int, 4>{0, 0, 0, 0}) s.rotation = {1, 0, 0, 0};
+  s.size = 150 + static_cast<int>(u16() % 451);
+  for (int& a : s.at) a = static_cast<int>(u16() % 1001);
+  std::uint64_t seed = 0;
+  for (int i = 0; i < 8; ++i) seed = seed << 8 | u8();
+  s.seed = seed;
+  auto placeable = [](const VolumeCaseSpec& t) {
+    try {
+      return placement_problem(t, build_volume_tool(t)).empty();
+    } catch (const std::invalid_argument&) {
+      return false;
+    }
+  };
+  if (placeable(s)) return s;
+  s.size = 150;
+  s.at = {500, 500, 500};
+  if (placeable(s)) return s;
+  s.cells = {10, 10, 10};
+  return s;
+}
+
 }  // namespace nhmd::gen

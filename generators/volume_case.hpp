@@ -116,6 +116,13 @@ struct VolumeCaseConstraints {
 /// in 1000 attempts).
 [[nodiscard]] VolumeCaseSpec draw_volume_case(std::uint64_t seed, const VolumeCaseConstraints& fixed = {});
 
+/// For fuzzers (structure-aware): the bytes set the fields directly, one or two bytes each, in
+/// the order target, tool, cells x3, split, jitter, res, elongation (2), rotation x4, size (2),
+/// at x3 (2 each), seed (8), each reduced into the draw's ranges (missing bytes read as 0).
+/// Where that placement fails, the tool shrinks to size 0.15 and is centred; where that still
+/// fails, the target gets 10 cells per axis, which always fits. Deterministic; never throws.
+[[nodiscard]] VolumeCaseSpec volume_case_from_bytes(std::span<const std::uint8_t> bytes);
+
 struct VolumeCase {
   MeshArrays target, tool;
 };

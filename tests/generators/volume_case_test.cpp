@@ -13,6 +13,7 @@
 
 #include "generators/arbitrary_case.hpp"
 #include "check/input_check.hpp"
+#include "generators/rng.hpp"
 #include "generators/shells.hpp"
 #include "io/mesh_io.hpp"
 #include "support/files.hpp"
@@ -335,6 +336,33 @@ TEST(VolumeCase, RapidCheckShrinksACounterexampleToAMinimalCase) {
   EXPECT_EQ(minimal->res, 1);
   EXPECT_EQ(minimal->size, 150);
   EXPECT_EQ(minimal->target, TargetType::prism);
+}
+
+TEST(VolumeCase, BytesMakeAPlaceableCaseForFuzzers) {
+  // Structure-aware fuzzing: any bytes give a spec that builds, is valid and clear of the
+  // boundary (the worst corners of the ranges included), the same bytes the same spec.
+  Rng rng(77);
+  std::vector<std::vector<std::uint8_t>> inputs = {{}, std::vector<std::uint8_t>(40, 0xff), {3, 6, 0, 0, 0, 1, 10, 2, 1, 244}};
+  for (int i = 0; i < 16; ++i) {
+    std::vector<std::uint8_t> b(rng.below(40));
+    for (auto& x : b) x = static_cast<std::uint8_t>(rng.below(256));
+    inputs.push_back(b);
+  }
+  std::set<std::string> seen;
+  for (const auto& b : inputs) {
+    const VolumeCaseSpec s = volume_case_from_bytes(b);
+    EXPECT_EQ(s, volume_case_from_bytes(b));
+    ASSERT_EQ(s.validate(), "") << s.command();
+    const VolumeCase c = build_volume_case(s);
+    EXPECT_EQ(check_case(s, c), "") << s.command();
+    seen.insert(s.command());
+  }
+  EXPECT_GT(seen.size(), inputs.size() - 2);
+  // Byte 0 picks the target type, byte 1 the tool type.
+  const std::uint8_t pick[] = {2, 6};
+  const VolumeCaseSpec p = volume_case_from_bytes(pick);
+  EXPECT_EQ(p.target, TargetType::prism);
+  EXPECT_EQ(p.tool, ToolType::quad_shell);
 }
 
 TEST(VolumeCase, NewShellsAreClosedAndOutward) {
