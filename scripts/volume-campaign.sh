@@ -32,24 +32,27 @@ d, jobs = sys.argv[1], int(sys.argv[2])
 keys = ["cases", "passed", "remedied", "failed", "oracle", "error", "insert_seconds", "check_seconds"]
 def add(a, b):
     for k in keys: a[k] = a.get(k, 0) + b.get(k, 0)
-total, targets, tools = {}, {}, {}
+total, targets, tools, kinds = {}, {}, {}, {}
 manifest = []
 for k in range(jobs):
     s = json.load(open(os.path.join(d, f"shard-{k}", "summary.json")))
     add(total, s)
     for name, t in s.get("targets", {}).items(): add(targets.setdefault(name, {}), t)
     for name, t in s.get("tools", {}).items(): add(tools.setdefault(name, {}), t)
+    for name, c in s.get("failure_kinds", {}).items(): kinds[name] = kinds.get(name, 0) + c
     for line in open(os.path.join(d, f"shard-{k}", "manifest")):
         if not line.startswith("#") or "nhmd_volume_campaign --seed" in line:
             manifest.append(line)
-print(f"{'kind':<22} {'cases':>6} {'passed':>7} {'%':>7} {'remedied':>8} {'failed':>6} {'oracle':>6} {'error':>6} {'insert_s':>9} {'check_s':>9}")
+print(f"{'kind':<27} {'cases':>6} {'passed':>7} {'%':>7} {'remedied':>8} {'failed':>6} {'oracle':>6} {'error':>6} {'insert_s':>9} {'check_s':>9}")
 def row(label, t):
     pct = 100.0 * t["passed"] / t["cases"] if t["cases"] else 0
-    print(f"{label:<22} {t['cases']:>6} {t['passed']:>7} {pct:>6.2f}% {t['remedied']:>8} {t['failed']:>6} {t['oracle']:>6} {t['error']:>6} {t['insert_seconds']:>9.1f} {t['check_seconds']:>9.1f}")
+    print(f"{label:<27} {t['cases']:>6} {t['passed']:>7} {pct:>6.2f}% {t['remedied']:>8} {t['failed']:>6} {t['oracle']:>6} {t['error']:>6} {t['insert_seconds']:>9.1f} {t['check_seconds']:>9.1f}")
 for name in sorted(targets): row("target " + name, targets[name])
 for name in sorted(tools): row("tool " + name, tools[name])
 row("all", total)
-json.dump({"total": total, "targets": targets, "tools": tools}, open(os.path.join(d, "summary.json"), "w"), indent=2)
+if kinds: print("reported failures by kind (cases that report it):")
+for name in sorted(kinds): print(f"  {kinds[name]:>6}  {name}")
+json.dump({"total": total, "targets": targets, "tools": tools, "failure_kinds": kinds}, open(os.path.join(d, "summary.json"), "w"), indent=2)
 open(os.path.join(d, "manifest"), "w").writelines(manifest)
 EOF
 echo "load at the end: $(cut -d' ' -f1-3 /proc/loadavg); rows for corpus/regressions: $dir/manifest ($(grep -vc '^#' "$dir/manifest" || true)), files in $dir/shard-*/regressions"

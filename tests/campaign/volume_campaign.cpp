@@ -24,6 +24,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -62,7 +63,7 @@ nlohmann::json to_json(const Tally& t) {
 
 std::string row(const std::string& label, const Tally& t) {
   const double pct = t.cases ? 100.0 * t.passed / t.cases : 0;
-  return fmt::format("{:<22} {:>6} {:>7} {:>6.2f}% {:>8} {:>6} {:>6} {:>6} {:>9.1f} {:>9.1f}", label, t.cases, t.passed,
+  return fmt::format("{:<27} {:>6} {:>7} {:>6.2f}% {:>8} {:>6} {:>6} {:>6} {:>9.1f} {:>9.1f}", label, t.cases, t.passed,
                      pct, t.remedied, t.failed, t.oracle, t.error, t.insert_s, t.check_s);
 }
 
@@ -71,6 +72,15 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+// The kind of a failure line: its text before the first parenthesis, number or colon after
+// the step's name ("connect volume: pocket over the face" -> that), for the tally of reasons.
+std::string reason(const std::string& line) {
+  std::size_t end = line.find_first_of("(0123456789");
+  std::string r = line.substr(0, end == std::string::npos ? line.size() : end);
+  while (!r.empty() && (r.back() == ' ' || r.back() == ':')) r.pop_back();
+  return r;
+}
 
 int usage(const std::string& why) {
   std::cerr << "nhmd_volume_campaign: " << why
@@ -126,6 +136,7 @@ int main(int argc, char** argv) {
               "# corpus/regressions/ (see its README); 'pending' rows are reported failures, the others outputs that\n"
               "# failed an oracle.\n";
   std::map<std::string, Tally> by_target, by_tool;
+  std::map<std::string, std::size_t> reasons;  // failure kind -> cases that report it
   Tally all;
   const auto start = std::chrono::steady_clock::now();
   std::size_t index = 0;
@@ -156,6 +167,11 @@ int main(int argc, char** argv) {
           outcome = "failed";
           why = first_line(r.report.failures.front());
           t.failed = 1;
+          std::set<std::string> kinds;
+          for (const std::string& f : r.report.failures) kinds.insert(reason(first_line(f)));
+          for (const std::string& k : kinds) ++reasons[k];
+          line["failures"] = r.report.failures.size();
+          line["failure_kinds"] = kinds;
         } else {
           t0 = std::chrono::steady_clock::now();
           const ref::CheckReport rep = ref::check_insertion_output(r.mesh, c.target, c.tool);
@@ -207,7 +223,7 @@ int main(int argc, char** argv) {
       if (outcome != "passed") std::cerr << fmt::format("{} seed {}: {}: {}\n", gen::name(target), case_seed, outcome, first_line(why));
     }
 
-  const std::string head = fmt::format("{:<22} {:>6} {:>7} {:>7} {:>8} {:>6} {:>6} {:>6} {:>9} {:>9}", "kind", "cases",
+  const std::string head = fmt::format("{:<27} {:>6} {:>7} {:>7} {:>8} {:>6} {:>6} {:>6} {:>9} {:>9}", "kind", "cases",
                                        "passed", "", "remedied", "failed", "oracle", "error", "insert_s", "check_s");
   std::cout << fmt::format("volume campaign: {} cases per target type, seeds {}..{}, shard {}/{}, {:.1f} s\n", per_type,
                            seed, seed + per_type - 1, shard, shards, seconds_since(start));
@@ -215,12 +231,15 @@ int main(int argc, char** argv) {
   for (const auto& [k, t] : by_target) std::cout << row("target " + k, t) << "\n";
   for (const auto& [k, t] : by_tool) std::cout << row("tool " + k, t) << "\n";
   std::cout << row("all", all) << "\n";
+  if (!reasons.empty()) std::cout << "reported failures by kind (cases that report it):\n";
+  for (const auto& [k, n] : reasons) std::cout << fmt::format("  {:>6}  {}\n", n, k);
   nlohmann::json summary = to_json(all);
   summary["per_type"] = per_type;
   summary["seed"] = seed;
   summary["shard"] = fmt::format("{}/{}", shard, shards);
   for (const auto& [k, t] : by_target) summary["targets"][k] = to_json(t);
   for (const auto& [k, t] : by_tool) summary["tools"][k] = to_json(t);
+  for (const auto& [k, n] : reasons) summary["failure_kinds"][k] = n;
   std::ofstream(fs::path(out) / "summary.json") << summary.dump(2) << "\n";
   return all.oracle || all.error ? 1 : 0;
 }
