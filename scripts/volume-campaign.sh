@@ -18,10 +18,11 @@ done
 driver="$build/tests/nhmd_volume_campaign"
 [ -x "$driver" ] || { echo "$0: $driver not built (cmake -DNHMD_BUILD_TESTS=ON with the reference, then ninja nhmd_volume_campaign)" >&2; exit 3; }
 mkdir -p "$dir"
+commit=$(git -C "$(dirname "$0")" rev-parse --short HEAD 2>/dev/null || echo unknown)
 echo "volume campaign: $n cases per target type, seeds $seed..$((seed + n - 1)), $jobs shards, load: $(cut -d' ' -f1-3 /proc/loadavg)"
 pids=()
 for ((k = 0; k < jobs; k++)); do
-  nice "$driver" --per-type "$n" --seed "$seed" --shard "$k/$jobs" --out "$dir/shard-$k" > "$dir/shard-$k.log" 2> "$dir/shard-$k.err" &
+  nice "$driver" --per-type "$n" --seed "$seed" --shard "$k/$jobs" --out "$dir/shard-$k" --note "commit $commit" > "$dir/shard-$k.log" 2> "$dir/shard-$k.err" &
   pids+=($!)
 done
 status=0

@@ -15,6 +15,7 @@
 // command; `pending` on rows that are reported failures), ready to copy into corpus/regressions/.
 //
 // usage: nhmd_volume_campaign [--per-type N] [--seed S] [--out DIR] [--shard K/M] [--targets hex,tet,...]
+//        [--note TEXT]   (TEXT goes into each row's comment: the commit that was run, say)
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -84,7 +85,8 @@ std::string reason(const std::string& line) {
 
 int usage(const std::string& why) {
   std::cerr << "nhmd_volume_campaign: " << why
-            << "\nusage: nhmd_volume_campaign [--per-type N] [--seed S] [--out DIR] [--shard K/M] [--targets hex,tet,prism,hybrid]\n";
+            << "\nusage: nhmd_volume_campaign [--per-type N] [--seed S] [--out DIR] [--shard K/M] [--targets hex,tet,prism,hybrid]"
+               " [--note TEXT]\n";
   return 3;
 }
 
@@ -93,7 +95,7 @@ int usage(const std::string& why) {
 int main(int argc, char** argv) {
   std::size_t per_type = 10;
   std::uint64_t seed = 1;
-  std::string out = "volume-campaign";
+  std::string out = "volume-campaign", note;
   std::size_t shard = 0, shards = 1;
   std::vector<gen::TargetType> targets(gen::all_target_types.begin(), gen::all_target_types.end());
   try {
@@ -106,6 +108,7 @@ int main(int argc, char** argv) {
       if (a == "--per-type") per_type = std::stoul(value());
       else if (a == "--seed") seed = std::stoull(value());
       else if (a == "--out") out = value();
+      else if (a == "--note") note = value();
       else if (a == "--shard") {
         const std::string v = value();
         const auto slash = v.find('/');
@@ -213,7 +216,8 @@ int main(int argc, char** argv) {
           std::cerr << id << ": could not write its files: " << e.what() << "\n";
         }
         const char* volume = gen::is_shell(spec.tool) ? "volume=target-enclosed" : "volume=target";
-        manifest << fmt::format("# {} (nhmd_volume_campaign --seed {}): {}\n", outcome, seed, first_line(why));
+        manifest << fmt::format("# {} (nhmd_volume_campaign --seed {}{}{}): {}\n", outcome, seed, note.empty() ? "" : ", ",
+                                note, first_line(why));
         manifest << fmt::format("regression-{} | regression | regressions/{} | regressions/{} | ok tool-kept outside "
                                 "conforming valid {} deterministic | regression,smoke{} | {}\n",
                                 id, target_file, tool_file, volume, outcome == "failed" ? ",pending" : "",
