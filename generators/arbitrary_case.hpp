@@ -5,7 +5,8 @@
 // - arbitrary_volume_case: the random volume case of generators/volume_case.hpp (its header
 //   has the distribution), drawn from a RapidCheck-chosen seed; it shrinks the spec towards a
 //   small, simple case (tool res 1, 4 cells per axis, no rotation, jitter or elongation, the
-//   tool centred, size 0.15), keeping only candidates whose placement still holds.
+//   tool centred, size 0.15), keeping only candidates whose placement still holds. RapidCheck's
+//   size parameter is not used: every run draws from the distribution of the header.
 // A counterexample prints as the `nhmd generate` command that remakes it. Header-only: include
 // after <rapidcheck.h>.
 #pragma once

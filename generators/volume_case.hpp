@@ -29,6 +29,10 @@
 // S'. A draw that fails is redrawn (types kept, geometry redrawn, up to 1000 attempts); so,
 // after rejection, the largest tools come with the finest targets. The draw is deterministic
 // in the seed; the geometry of the built case in the spec.
+// What comes out (1000 draws, seeds 1..250 per target type, nhmd_volume_campaign --draw-only):
+// size quartiles 0.21 / 0.30 / 0.37 of the box (min 0.15, max 0.60); the coarsest axis has 4
+// cells in 31% of the cases, 10 in 0.4%; target cells median 800 (max 5000), tool cells median
+// 144 (max 2789); 24% unrotated, 48% jittered; the 8 tools 10-15% each.
 #pragma once
 #include <array>
 #include <cstdint>

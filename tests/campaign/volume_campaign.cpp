@@ -16,6 +16,8 @@
 //
 // usage: nhmd_volume_campaign [--per-type N] [--seed S] [--out DIR] [--shard K/M] [--targets hex,tet,...]
 //        [--note TEXT]   (TEXT goes into each row's comment: the commit that was run, say)
+//        [--draw-only]   (draw and build the cases, no insertion: cases.jsonl has each spec, for the
+//                         distribution of what is drawn)
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -97,6 +99,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   std::string out = "volume-campaign", note;
   std::size_t shard = 0, shards = 1;
+  bool draw_only = false;
   std::vector<gen::TargetType> targets(gen::all_target_types.begin(), gen::all_target_types.end());
   try {
     for (int i = 1; i < argc; ++i) {
@@ -109,6 +112,7 @@ int main(int argc, char** argv) {
       else if (a == "--seed") seed = std::stoull(value());
       else if (a == "--out") out = value();
       else if (a == "--note") note = value();
+      else if (a == "--draw-only") draw_only = true;
       else if (a == "--shard") {
         const std::string v = value();
         const auto slash = v.find('/');
@@ -158,6 +162,13 @@ int main(int argc, char** argv) {
         spec = gen::draw_volume_case(case_seed, fixed);
         const gen::VolumeCase c = gen::build_volume_case(spec);
         line["command"] = spec.command();
+        line["spec"] = spec.params();
+        line["target_cells"] = c.target.num_cells();
+        line["tool_cells"] = c.tool.num_cells();
+        if (draw_only) {
+          cases_file << line.dump() << "\n";
+          continue;
+        }
         insert::InsertOptions o;
         o.trust_inputs = true;
         auto t0 = std::chrono::steady_clock::now();
