@@ -21,6 +21,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -76,11 +77,20 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
-// The kind of a failure line: its text before the first parenthesis, number or colon after
-// the step's name ("connect volume: pocket over the face" -> that), for the tally of reasons.
+// The kind of a failure line, for the tally of reasons: its text before the first
+// parenthesis, each run of digits written N ("after 3 room rounds the removal reaches the
+// target's boundary (12 faces ..." -> "after N room rounds the removal reaches the target's
+// boundary"), at most 100 characters.
 std::string reason(const std::string& line) {
-  std::size_t end = line.find_first_of("(0123456789");
-  std::string r = line.substr(0, end == std::string::npos ? line.size() : end);
+  std::string r;
+  for (std::size_t i = 0; i < line.size() && line[i] != '(' && r.size() < 100; ++i) {
+    if (std::isdigit(static_cast<unsigned char>(line[i]))) {
+      while (i + 1 < line.size() && std::isdigit(static_cast<unsigned char>(line[i + 1]))) ++i;
+      r += 'N';
+    } else {
+      r += line[i];
+    }
+  }
   while (!r.empty() && (r.back() == ' ' || r.back() == ':')) r.pop_back();
   return r;
 }
