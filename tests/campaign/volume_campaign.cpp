@@ -8,10 +8,10 @@
 //              round or a remedy of the front: room_rounds, remedy_point/split/side);
 //   failed     insert_mesh reported failures (nothing would be written);
 //   oracle     inserted, but the output fails an oracle: a bug (exit 1);
-//   error      an exception (exit 1).
+//   error      an exception: from the pipeline or an oracle (exit 1).
 // Prints one table (per target type, then per tool type), writes DIR/summary.json,
 // DIR/cases.jsonl (one line per case) and DIR/manifest: a corpus/regressions row for every
-// failed or oracle case (files DIR/regressions/NAME.{target,tool}.vtk, made by the row's
+// failed, oracle or error case (files DIR/regressions/NAME.{target,tool}.vtk, made by the row's
 // command; `pending` on rows that are reported failures), ready to copy into corpus/regressions/.
 //
 // usage: nhmd_volume_campaign [--per-type N] [--seed S] [--out DIR] [--shard K/M] [--targets hex,tet,...]
@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
   std::ofstream manifest(fs::path(out) / "manifest");
   manifest << "# volume campaign rows (corpus/regressions/manifest's format): copy the rows and their files into\n"
               "# corpus/regressions/ (see its README); 'pending' rows are reported failures, the others outputs that\n"
-              "# failed an oracle.\n";
+              "# failed an oracle or that an oracle could not judge (error).\n";
   std::map<std::string, Tally> by_target, by_tool;
   std::map<std::string, std::size_t> reasons;  // failure kind -> cases that report it
   Tally all;
@@ -168,8 +168,10 @@ int main(int argc, char** argv) {
       nlohmann::json line;
       std::string outcome, why;
       gen::VolumeCaseSpec spec;
+      bool drawn = false;
       try {
         spec = gen::draw_volume_case(case_seed, fixed);
+        drawn = true;
         const gen::VolumeCase c = gen::build_volume_case(spec);
         line["command"] = spec.command();
         line["spec"] = spec.params();
@@ -226,7 +228,7 @@ int main(int argc, char** argv) {
       by_target[std::string(gen::name(target))].add(t);
       by_tool[std::string(gen::name(spec.tool))].add(t);
       all.add(t);
-      if (outcome == "failed" || outcome == "oracle") {
+      if (outcome == "failed" || outcome == "oracle" || (outcome == "error" && drawn)) {
         const std::string id = fmt::format("prop-volume-{}-{}-seed{}", gen::name(spec.target), gen::name(spec.tool), case_seed);
         const std::string target_file = id + ".target.vtk", tool_file = id + ".tool.vtk";
         try {

@@ -74,7 +74,12 @@ void volume_property(TargetType target, ToolType tool) {
     RC_TAG("failed, reported");
     return;
   }
-  const auto bad = reference_check(c.target, c.tool, r.mesh);
+  std::vector<std::string> bad;
+  try {
+    bad = reference_check(c.target, c.tool, r.mesh);
+  } catch (const std::exception& e) {
+    RC_FAIL(fmt::format("{}\ninserted, but the oracles could not judge the output: {}", cmd, e.what()));
+  }
   if (!bad.empty()) RC_FAIL(fmt::format("{}\ninserted, but the output fails the oracles:\n{}", cmd, joined(bad)));
   RC_TAG(remedies(r.report) ? "inserted with a remedy, passes the oracles" : "inserted, passes the oracles");
 }
