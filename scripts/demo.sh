@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
-# Fresh machine -> installs the dependencies, builds, and runs `nhmd demo`.
+# Fresh machine -> installs the dependencies, builds, and runs `nhmd demo` in the folder it was
+# called from (the demo writes ./nhmd-demo there unless -o DIR is given; arguments go to it).
 set -euo pipefail
-cd "$(dirname "$0")/.."
+here="$PWD"
+root="$(cd "$(dirname "$0")/.." && pwd)"
+cd "$root"
 scripts/install-deps.sh
 scripts/build.sh -DNHMD_BUILD_TESTS=OFF
-./build/src/cli/nhmd demo "$@"
+cd "$here"
+exec "$root/build/src/cli/nhmd" demo "$@"

@@ -5,7 +5,8 @@ file(GLOB NHMD_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/geometry/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/insert/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/check/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/check/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
 add_library(nhmd_core STATIC ${NHMD_CORE_SOURCES})
 add_library(nhmd::core ALIAS nhmd_core)
 target_include_directories(nhmd_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

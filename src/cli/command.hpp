@@ -20,5 +20,6 @@ Command add_generate(CLI::App& root);
 Command add_check(CLI::App& root);  // cmd_check.cpp: the oracles of reference/
 #endif
 Command add_inside(CLI::App& root);
+Command add_section(CLI::App& root);  // cmd_section.cpp: cross-section pictures
 
 }  // namespace nhmd::cli

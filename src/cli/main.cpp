@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   commands.push_back(cli::add_check(root));
 #endif
   commands.push_back(cli::add_inside(root));
+  commands.push_back(cli::add_section(root));
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
