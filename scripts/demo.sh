@@ -8,4 +8,6 @@ cd "$root"
 scripts/install-deps.sh
 scripts/build.sh -DNHMD_BUILD_TESTS=OFF
 cd "$here"
-exec "$root/build/src/cli/nhmd" demo "$@"
+bdir="${NHMD_BUILD_DIR:-build}"
+case "$bdir" in /*) ;; *) bdir="$root/$bdir" ;; esac
+exec "$bdir/src/cli/nhmd" demo "$@"
