@@ -123,11 +123,12 @@ Command add_demo(CLI::App& root) {
 #else
             std::cout << "independent check: skipped (built without reference/)\n";
 #endif
-            io::write_mesh(result_file, r.mesh);
+            // The picture first (in memory), so that an error there leaves neither file.
             render::SectionOptions so;
             so.axis = dc->picture_axis;
             so.at = middle_of(*g.tool, so.axis);
             const render::SectionPicture pic = render::render_section(r.mesh, so);
+            io::write_mesh(result_file, r.mesh);
             render::write_png(png_file, pic.image);
             std::cout << fmt::format("written:\n  {}  the inputs (nhmd insert {} {} -o OUT reproduces the result)\n",
                                      fmt::format("{}, {}", target_file, tool_file), target_file, tool_file);
