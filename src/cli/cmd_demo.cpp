@@ -36,13 +36,18 @@ struct DemoCase {
   const char* kind;       // nhmd generate KIND
   const char* paper;      // what it shows
   int picture_axis;       // the section's normal; the plane goes through the tool's middle
+  int subdivisions;       // of the tool's surface where the kind takes it (0: the kind's default)
 };
 
 // The default is the README's main command: fig11 (volume insertion) once insert_mesh takes
 // volume targets (issue 13), fig7 until then.
 constexpr DemoCase kCases[] = {
-    {"fig11", "paper-fig11", "paper Fig. 11, section 3.3: a volume tool inside a volume target", 2},
-    {"fig7", "paper-fig7", "paper Fig. 7, section 3.2: a volume tool through a non-manifold surface target", 0},
+    // The sphere's surface subdivided 3 times (1280 triangles, edges 0.045 long on average
+    // against the box's 0.125 cells), finer than its hex neighbours as in the paper's figure;
+    // the generator's default (2: 320 triangles, edges 0.090) leaves pockets that the volume
+    // front of issue 13 could not fill yet when this was written (branch volume, e070eb2).
+    {"fig11", "paper-fig11", "paper Fig. 11, section 3.3: a volume tool inside a volume target", 2, 3},
+    {"fig7", "paper-fig7", "paper Fig. 7, section 3.2: a volume tool through a non-manifold surface target", 0, 0},
 };
 constexpr const char* kDefaultCase = "fig7";
 
@@ -77,8 +82,10 @@ Command add_demo(CLI::App& root) {
             if (kind == nullptr) throw std::logic_error(fmt::format("demo: generator kind {} is missing", dc->kind));
             gen::Params p;
             p.seed = *seed;
+            if (dc->subdivisions > 0) p.subdivisions = dc->subdivisions;
             const gen::Generated g = gen::generate(*kind, p);
-            std::cout << fmt::format("demo: {} ({})\n  {}, seed {}\n", kind->summary, dc->paper, dc->kind, *seed);
+            std::cout << fmt::format("demo: {} ({})\n  nhmd generate {} --seed {}{}\n", kind->summary, dc->paper, dc->kind,
+                                     *seed, dc->subdivisions > 0 ? fmt::format(" --subdivisions {}", dc->subdivisions) : "");
             std::cout << to_text(summarize(g.mesh), "target (generated)");
             std::cout << to_text(summarize(*g.tool), "tool (generated)");
 
