@@ -52,9 +52,18 @@ void expect_demo_case(const std::string& which, int axis) {
   std::array<double, 3> centre{};
   for (int k = 0; k < 3; ++k) centre[k] = 0.5 * (mid_lo[k] + mid_hi[k]);
   const auto px = pic.to_pixel(render::plane_coordinates(pic.plane, centre));
-  // A pixel beside the exact centre (a tool node may sit there, with its edges drawn dark).
-  EXPECT_EQ(pic.image.at(static_cast<int>(px[0]) + 3, static_cast<int>(px[1]) + 3),
-            render::field_colour("origin", insert::origin::tool, 0));
+  // Around the tool's middle (21 x 21 pixels) only the tool's colour and dark cell edges, the
+  // tool's colour on most of them.
+  const render::Rgb tool_colour = render::field_colour("origin", insert::origin::tool, 0);
+  int tool_pixels = 0, other = 0;
+  for (int dj = -10; dj <= 10; ++dj)
+    for (int di = -10; di <= 10; ++di) {
+      const render::Rgb c = pic.image.at(static_cast<int>(px[0]) + di, static_cast<int>(px[1]) + dj);
+      if (c == tool_colour) ++tool_pixels;
+      else if (c.r + c.g + c.b >= 150) ++other;
+    }
+  EXPECT_GT(tool_pixels, 21 * 21 / 2);
+  EXPECT_EQ(other, 0);
 }
 
 TEST(DemoCli, Fig7WritesTheResultAndItsSection) { expect_demo_case("fig7", 0); }
