@@ -39,8 +39,7 @@ struct DemoCase {
   int subdivisions;       // of the tool's surface where the kind takes it (0: the kind's default)
 };
 
-// The default is the README's main command: fig11 (volume insertion) once insert_mesh takes
-// volume targets (issue 13), fig7 until then.
+// The default is the README's main command: fig11, the volume insertion of paper 3.3.
 constexpr DemoCase kCases[] = {
     // The sphere's surface subdivided 3 times (1280 triangles, edges 0.045 long on average
     // against the box's 0.125 cells), finer than its hex neighbours as in the paper's figure;
@@ -49,7 +48,7 @@ constexpr DemoCase kCases[] = {
     {"fig11", "paper-fig11", "paper Fig. 11, section 3.3: a volume tool inside a volume target", 2, 3},
     {"fig7", "paper-fig7", "paper Fig. 7, section 3.2: a volume tool through a non-manifold surface target", 0, 0},
 };
-constexpr const char* kDefaultCase = "fig7";
+constexpr const char* kDefaultCase = "fig11";
 
 double middle_of(const MeshArrays& m, int axis) {
   double lo = m.points.at(0)[axis], hi = lo;

@@ -67,6 +67,7 @@ void expect_demo_case(const std::string& which, int axis) {
 }
 
 TEST(DemoCli, Fig7WritesTheResultAndItsSection) { expect_demo_case("fig7", 0); }
+TEST(DemoCli, Fig11WritesTheResultAndItsSection) { expect_demo_case("fig11", 2); }
 
 TEST(DemoCli, AnUnknownCaseIsAUsageError) {
   test::TempDir tmp;
