@@ -111,6 +111,26 @@ Command add_demo(CLI::App& root) {
             std::cout << fmt::format("  terminal nodes/edges/faces  {} / {} / {}\n", rep.terminal_nodes, rep.terminal_edges,
                                      rep.terminal_faces);
             std::cout << fmt::format("  filler cells added    {}\n", per_type(rep.added));
+            if (rep.volume_target) {  // paper 3.3: S', S'', the front, and what went beyond the paper
+              std::cout << fmt::format("  offset S'             {} node(s) halved ({} halvings), {} sharp-corner repair(s)\n",
+                                       rep.offset_halved_nodes, rep.offset_halvings, rep.offset_sharp_repairs);
+              std::cout << fmt::format("  extraction S''        {} node(s) moved onto S' ({} full, {} shortened, {} dropped)\n",
+                                       rep.moved_nodes, rep.moves_full, rep.moves_shortened, rep.moves_dropped);
+              std::cout << fmt::format("  front                 {} side triangle(s), {} side quad(s); pockets: {} one cell, {} "
+                                       "star(s), {} over S'''; {} added point(s)\n",
+                                       rep.side_triangles, rep.side_quads, rep.pockets_primitive, rep.pockets_star,
+                                       rep.pockets_s3, rep.added_points);
+              std::cout << fmt::format("  remedies              {} other point(s), {} split pocket(s), {} side face(s) off "
+                                       "the shortest path, {} move-less round(s), {} room round(s)\n",
+                                       rep.remedy_point, rep.remedy_split, rep.remedy_side, rep.remedy_move_less,
+                                       rep.room_rounds);
+              for (CellType t : all_cell_types) {
+                const auto& q = rep.filler_quality[static_cast<int>(t)];
+                if (q.cells != 0)
+                  std::cout << fmt::format("  filler {:<14} {} cells, scaled Jacobian min {:.4f} mean {:.4f}\n", name(t),
+                                           q.cells, q.min, q.mean);
+              }
+            }
             for (const auto& t : rep.timings) std::cout << fmt::format("  {:<21} {:.3f} s\n", t.phase, t.seconds);
             if (!rep.ok()) {
               std::cout << "  self-check FAILED (nothing written as a result):\n";
