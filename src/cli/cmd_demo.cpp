@@ -99,6 +99,8 @@ Command add_demo(CLI::App& root) {
             // A result from an earlier run must not stand beside this run's inputs.
             fs::remove(result_file, ec);
             fs::remove(png_file, ec);
+            const std::string violations_file = (folder / "violations.vtu").string();
+            fs::remove(violations_file, ec);
             io::write_mesh(target_file, g.mesh);
             io::write_mesh(tool_file, *g.tool);
 
@@ -135,6 +137,11 @@ Command add_demo(CLI::App& root) {
             if (!rep.ok()) {
               std::cout << "  self-check FAILED (nothing written as a result):\n";
               for (const auto& f : rep.failures) std::cout << "    " << f << "\n";
+              if (r.violations.num_cells() > 0) {
+                io::write_mesh(violations_file, r.violations);
+                std::cout << fmt::format("  {}  the failing pockets and cells (cell data \"pocket\"), for ParaView\n",
+                                         violations_file);
+              }
               return static_cast<int>(ExitCode::check_failed);
             }
             std::cout << to_text(summarize(r.mesh), "output");
