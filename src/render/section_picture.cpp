@@ -102,7 +102,8 @@ SectionPicture render_section(const MeshArrays& mesh, const SectionOptions& o) {
   pic.field = o.field;
   pic.cells_cut = polys.size() + segs.size();
 
-  // Legend entries: every value the 3D cells have (origin: its four meanings always), in order.
+  // Colours by the rank of a value among all values of the 2D and 3D cells (stable from plane
+  // to plane); legend entries for the values cut (origin: its four meanings always), in order.
   std::map<std::int64_t, std::size_t> cut_count;
   if (o.field == "origin")
     for (std::int64_t v : {insert::origin::tool, insert::origin::target_kept, insert::origin::target_modified,
@@ -113,16 +114,19 @@ SectionPicture render_section(const MeshArrays& mesh, const SectionOptions& o) {
   for (const auto& s : polys) ++cut_count[values[s.cell]];
   for (const auto& s : segs) ++cut_count[values[s.cell]];
   std::map<std::int64_t, Rgb> colour_of;
-  std::size_t rank = 0;
+  {
+    std::size_t r = 0;
+    for (const auto& [v, n] : cut_count) colour_of[v] = field_colour(o.field, v, r++);
+  }
   for (const auto& [v, n] : cut_count) {
+    if (n == 0 && o.field != "origin") continue;
     LegendEntry e;
     e.value = v;
     e.cells_cut = n;
-    e.colour = field_colour(o.field, v, rank++);
+    e.colour = colour_of.at(v);
     if (o.field == "origin") e.label = origin_label(v);
     else if (o.field == cell_type_field) e.label = std::string(name(static_cast<CellType>(v)));
     else e.label = fmt::format("{} {}", o.field, v);
-    colour_of[v] = e.colour;
     pic.legend.push_back(std::move(e));
   }
   if (o.field == "origin") {  // the paper's reading order: tool, then the target, then what was made
@@ -137,19 +141,28 @@ SectionPicture render_section(const MeshArrays& mesh, const SectionOptions& o) {
                      [&](const LegendEntry& a, const LegendEntry& b) { return key(a.value) < key(b.value); });
   }
 
-  // Legend layout: entries left to right, wrapped, at most kMaxLegendRows rows.
+  // Legend layout: entries left to right, wrapped, at most kMaxLegendRows rows; on the last
+  // row an entry goes in only if "... N more" still fits after it (or it is the last one).
   struct Placed { int x, row; std::string text; Rgb colour; bool box; };
   std::vector<Placed> placed;
   {
+    const int right = o.width - kMargin, more_w = text_width("... 9999 more", kTextScale);
     int x = kMargin, row = 0;
     for (std::size_t k = 0; k < pic.legend.size(); ++k) {
       const auto& e = pic.legend[k];
+      const bool last = k + 1 == pic.legend.size();
       std::string text = fmt::format("{} ({})", e.label, e.cells_cut);
       const int w = kBox + 8 + text_width(text, kTextScale) + 24;
-      if (x + w > o.width - kMargin && x > kMargin) x = kMargin, ++row;
-      if (row == kMaxLegendRows - 1 && k + 1 < pic.legend.size() &&
-          x + w + text_width("... 999 more", kTextScale) > o.width - kMargin) {
-        placed.push_back({x, row, fmt::format("... {} more", pic.legend.size() - k), kBackground, false});
+      const std::string more = fmt::format("... {} more", pic.legend.size() - k);
+      if (x + w > right && x > kMargin) {
+        if (row == kMaxLegendRows - 1) {
+          placed.push_back({x, row, more, kBackground, false});
+          break;
+        }
+        x = kMargin, ++row;
+      }
+      if (row == kMaxLegendRows - 1 && !last && x + w + more_w > right) {
+        placed.push_back({x, row, more, kBackground, false});
         break;
       }
       placed.push_back({x, row, std::move(text), e.colour, true});

@@ -42,6 +42,8 @@ struct SectionPicture {
   std::string field;           // as used (the option's)
   std::size_t cells_cut = 0;   // cells with a section polygon or segment
   bool edges_drawn = true;
+  /// The values cut, in value order (origin: its four meanings always, tool first). The picture
+  /// shows at most four rows of them, then "... N more".
   std::vector<LegendEntry> legend;
   /// The view: pixel (x, y) of a point (u, v) of the plane (plane_coordinates), v up.
   double scale = 1, u0 = 0, v0 = 0, x0 = 0, y0 = 0;

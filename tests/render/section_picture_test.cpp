@@ -253,6 +253,25 @@ TEST(SectionPicture, OtherFieldsAndCellTypes) {
   EXPECT_EQ(by_type.legend[0].label, "hexahedron");
 }
 
+TEST(SectionPicture, AManyValuedFieldKeepsItsLegendToFourRows) {
+  gen::BoxSpec b;
+  b.cells = {6, 6, 1};
+  MeshArrays m = gen::hex_box(b);  // a square section
+  auto& v = m.cell_data["pocket"];
+  for (std::size_t c = 0; c < m.num_cells(); ++c) v.push_back(static_cast<std::int64_t>(c));
+  v[0] = 99;  // a value with no other cell; all 36 are cut
+  SectionOptions o;
+  o.field = "pocket";
+  const SectionPicture pic = render_section(m, o);
+  EXPECT_EQ(pic.legend.size(), 36u);
+  // Title row and at most four legend rows: the square fills 800 - 2*16 - 24 - 4*24 - 8 = 640 pixels.
+  EXPECT_NEAR(pic.scale, 640.0, 1e-9);
+  // The legend lists only values that are cut: a plane through the box cuts every cell here,
+  // and colours follow the rank of the value among all of them.
+  EXPECT_EQ(pic.legend.back().value, 99);
+  EXPECT_TRUE(pic.legend.back().colour == field_colour("pocket", 99, 35));
+}
+
 TEST(SectionPicture, RefusesWhatItCannotDraw) {
   const MeshArrays m = four_hexes();
   SectionOptions o;
