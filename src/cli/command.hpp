@@ -21,5 +21,6 @@ Command add_check(CLI::App& root);  // cmd_check.cpp: the oracles of reference/
 #endif
 Command add_inside(CLI::App& root);
 Command add_offset(CLI::App& root);  // cmd_offset.cpp: S' (paper 3.3), a debugging aid
+Command add_section(CLI::App& root);  // cmd_section.cpp: cross-section pictures
 
 }  // namespace nhmd::cli

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
 #endif
   commands.push_back(cli::add_inside(root));
   commands.push_back(cli::add_offset(root));
+  commands.push_back(cli::add_section(root));
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
