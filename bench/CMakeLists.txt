@@ -34,3 +34,24 @@ endif()
 # 250k and 1M cells with a 20k-triangle sphere through it. See bench/README.md.
 add_executable(nhmd_insert_bench insert_bench.cpp)
 target_link_libraries(nhmd_insert_bench PRIVATE nhmd::core nhmd::generators benchmark::benchmark)
+
+# nhmd_gap_bench: the gap of a volume insertion filled by nhmd's front, TetGen (through
+# reference/tetgen_wrap) and Gmsh's C++ API (libgmsh-dev), same run. Needs the reference
+# library (-DNHMD_BUILD_REFERENCE=ON) and libgmsh-dev. See bench/README.md.
+find_path(GMSH_INC gmsh.h)
+find_library(GMSH_LIB gmsh)
+if(TARGET nhmd::reference AND GMSH_INC AND GMSH_LIB)
+  # Gmsh in a program of its own (bench/gap_gmsh.hpp: libgmsh exports TetGen's symbols, and
+  # one process must not have two TetGens).
+  add_executable(nhmd_gap_gmsh gap_gmsh.cpp)
+  target_include_directories(nhmd_gap_gmsh PRIVATE ${PROJECT_SOURCE_DIR} ${GMSH_INC})
+  target_link_libraries(nhmd_gap_gmsh PRIVATE ${GMSH_LIB})
+  add_executable(nhmd_gap_bench gap_bench.cpp gap_peers.cpp)
+  target_include_directories(nhmd_gap_bench PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(nhmd_gap_bench PRIVATE NHMD_GAP_GMSH_PROGRAM="$<TARGET_FILE:nhmd_gap_gmsh>"
+                                                  NHMD_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+  target_link_libraries(nhmd_gap_bench PRIVATE nhmd::core nhmd::generators nhmd::reference benchmark::benchmark fmt::fmt)
+  add_dependencies(nhmd_gap_bench nhmd_gap_gmsh)
+else()
+  message(STATUS "nhmd bench: nhmd_gap_bench needs -DNHMD_BUILD_REFERENCE=ON and libgmsh-dev; not built")
+endif()

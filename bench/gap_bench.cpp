@@ -1,0 +1,213 @@
+// nhmd_gap_bench: the gap of a volume insertion (paper 3.3) filled three ways, in one run:
+// nhmd's two-step front, TetGen (-pY, tets only, quads split by the one rule) and Gmsh (the
+// gap's boundary as discrete surfaces, triangles and quads, meshed in 3D with its defaults).
+// The gap is read from an insertion output (bench/gap_peers.hpp), so all three fill the same
+// region with the same boundary nodes, and every fill is measured the same way.
+//
+// Benchmarks gap/<case>/<method>, method nhmd, tetgen or gmsh. Cases:
+//   shells   a made-up gap (no insertion): the boundary quads of a 6^3 hex grid of the cube
+//            [-0.1, 1.1]^3 around a triangle sphere (radius 0.3, 3 subdivisions: 1280 triangles);
+//            peers only;
+//   fig11    `nhmd generate paper-fig11` (a tet ball in an 8^3 hex box), inserted;
+//   fig8     `nhmd generate paper-fig8` (a hex cylinder in an 8^3 hex box), inserted;
+//   finer    `nhmd generate case-finer-tool` (a fine tet ball in a 4^3 hex box), inserted.
+// A case whose insertion fails (or is refused: volume targets before the pipeline lands) is
+// skipped with the reason as the benchmark's error.
+//
+// Time: nhmd = the report's "connect volume" phase (the front) of an insert_mesh run per
+// iteration (manual time; the whole insert_mesh is the counter insert_s); TetGen = the
+// tetrahedralize call with the PLC made from the gap; Gmsh = model, discrete surfaces, volume,
+// generate(3) and reading the cells back. Counters: cells per type (hex, prism, pyramid, tet),
+// cells, interior_nodes (nodes not on the gap's boundary), min_sj / mean_sj (whole-cell scaled
+// Jacobian bound, geo::scaled_jacobian_bound), non_positive, how the gap's quads are met
+// (quads_as_quads: by a quad face, quads_split: by two triangles), and fills_gap (1 when the
+// cells cover every boundary face, have no other open face and their volume equals the gap's
+// to 1e-9 relative). bench/gap_table.py prints the table and the ratios against nhmd.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fmt/format.h>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "bench/gap_peers.hpp"
+#include "generators/catalog.hpp"
+#include "insert/insert.hpp"
+
+namespace {
+
+using namespace nhmd;
+using bench::Gap;
+
+struct Case {
+  std::string kind;           // generator kind; empty for the made-up gap
+  MeshArrays target, tool;
+  Gap gap;
+  MeshArrays nhmd_fill;
+  std::string error;          // why the case cannot run (insertion refused or failed)
+  double front_seconds = 0, insert_seconds = 0;
+};
+
+double phase_seconds(const insert::InsertReport& r, const std::string& name) {
+  for (const auto& t : r.timings)
+    if (t.phase == name) return t.seconds;
+  return -1;
+}
+
+/// The insertion of a case, timed: the front's phase and the whole call.
+std::optional<insert::InsertResult> run_insertion(const Case& c, std::string& error, double& insert_seconds) {
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    insert::InsertResult r = insert::insert_mesh(c.target, c.tool, {});
+    insert_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!r.report.ok()) {
+      error = "insertion failed its self-check: " + r.report.failures.front();
+      return std::nullopt;
+    }
+    return r;
+  } catch (const std::exception& e) {
+    error = std::string("insertion refused: ") + e.what();
+    return std::nullopt;
+  }
+}
+
+Case& get_case(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<Case>> cache;
+  auto& slot = cache[name];
+  if (slot) return *slot;
+  slot = std::make_unique<Case>();
+  Case& c = *slot;
+  if (name == "shells") {
+    c.gap = bench::nested_shells_gap({0.5, 0.5, 0.5}, 0.3, 3, 6);
+    return c;
+  }
+  c.kind = name == "fig11" ? "paper-fig11" : name == "fig8" ? "paper-fig8" : "case-finer-tool";
+  const gen::Kind* kind = gen::find_kind(c.kind);
+  if (!kind) {
+    c.error = "no generator kind " + c.kind;
+    return c;
+  }
+  gen::Generated g = gen::generate(*kind, gen::Params{});
+  c.target = std::move(g.mesh);
+  c.tool = std::move(*g.tool);
+  std::optional<insert::InsertResult> r = run_insertion(c, c.error, c.insert_seconds);
+  if (!r) return c;
+  c.front_seconds = phase_seconds(r->report, "connect volume");
+  try {
+    c.gap = bench::gap_of_insertion(r->mesh, &c.nhmd_fill);
+  } catch (const std::exception& e) {
+    c.error = e.what();
+  }
+  return c;
+}
+
+void put_counters(benchmark::State& state, const std::string& label, const Gap& gap, const MeshArrays& fill) {
+  const bench::Measure m = bench::measure(gap, fill);
+  const double rel = m.gap_volume != 0 ? std::abs(m.volume - m.gap_volume) / std::abs(m.gap_volume) : 1;
+  const bool fills = m.unmatched == 0 && m.extra == 0 && rel <= 1e-9;
+  auto& k = state.counters;
+  k["hex"] = static_cast<double>(m.cells[static_cast<int>(CellType::hexahedron)]);
+  k["prism"] = static_cast<double>(m.cells[static_cast<int>(CellType::prism)]);
+  k["pyramid"] = static_cast<double>(m.cells[static_cast<int>(CellType::pyramid)]);
+  k["tet"] = static_cast<double>(m.cells[static_cast<int>(CellType::tetrahedron)]);
+  k["cells"] = static_cast<double>(m.cells_3d);
+  k["interior_nodes"] = static_cast<double>(m.interior_nodes);
+  k["jr_min"] = m.jr_min;
+  k["jr_mean"] = m.jr_mean;
+  k["sj_min"] = m.sj_min;
+  k["sj_mean"] = m.sj_mean;
+  for (CellType t : {CellType::hexahedron, CellType::prism, CellType::pyramid, CellType::tetrahedron})
+    if (m.cells[static_cast<int>(t)]) {
+      const std::string n(t == CellType::hexahedron ? "hex" : t == CellType::prism ? "prism" : t == CellType::pyramid ? "pyramid" : "tet");
+      k["sj_min_" + n] = m.sj_min_type[static_cast<int>(t)];
+      k["sj_mean_" + n] = m.sj_mean_type[static_cast<int>(t)];
+    }
+  k["non_positive"] = static_cast<double>(m.non_positive);
+  k["quads_as_quads"] = static_cast<double>(m.quads_as_quads);
+  k["quads_split"] = static_cast<double>(m.quads_split);
+  k["volume_rel_err"] = rel;
+  k["fills_gap"] = fills ? 1 : 0;
+  std::size_t quads = 0;
+  for (CellType t : gap.boundary.cell_types) quads += t == CellType::quadrilateral;
+  k["gap_quads"] = static_cast<double>(quads);
+  k["gap_triangles"] = static_cast<double>(gap.boundary.num_cells() - quads);
+  if (!fills)
+    std::fprintf(stderr, "%s: the fill does not fill the gap: %zu boundary faces unmatched, %zu other open faces, volume %.17g against %.17g\n",
+                 label.c_str(), m.unmatched, m.extra, m.volume, m.gap_volume);
+}
+
+void BM_nhmd(benchmark::State& state, const std::string& name) {
+  Case& c = get_case(name);
+  if (!c.error.empty()) {
+    state.SkipWithError(c.error.c_str());
+    return;
+  }
+  double insert_total = 0;
+  for (auto _ : state) {
+    std::string error;
+    double insert_s = 0;
+    std::optional<insert::InsertResult> r = run_insertion(c, error, insert_s);
+    if (!r) {
+      state.SkipWithError(error.c_str());
+      return;
+    }
+    state.SetIterationTime(phase_seconds(r->report, "connect volume"));
+    insert_total += insert_s;
+    benchmark::DoNotOptimize(r->mesh.connectivity.data());
+  }
+  put_counters(state, name + "/nhmd", c.gap, c.nhmd_fill);
+  state.counters["insert_s"] = benchmark::Counter(insert_total, benchmark::Counter::kAvgIterations);
+}
+
+void BM_peer(benchmark::State& state, const std::string& name, const std::string& method,
+             MeshArrays (*fill)(const Gap&, double*)) {
+  Case& c = get_case(name);
+  if (!c.error.empty()) {
+    state.SkipWithError(c.error.c_str());
+    return;
+  }
+  MeshArrays last;
+  for (auto _ : state) {
+    double seconds = 0;
+    try {
+      last = fill(c.gap, &seconds);
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+      return;
+    }
+    state.SetIterationTime(seconds);
+    benchmark::DoNotOptimize(last.connectivity.data());
+  }
+  put_counters(state, name + "/" + method, c.gap, last);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::AddCustomContext("nhmd_build_type", NHMD_BUILD_TYPE);
+  for (const std::string name : {"shells", "fig11", "fig8", "finer"}) {
+    if (name != "shells")
+      benchmark::RegisterBenchmark(fmt::format("gap/{}/nhmd", name).c_str(), BM_nhmd, name)
+          ->UseManualTime()
+          ->Iterations(3)
+          ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(fmt::format("gap/{}/tetgen", name).c_str(), BM_peer, name, std::string("tetgen"), &bench::fill_tetgen)
+        ->UseManualTime()
+        ->Iterations(3)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(fmt::format("gap/{}/gmsh", name).c_str(), BM_peer, name, std::string("gmsh"), &bench::fill_gmsh)
+        ->UseManualTime()
+        ->Iterations(3)
+        ->Unit(benchmark::kMillisecond);
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
