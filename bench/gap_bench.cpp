@@ -8,6 +8,9 @@
 //   shells   a made-up gap (no insertion): the boundary quads of a 6^3 hex grid of the cube
 //            [-0.1, 1.1]^3 around a triangle sphere (radius 0.3, 3 subdivisions: 1280 triangles);
 //            peers only;
+//   layer    a hand-made insertion output (a 6^3 hex box, its middle 2^3 hexes the tool, the 56
+//            hexes around them the filler): an all-quad gap through gap_of_insertion; peers
+//            only (its filler, 56 hexes of sj 1, is what an ideal front gives);
 //   fig11    `nhmd generate paper-fig11` (a tet ball in an 8^3 hex box), inserted;
 //   fig8     `nhmd generate paper-fig8` (a hex cylinder in an 8^3 hex box), inserted;
 //   finer    `nhmd generate case-finer-tool` (a fine tet ball in a 4^3 hex box), inserted.
@@ -36,6 +39,7 @@
 #include <string>
 
 #include "bench/gap_peers.hpp"
+#include "generators/box.hpp"
 #include "generators/catalog.hpp"
 #include "insert/insert.hpp"
 
@@ -84,6 +88,26 @@ Case& get_case(const std::string& name) {
   Case& c = *slot;
   if (name == "shells") {
     c.gap = bench::nested_shells_gap({0.5, 0.5, 0.5}, 0.3, 3, 6);
+    return c;
+  }
+  if (name == "layer") {
+    // A hand-made insertion output: a 6^3 hex box whose middle 2^3 hexes are the tool
+    // (origin 2) and the layer of 56 hexes around them the filler (origin 3). The gap's
+    // boundary is all quads, inner and outer, and read by gap_of_insertion like any output.
+    gen::BoxSpec spec;
+    spec.cells = {6, 6, 6};
+    MeshArrays m = gen::hex_box(spec);
+    auto& origin = m.cell_data["origin"];
+    for (std::size_t h = 0; h < m.num_cells(); ++h) {
+      std::array<double, 3> g{0, 0, 0};
+      for (index_t n : m.cell(h))
+        for (int k = 0; k < 3; ++k) g[k] += m.points[n][k] / 8;
+      const auto within = [&](double lo, double hi) {
+        return g[0] > lo && g[0] < hi && g[1] > lo && g[1] < hi && g[2] > lo && g[2] < hi;
+      };
+      origin.push_back(within(2.0 / 6, 4.0 / 6) ? 2 : within(1.0 / 6, 5.0 / 6) ? 3 : 0);
+    }
+    c.gap = bench::gap_of_insertion(m, &c.nhmd_fill);
     return c;
   }
   c.kind = name == "fig11" ? "paper-fig11" : name == "fig8" ? "paper-fig8" : "case-finer-tool";
@@ -190,8 +214,8 @@ void BM_peer(benchmark::State& state, const std::string& name, const std::string
 
 int main(int argc, char** argv) {
   benchmark::AddCustomContext("nhmd_build_type", NHMD_BUILD_TYPE);
-  for (const std::string name : {"shells", "fig11", "fig8", "finer"}) {
-    if (name != "shells")
+  for (const std::string name : {"shells", "layer", "fig11", "fig8", "finer"}) {
+    if (name != "shells" && name != "layer")
       benchmark::RegisterBenchmark(fmt::format("gap/{}/nhmd", name).c_str(), BM_nhmd, name)
           ->UseManualTime()
           ->Iterations(3)
