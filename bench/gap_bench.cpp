@@ -1,10 +1,11 @@
 // nhmd_gap_bench: the gap of a volume insertion (paper 3.3) filled three ways, in one run:
-// nhmd's two-step front, TetGen (-pY, tets only, quads split by the one rule) and Gmsh (the
-// gap's boundary as discrete surfaces, triangles and quads, meshed in 3D with its defaults).
+// nhmd's two-step front, TetGen (-pY, tets only, quads split by the one rule; beside it
+// tetgen_q, the same with -q1.414 quality refinement) and Gmsh (the gap's boundary as discrete
+// surfaces, triangles and quads, meshed in 3D with its defaults).
 // The gap is read from an insertion output (bench/gap_peers.hpp), so all three fill the same
 // region with the same boundary nodes, and every fill is measured the same way.
 //
-// Benchmarks gap/<case>/<method>, method nhmd, tetgen or gmsh. Cases:
+// Benchmarks gap/<case>/<method>, method nhmd, tetgen, tetgen_q or gmsh. Cases:
 //   shells   a made-up gap (no insertion): the boundary quads of a 6^3 hex grid of the cube
 //            [-0.1, 1.1]^3 around a triangle sphere (radius 0.3, 3 subdivisions: 1280 triangles);
 //            peers only;
@@ -221,6 +222,11 @@ int main(int argc, char** argv) {
           ->Iterations(3)
           ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(fmt::format("gap/{}/tetgen", name).c_str(), BM_peer, name, std::string("tetgen"), &bench::fill_tetgen)
+        ->UseManualTime()
+        ->Iterations(3)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(fmt::format("gap/{}/tetgen_q", name).c_str(), BM_peer, name, std::string("tetgen_q"),
+                                 &bench::fill_tetgen_quality)
         ->UseManualTime()
         ->Iterations(3)
         ->Unit(benchmark::kMillisecond);

@@ -337,7 +337,7 @@ Measure measure(const Gap& gap, const MeshArrays& fill) {
   return m;
 }
 
-MeshArrays fill_tetgen(const Gap& gap, double* seconds) {
+MeshArrays fill_tetgen_with(const Gap& gap, double* seconds, const std::string& switches) {
   const auto t0 = std::chrono::steady_clock::now();
   ref::tetgen::Plc plc;
   plc.points = gap.boundary.points;
@@ -352,7 +352,7 @@ MeshArrays fill_tetgen(const Gap& gap, double* seconds) {
   // The holes as regions of attribute 1, the gap as the rest (attribute 0 with -A).
   std::vector<std::array<double, 4>> regions;
   for (const P3& h : gap.holes) regions.push_back({h[0], h[1], h[2], 1.0});
-  const ref::tetgen::TetMesh t = ref::tetgen::tetrahedralize(plc, regions.empty() ? "pYQ" : "pYAQ", regions);
+  const ref::tetgen::TetMesh t = ref::tetgen::tetrahedralize(plc, switches + (regions.empty() ? "Q" : "AQ"), regions);
   if (seconds) *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!regions.empty() && t.attributes.size() != t.tets.size())
     throw std::runtime_error("fill_tetgen: TetGen gave no region attributes");
@@ -368,6 +368,9 @@ MeshArrays fill_tetgen(const Gap& gap, double* seconds) {
   }
   return out;
 }
+
+MeshArrays fill_tetgen(const Gap& gap, double* seconds) { return fill_tetgen_with(gap, seconds, "pY"); }
+MeshArrays fill_tetgen_quality(const Gap& gap, double* seconds) { return fill_tetgen_with(gap, seconds, "pq1.414Y"); }
 
 namespace {
 /// Runs `program in out`, waits; returns its exit status (or throws if it cannot run or died).

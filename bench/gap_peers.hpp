@@ -10,7 +10,8 @@
 // The peers, each the tool a user would pick instead:
 //  - TetGen 1.5 through reference/tetgen_wrap (`-pYAQ`: a PLC of the boundary triangles, each
 //    quad split by nhmd's one rule, mesh/cell_type.hpp quad_split; -Y keeps the boundary, no
-//    Steiner point on it; the holes are region seeds whose tets are dropped);
+//    Steiner point on it; the holes are region seeds whose tets are dropped); beside it, named
+//    tetgen_q, the same with quality refinement (-pq1.414Y);
 //  - Gmsh 4.8 through its C++ API (in the program nhmd_gap_gmsh): one discrete surface per connected shell of the boundary with
 //    the boundary triangles AND quads as they are, a surface loop per shell, one volume of the
 //    built-in (geo) kernel, mesh::generate(3) with Gmsh's defaults (Delaunay, optimisation on).
@@ -76,6 +77,11 @@ struct Measure {
 /// TetGen's fill (tets only). Node i < gap.boundary.num_points() is boundary node i. Throws
 /// std::runtime_error if TetGen gives up. seconds: the PLC and the tetrahedralize call.
 [[nodiscard]] MeshArrays fill_tetgen(const Gap& gap, double* seconds = nullptr);
+/// The same with TetGen's quality refinement, `-pq1.414YAQ` (radius-edge ratio <= 1.414: interior
+/// Steiner points, the boundary still kept): what a user who wants good tets would run.
+[[nodiscard]] MeshArrays fill_tetgen_quality(const Gap& gap, double* seconds = nullptr);
+/// TetGen with these switches (plus A for the holes, Q); the two above call it.
+[[nodiscard]] MeshArrays fill_tetgen_with(const Gap& gap, double* seconds, const std::string& switches);
 
 /// Gmsh's fill (its 3D cells in the volume), made by the program nhmd_gap_gmsh in a process of
 /// its own (bench/gap_gmsh.hpp says why; $NHMD_GAP_GMSH overrides its path). Node

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The table of nhmd_gap_bench (--benchmark_out=FILE --benchmark_out_format=json): per case and
-method (nhmd, tetgen, gmsh) the cells per type, Verdict's scaled Jacobian (sj, min and mean),
+method (nhmd, tetgen, tetgen_q, gmsh) the cells per type, Verdict's scaled Jacobian (sj, min and mean),
 Gmsh's whole-cell minJ/maxJ bound (jr, min), the median time per fill over the repetitions,
 and the ratios against nhmd in the same run (cells, time: method / nhmd; mean sj: nhmd /
 method, so > 1 means nhmd better). A fill that does not fill the gap (fills_gap 0) is marked.
@@ -12,7 +12,7 @@ import sys
 from collections import defaultdict
 
 SCALE = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
-METHODS = ("nhmd", "tetgen", "gmsh")
+METHODS = ("nhmd", "tetgen", "tetgen_q", "gmsh")
 
 
 def main(path):
@@ -36,7 +36,7 @@ def main(path):
     print("sj = Verdict's scaled Jacobian (corners, ideal cell 1); jr = min over the cells of the whole-cell")
     print("minJ/maxJ bound (geo::scaled_jacobian_bound: 1 for every tet); time = median per fill;")
     print("x nhmd = method / nhmd (cells, time), nhmd / method (mean sj)")
-    head = (f"{'case':7} {'method':7} {'hex':>6} {'prism':>6} {'pyr':>6} {'tet':>7} {'cells':>7} {'added':>6}"
+    head = (f"{'case':7} {'method':8} {'hex':>6} {'prism':>6} {'pyr':>6} {'tet':>7} {'cells':>7} {'added':>6}"
             f" {'sj min':>7} {'sj mean':>7} {'jr min':>7} {'time ms':>9} {'cells x':>8} {'time x':>8} {'sj x':>6}  note")
     print(head)
     cases = []
@@ -48,7 +48,7 @@ def main(path):
         for method in METHODS:
             key = (case, method)
             if key in errors:
-                print(f"{case:7} {method:7} ERROR: {errors[key]}")
+                print(f"{case:7} {method:8} ERROR: {errors[key]}")
                 continue
             reps = rows.get(key)
             if not reps:
@@ -66,7 +66,7 @@ def main(path):
             note = "" if c.get("fills_gap", 0) == 1 else "DOES NOT FILL THE GAP"
             if c.get("gap_quads", 0):
                 note += f" quads: {int(c.get('quads_as_quads', 0))} met by a quad, {int(c.get('quads_split', 0))} split"
-            print(f"{case:7} {method:7} {int(c['hex']):>6} {int(c['prism']):>6} {int(c['pyramid']):>6} {int(c['tet']):>7}"
+            print(f"{case:7} {method:8} {int(c['hex']):>6} {int(c['prism']):>6} {int(c['pyramid']):>6} {int(c['tet']):>7}"
                   f" {int(c['cells']):>7} {int(c['interior_nodes']):>6} {c['sj_min']:>7.3f} {c['sj_mean']:>7.3f}"
                   f" {c['jr_min']:>7.3f} {t * 1e3:>9.1f}{ratios}  {note.strip()}")
 
