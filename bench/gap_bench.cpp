@@ -18,15 +18,18 @@
 // A case whose insertion fails (or is refused: volume targets before the pipeline lands) is
 // skipped with the reason as the benchmark's error.
 //
-// Time: nhmd = the report's "connect volume" phase (the front) of an insert_mesh run per
-// iteration (manual time; the whole insert_mesh is the counter insert_s); TetGen = the
-// tetrahedralize call with the PLC made from the gap; Gmsh = model, discrete surfaces, volume,
-// generate(3) and reading the cells back. Counters: cells per type (hex, prism, pyramid, tet),
-// cells, interior_nodes (nodes not on the gap's boundary), min_sj / mean_sj (whole-cell scaled
-// Jacobian bound, geo::scaled_jacobian_bound), non_positive, how the gap's quads are met
-// (quads_as_quads: by a quad face, quads_split: by two triangles), and fills_gap (1 when the
-// cells cover every boundary face, have no other open face and their volume equals the gap's
-// to 1e-9 relative). bench/gap_table.py prints the table and the ratios against nhmd.
+// Time (manual, wall, per fill): nhmd = the report's "connect volume" phase (the front) of an
+// insert_mesh run per iteration (the whole call is the counter insert_s, its CPU time
+// insert_cpu_s; the phases are timed in wall time only); TetGen = the PLC and the
+// tetrahedralize call; Gmsh = model, discrete surfaces, volume, generate(3) and reading the
+// cells back, timed inside nhmd_gap_gmsh. cpu_s: the peers' CPU time (the thread's, or the Gmsh
+// program's). Counters: cells per type (hex, prism, pyramid, tet), cells, interior_nodes
+// (nodes not on the gap's boundary), sj_min / sj_mean and per type (Verdict's corner scaled
+// Jacobian), jr_min / jr_mean (geo::scaled_jacobian_bound, Gmsh's whole-cell minJ/maxJ),
+// non_positive, how the gap's quads are met (quads_as_quads: by a quad face, quads_split: by
+// two triangles), and fills_gap (1 when the cells cover every boundary face, have no other
+// open face and their volume equals the gap's to 1e-9 relative). bench/gap_table.py prints the
+// table and the ratios against nhmd.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -38,6 +41,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <time.h>
 
 #include "bench/gap_peers.hpp"
 #include "generators/box.hpp"
@@ -64,12 +68,21 @@ double phase_seconds(const insert::InsertReport& r, const std::string& name) {
   return -1;
 }
 
-/// The insertion of a case, timed: the front's phase and the whole call.
-std::optional<insert::InsertResult> run_insertion(const Case& c, std::string& error, double& insert_seconds) {
+double thread_cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// The insertion of a case (one thread), timed: wall and CPU seconds of the whole call.
+std::optional<insert::InsertResult> run_insertion(const Case& c, std::string& error, double& insert_seconds,
+                                                  double* insert_cpu = nullptr) {
   try {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = thread_cpu_seconds();
     insert::InsertResult r = insert::insert_mesh(c.target, c.tool, {});
     insert_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (insert_cpu) *insert_cpu = thread_cpu_seconds() - c0;
     if (!r.report.ok()) {
       error = "insertion failed its self-check: " + r.report.failures.front();
       return std::nullopt;
@@ -172,43 +185,48 @@ void BM_nhmd(benchmark::State& state, const std::string& name) {
     state.SkipWithError(c.error.c_str());
     return;
   }
-  double insert_total = 0;
+  double insert_total = 0, insert_cpu_total = 0;
   for (auto _ : state) {
     std::string error;
-    double insert_s = 0;
-    std::optional<insert::InsertResult> r = run_insertion(c, error, insert_s);
+    double insert_s = 0, insert_cpu = 0;
+    std::optional<insert::InsertResult> r = run_insertion(c, error, insert_s, &insert_cpu);
     if (!r) {
       state.SkipWithError(error.c_str());
       return;
     }
     state.SetIterationTime(phase_seconds(r->report, "connect volume"));
     insert_total += insert_s;
+    insert_cpu_total += insert_cpu;
     benchmark::DoNotOptimize(r->mesh.connectivity.data());
   }
   put_counters(state, name + "/nhmd", c.gap, c.nhmd_fill);
   state.counters["insert_s"] = benchmark::Counter(insert_total, benchmark::Counter::kAvgIterations);
+  state.counters["insert_cpu_s"] = benchmark::Counter(insert_cpu_total, benchmark::Counter::kAvgIterations);
 }
 
 void BM_peer(benchmark::State& state, const std::string& name, const std::string& method,
-             MeshArrays (*fill)(const Gap&, double*)) {
+             MeshArrays (*fill)(const Gap&, bench::FillTime*)) {
   Case& c = get_case(name);
   if (!c.error.empty()) {
     state.SkipWithError(c.error.c_str());
     return;
   }
   MeshArrays last;
+  double cpu = 0;
   for (auto _ : state) {
-    double seconds = 0;
+    bench::FillTime t;
     try {
-      last = fill(c.gap, &seconds);
+      last = fill(c.gap, &t);
     } catch (const std::exception& e) {
       state.SkipWithError(e.what());
       return;
     }
-    state.SetIterationTime(seconds);
+    state.SetIterationTime(t.wall);
+    cpu += t.cpu;
     benchmark::DoNotOptimize(last.connectivity.data());
   }
   put_counters(state, name + "/" + method, c.gap, last);
+  state.counters["cpu_s"] = benchmark::Counter(cpu, benchmark::Counter::kAvgIterations);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <exception>
 #include <map>
+#include <time.h>
 #include <string>
 #include <utility>
 
@@ -21,6 +22,12 @@ namespace {
 
 using nhmd::bench::gmsh_io::Input;
 using nhmd::bench::gmsh_io::Output;
+
+double process_cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 void fill(const Input& in, Output& out) {
   const std::size_t nb = in.points.size();
@@ -132,6 +139,7 @@ int main(int argc, char** argv) {
   gmsh::option::setNumber("General.Verbosity", verbose ? 5 : 1);
   Output out;
   const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = process_cpu_seconds();
   try {
     fill(in, out);
   } catch (const std::exception& e) {
@@ -140,6 +148,7 @@ int main(int argc, char** argv) {
     out.error = "gmsh: unknown exception";
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.cpu_seconds = process_cpu_seconds() - c0;
   if (!out.error.empty()) out.added_points.clear(), out.types.clear(), out.cells.clear();
   gmsh::finalize();
   try {

@@ -13,9 +13,9 @@
 // Files, binary, native byte order (both sides are the same machine):
 //   input:  "NHMDGAP1", u64 points, 3 doubles each, u64 shells (the outer one first), per
 //           shell u64 faces, per face u64 size (3 or 4) and that many u64 node indices.
-//   output: "NHMDGMO1", u64 error length and its bytes (empty: success), f64 seconds (Gmsh's
-//           work, timed inside the program: model, discrete surfaces, volume, generate(3),
-//           reading the cells back), u64 added points and 3 doubles each (Gmsh's own nodes,
+//   output: "NHMDGMO1", u64 error length and its bytes (empty: success), f64 wall seconds and
+//           f64 CPU seconds of the process (Gmsh's work, timed inside the program: model,
+//           discrete surfaces, volume, generate(3), reading the cells back), u64 added points and 3 doubles each (Gmsh's own nodes,
 //           in tag order), u64 cells, per cell u64 Gmsh type (4 tet, 5 hex, 6 prism,
 //           7 pyramid), u64 node count and the node indices (input points, then added ones).
 #pragma once
@@ -36,7 +36,7 @@ struct Input {
 
 struct Output {
   std::string error;
-  double seconds = 0;
+  double seconds = 0, cpu_seconds = 0;
   std::vector<std::array<double, 3>> added_points;
   std::vector<std::uint64_t> types;
   std::vector<std::vector<std::uint64_t>> cells;
@@ -136,6 +136,7 @@ inline void write(const std::string& path, const Output& out) {
   f.u64(out.error.size());
   f.put(out.error.data(), out.error.size());
   f.put(&out.seconds, sizeof out.seconds);
+  f.put(&out.cpu_seconds, sizeof out.cpu_seconds);
   f.u64(out.added_points.size());
   for (const auto& p : out.added_points) f.put(p.data(), sizeof p);
   f.u64(out.cells.size());
@@ -154,6 +155,7 @@ inline Output read_output(const std::string& path) {
   out.error.resize(f.count(1));
   f.get(out.error.data(), out.error.size());
   f.get(&out.seconds, sizeof out.seconds);
+  f.get(&out.cpu_seconds, sizeof out.cpu_seconds);
   out.added_points.resize(f.count(24));
   for (auto& p : out.added_points) f.get(p.data(), sizeof p);
   const std::uint64_t cells = f.count(16);

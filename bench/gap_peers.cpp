@@ -3,6 +3,7 @@
 #include "bench/gap_peers.hpp"
 
 #include <spawn.h>
+#include <time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -110,6 +111,12 @@ std::vector<std::vector<std::size_t>> shells(const MeshArrays& b) {
   std::vector<std::vector<std::size_t>> out;
   for (auto& [root, faces] : by_root) out.push_back(std::move(faces));
   return out;
+}
+
+double thread_cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 P3 box_centre(const MeshArrays& m) {
@@ -337,8 +344,9 @@ Measure measure(const Gap& gap, const MeshArrays& fill) {
   return m;
 }
 
-MeshArrays fill_tetgen_with(const Gap& gap, double* seconds, const std::string& switches) {
+MeshArrays fill_tetgen_with(const Gap& gap, FillTime* time, const std::string& switches) {
   const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = thread_cpu_seconds();
   ref::tetgen::Plc plc;
   plc.points = gap.boundary.points;
   for (std::size_t f = 0; f < gap.boundary.num_cells(); ++f) {
@@ -353,7 +361,7 @@ MeshArrays fill_tetgen_with(const Gap& gap, double* seconds, const std::string& 
   std::vector<std::array<double, 4>> regions;
   for (const P3& h : gap.holes) regions.push_back({h[0], h[1], h[2], 1.0});
   const ref::tetgen::TetMesh t = ref::tetgen::tetrahedralize(plc, switches + (regions.empty() ? "Q" : "AQ"), regions);
-  if (seconds) *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (time) *time = {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), thread_cpu_seconds() - c0};
   if (!regions.empty() && t.attributes.size() != t.tets.size())
     throw std::runtime_error("fill_tetgen: TetGen gave no region attributes");
   MeshArrays out;
@@ -369,8 +377,8 @@ MeshArrays fill_tetgen_with(const Gap& gap, double* seconds, const std::string& 
   return out;
 }
 
-MeshArrays fill_tetgen(const Gap& gap, double* seconds) { return fill_tetgen_with(gap, seconds, "pY"); }
-MeshArrays fill_tetgen_quality(const Gap& gap, double* seconds) { return fill_tetgen_with(gap, seconds, "pq1.414Y"); }
+MeshArrays fill_tetgen(const Gap& gap, FillTime* time) { return fill_tetgen_with(gap, time, "pY"); }
+MeshArrays fill_tetgen_quality(const Gap& gap, FillTime* time) { return fill_tetgen_with(gap, time, "pq1.414Y"); }
 
 namespace {
 /// Runs `program in out`, waits; returns its exit status (or throws if it cannot run or died).
@@ -389,7 +397,7 @@ int run_program(const std::string& program, const std::string& in, const std::st
 }
 }  // namespace
 
-MeshArrays fill_gmsh(const Gap& gap, double* seconds) {
+MeshArrays fill_gmsh(const Gap& gap, FillTime* time) {
   const MeshArrays& b = gap.boundary;
   const P3 ref = box_centre(b);
   const auto shell_list = shells(b);
@@ -427,7 +435,7 @@ MeshArrays fill_gmsh(const Gap& gap, double* seconds) {
     throw std::runtime_error(fmt::format("fill_gmsh: {} exited with {}", prog, rc));
   const gmsh_io::Output res = gmsh_io::read_output(out_path);
   if (!res.error.empty()) throw std::runtime_error(res.error);
-  if (seconds) *seconds = res.seconds;
+  if (time) *time = {res.seconds, res.cpu_seconds};
   MeshArrays out;
   out.points = b.points;
   out.points.insert(out.points.end(), res.added_points.begin(), res.added_points.end());

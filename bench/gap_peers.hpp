@@ -74,20 +74,26 @@ struct Measure {
 /// Measures `fill` (3D cells; node i < gap.boundary.num_points() is boundary node i).
 [[nodiscard]] Measure measure(const Gap& gap, const MeshArrays& fill);
 
+/// The time of one fill: wall and CPU seconds (CPU: of the calling thread, or of the Gmsh
+/// program's process), for a loaded machine where wall time mostly measures the others.
+struct FillTime {
+  double wall = 0, cpu = 0;
+};
+
 /// TetGen's fill (tets only). Node i < gap.boundary.num_points() is boundary node i. Throws
-/// std::runtime_error if TetGen gives up. seconds: the PLC and the tetrahedralize call.
-[[nodiscard]] MeshArrays fill_tetgen(const Gap& gap, double* seconds = nullptr);
+/// std::runtime_error if TetGen gives up. time: the PLC and the tetrahedralize call.
+[[nodiscard]] MeshArrays fill_tetgen(const Gap& gap, FillTime* time = nullptr);
 /// The same with TetGen's quality refinement, `-pq1.414YAQ` (radius-edge ratio <= 1.414: interior
 /// Steiner points, the boundary still kept): what a user who wants good tets would run.
-[[nodiscard]] MeshArrays fill_tetgen_quality(const Gap& gap, double* seconds = nullptr);
+[[nodiscard]] MeshArrays fill_tetgen_quality(const Gap& gap, FillTime* time = nullptr);
 /// TetGen with these switches (plus A for the holes, Q); the two above call it.
-[[nodiscard]] MeshArrays fill_tetgen_with(const Gap& gap, double* seconds, const std::string& switches);
+[[nodiscard]] MeshArrays fill_tetgen_with(const Gap& gap, FillTime* time, const std::string& switches);
 
 /// Gmsh's fill (its 3D cells in the volume), made by the program nhmd_gap_gmsh in a process of
 /// its own (bench/gap_gmsh.hpp says why; $NHMD_GAP_GMSH overrides its path). Node
 /// i < gap.boundary.num_points() is boundary node i, Gmsh's added nodes follow. Throws
 /// std::runtime_error if Gmsh fails or makes no 3D cell, or the gap has other than one outer
-/// shell (with any inner ones). seconds: Gmsh's work as timed inside that program.
-[[nodiscard]] MeshArrays fill_gmsh(const Gap& gap, double* seconds = nullptr);
+/// shell (with any inner ones). time: Gmsh's work as timed inside that program.
+[[nodiscard]] MeshArrays fill_gmsh(const Gap& gap, FillTime* time = nullptr);
 
 }  // namespace nhmd::bench

@@ -15,6 +15,16 @@ SCALE = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
 METHODS = ("nhmd", "tetgen", "tetgen_q", "gmsh")
 
 
+def cpu(c, wall):
+    """CPU ms per fill: the peers' own; for nhmd the front's wall time scaled by the whole
+    insertion's CPU / wall (marked ~: the phases are timed in wall time only)."""
+    if "cpu_s" in c:
+        return f"{c['cpu_s'] * 1e3:.1f}"
+    if c.get("insert_s", 0) > 0 and "insert_cpu_s" in c:
+        return f"~{wall * c['insert_cpu_s'] / c['insert_s'] * 1e3:.1f}"
+    return ""
+
+
 def main(path):
     with open(path) as f:
         data = json.load(f)
@@ -35,9 +45,10 @@ def main(path):
     print(f"{path}: {ctx.get('date', '?')}, load avg {ctx.get('load_avg', '?')}, nhmd build {ctx.get('nhmd_build_type', '?')}")
     print("sj = Verdict's scaled Jacobian (corners, ideal cell 1); jr = min over the cells of the whole-cell")
     print("minJ/maxJ bound (geo::scaled_jacobian_bound: 1 for every tet); time = median per fill;")
-    print("x nhmd = method / nhmd (cells, time), nhmd / method (mean sj)")
+    print("cpu = CPU ms per fill (nhmd ~: the front's wall time x the insertion's CPU/wall);")
+    print("x nhmd = method / nhmd (cells, wall time), nhmd / method (mean sj)")
     head = (f"{'case':7} {'method':8} {'hex':>6} {'prism':>6} {'pyr':>6} {'tet':>7} {'cells':>7} {'added':>6}"
-            f" {'sj min':>7} {'sj mean':>7} {'jr min':>7} {'time ms':>9} {'cells x':>8} {'time x':>8} {'sj x':>6}  note")
+            f" {'sj min':>7} {'sj mean':>7} {'jr min':>7} {'time ms':>9} {'cpu ms':>8} {'cells x':>8} {'time x':>8} {'sj x':>6}  note")
     print(head)
     cases = []
     for case, _ in list(rows) + list(errors):
@@ -68,7 +79,7 @@ def main(path):
                 note += f" quads: {int(c.get('quads_as_quads', 0))} met by a quad, {int(c.get('quads_split', 0))} split"
             print(f"{case:7} {method:8} {int(c['hex']):>6} {int(c['prism']):>6} {int(c['pyramid']):>6} {int(c['tet']):>7}"
                   f" {int(c['cells']):>7} {int(c['interior_nodes']):>6} {c['sj_min']:>7.3f} {c['sj_mean']:>7.3f}"
-                  f" {c['jr_min']:>7.3f} {t * 1e3:>9.1f}{ratios}  {note.strip()}")
+                  f" {c['jr_min']:>7.3f} {t * 1e3:>9.1f} {cpu(c, t):>8}{ratios}  {note.strip()}")
 
 
 if __name__ == "__main__":
