@@ -14,7 +14,9 @@
 //            only (its filler, 56 hexes of sj 1, is what an ideal front gives);
 //   fig11    `nhmd generate paper-fig11` (a tet ball in an 8^3 hex box), inserted;
 //   fig8     `nhmd generate paper-fig8` (a hex cylinder in an 8^3 hex box), inserted;
-//   finer    `nhmd generate case-finer-tool` (a fine tet ball in a 4^3 hex box), inserted.
+//   finer    `nhmd generate paper-fig11 --subdivisions 3`: fig11 with a 1280-triangle ball surface
+//            (edges about 1/3 of a target cell), inserted. (case-finer-tool is not used: its
+//            ball has fig11's surface, so the gap would be fig11's, and its 4^3 box is part 3.)
 // A case whose insertion fails (or is refused: volume targets before the pipeline lands) is
 // skipped with the reason as the benchmark's error.
 //
@@ -124,13 +126,18 @@ Case& get_case(const std::string& name) {
     c.gap = bench::gap_of_insertion(m, &c.nhmd_fill);
     return c;
   }
-  c.kind = name == "fig11" ? "paper-fig11" : name == "fig8" ? "paper-fig8" : "case-finer-tool";
+  c.kind = name == "fig8" ? "paper-fig8" : "paper-fig11";
   const gen::Kind* kind = gen::find_kind(c.kind);
   if (!kind) {
     c.error = "no generator kind " + c.kind;
     return c;
   }
-  gen::Generated g = gen::generate(*kind, gen::Params{});
+  gen::Params params;  // the kinds' defaults (seed 1), but:
+  // finer: the ball's surface subdivided once more (1280 triangles). Not case-finer-tool: its
+  // ball has fig11's surface (subdivisions 2, only its inside is finer), so its gap would be
+  // fig11's, and its 4^3 box puts the ball within one cell of the box's faces (part 3).
+  if (name == "finer") params.subdivisions = 3;
+  gen::Generated g = gen::generate(*kind, params);
   c.target = std::move(g.mesh);
   c.tool = std::move(*g.tool);
   std::optional<insert::InsertResult> r = run_insertion(c, c.error, c.insert_seconds);
