@@ -61,7 +61,7 @@ struct Case {
   Gap gap;
   MeshArrays nhmd_fill;
   std::string error;          // why the case cannot run (insertion refused or failed)
-  double front_seconds = 0, insert_seconds = 0;
+  double insert_seconds = 0;
 };
 
 double phase_seconds(const insert::InsertReport& r, const std::string& name) {
@@ -142,7 +142,6 @@ Case& get_case(const std::string& name) {
   c.tool = std::move(*g.tool);
   std::optional<insert::InsertResult> r = run_insertion(c, c.error, c.insert_seconds);
   if (!r) return c;
-  c.front_seconds = phase_seconds(r->report, "connect volume");
   try {
     c.gap = bench::gap_of_insertion(r->mesh, &c.nhmd_fill);
   } catch (const std::exception& e) {
@@ -201,7 +200,12 @@ void BM_nhmd(benchmark::State& state, const std::string& name) {
       state.SkipWithError(error.c_str());
       return;
     }
-    state.SetIterationTime(phase_seconds(r->report, "connect volume"));
+    const double front = phase_seconds(r->report, "connect volume");
+    if (front < 0) {
+      state.SkipWithError("the insertion report has no 'connect volume' phase (the front)");
+      return;
+    }
+    state.SetIterationTime(front);
     insert_total += insert_s;
     insert_cpu_total += insert_cpu;
     benchmark::DoNotOptimize(r->mesh.connectivity.data());
