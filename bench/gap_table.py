@@ -74,7 +74,14 @@ def main(path):
                           f" {b['sj_mean'] / c['sj_mean'] if c['sj_mean'] > 0 else float('nan'):>6.2f}")
             else:
                 ratios = f" {'':>8} {'':>8} {'':>6}"
-            note = "" if c.get("fills_gap", 0) == 1 else "DOES NOT FILL THE GAP"
+            note = ""
+            if c.get("fills_gap", 0) != 1:
+                bad = []
+                if c.get("non_positive", 0):
+                    bad.append(f"{int(c['non_positive'])} cells inverted somewhere (jr <= 0)")
+                if c.get("volume_rel_err", 0) > 1e-9:
+                    bad.append(f"volume off by {c['volume_rel_err']:.2%}")
+                note = "NOT A VALID FILL: " + (", ".join(bad) if bad else "its open faces are not the gap's boundary") + ";"
             if c.get("gap_quads", 0):
                 note += f" quads: {int(c.get('quads_as_quads', 0))} met by a quad, {int(c.get('quads_split', 0))} split"
             print(f"{case:7} {method:8} {int(c['hex']):>6} {int(c['prism']):>6} {int(c['pyramid']):>6} {int(c['tet']):>7}"
