@@ -3,8 +3,8 @@
 #include "bench/gap_peers.hpp"
 
 #include <spawn.h>
-#include <time.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -24,6 +24,7 @@
 #include "generators/box.hpp"
 #include "generators/shells.hpp"
 #include "geometry/cell_validity.hpp"
+#include "insert/origin.hpp"
 #include "reference/cell_tables.hpp"
 #include "reference/tetgen_wrap.hpp"
 
@@ -33,7 +34,7 @@ namespace nhmd::bench {
 namespace {
 
 using P3 = std::array<double, 3>;
-constexpr std::int64_t kOriginTool = 2, kOriginFiller = 3;  // insert/origin.hpp
+constexpr std::int64_t kOriginTool = insert::origin::tool, kOriginFiller = insert::origin::filler;
 
 /// A face as its sorted nodes (size 3 or 4; the unused slot is invalid_index), the key of face matching.
 using FaceKey = std::array<index_t, 4>;
@@ -307,13 +308,12 @@ Measure measure(const Gap& gap, const MeshArrays& fill) {
     const auto it = faces.find(k);
     return it != faces.end() && it->second.first == 1 ? &it->second.first : nullptr;
   };
-  std::size_t matched_faces = 0;
   for (std::size_t f = 0; f < gap.boundary.num_cells(); ++f) {
     const auto b = gap.boundary.cell(f);
     if (b.size() == 3) {
       if (int* o = open(key_of(b))) {
         *o = -1;  // seen
-        ++m.triangles, ++matched_faces;
+        ++m.triangles;
       } else {
         ++m.unmatched;
       }
@@ -321,7 +321,7 @@ Measure measure(const Gap& gap, const MeshArrays& fill) {
     }
     if (int* o = open(key_of(b))) {
       *o = -1;
-      ++m.quads_as_quads, ++matched_faces;
+      ++m.quads_as_quads;
       continue;
     }
     bool split = false;
@@ -334,13 +334,12 @@ Measure measure(const Gap& gap, const MeshArrays& fill) {
       if (o0 && o1) {
         *o0 = *o1 = -1;
         split = true;
-        ++m.quads_split, matched_faces += 2;
+        ++m.quads_split;
       }
     }
     if (!split) ++m.unmatched;
   }
   for (const auto& [k, e] : faces) m.extra += e.first == 1;
-  (void)matched_faces;
   return m;
 }
 
