@@ -240,10 +240,31 @@ void check_line_ends(const MeshArrays& out, const MeshArrays& target, const Mesh
   v.measures["line_loose_ends_on_tool"] = static_cast<double>(on_tool);
 }
 
+/// Whether cell c of m has a quad face (a quad cell: itself) whose four corners are the
+/// sliver's, by coordinates: the cell meets the tool across that warped quad, face to face (a
+/// filler on the tool's face, as the tool's own cell on the other side), so the sliver is its
+/// face's business, not an overlap; the conformity oracle judges the face's match.
+bool has_quad_face_at(const MeshArrays& m, std::size_t c, const Sliver& q) {
+  auto key = [](std::array<P, 4> p) {
+    std::sort(p.begin(), p.end());
+    return p;
+  };
+  const auto want = key(q.p);
+  const auto nodes = m.cell(c);
+  for (const RefFace& f : ref_cell(m.cell_types[c]).faces) {
+    if (f.size != 4) continue;
+    std::array<P, 4> p;
+    for (int k = 0; k < 4; ++k) p[k] = m.points[nodes[f.n[k]]];
+    if (key(p) == want) return true;
+  }
+  return false;
+}
+
 /// Guarantee 2, the overlap half: no output cell that is not a tool cell overlaps a tool cell
 /// (the overlap oracle's rule, overlap.hpp, for cells of every dimension), nor reaches into the
 /// region between the two triangulations of a warped quad of the tool's surface (the
-/// warped-quad rule, inside.hpp: each sliver is tested as a tet of the tool's side).
+/// warped-quad rule, inside.hpp: each sliver is tested as a tet of the tool's side; a cell with
+/// that quad as one of its own faces meets the tool across it and is not tested against it).
 void check_tool_overlap(const MeshArrays& out, const std::vector<char>& is_tool, const Surface& tool_surface,
                         Verdict& v) {
   MeshArrays m;
@@ -266,6 +287,7 @@ void check_tool_overlap(const MeshArrays& out, const std::vector<char>& is_tool,
   }
   for (const auto& [a, b] : overlapping_pairs(*tested, &side)) {
     const std::size_t t = side[a] == 1 ? a : b, o = side[a] == 1 ? b : a;
+    if (t >= out.num_cells() && has_quad_face_at(out, o, tool_surface.slivers[t - out.num_cells()])) continue;
     Offender off;
     off.kind = "overlaps_tool";
     off.cells = {static_cast<index_t>(o)};
@@ -283,6 +305,31 @@ void check_tool_overlap(const MeshArrays& out, const std::vector<char>& is_tool,
     }
     v.add(std::move(off));
   }
+}
+
+/// Whether p lies strictly behind every face of 3D cell c (quads split along the diagonal
+/// through the smallest node id, as the overlap oracle splits them), by CGAL's exact orientation.
+bool strictly_inside_own_cell(const MeshArrays& m, std::size_t c, const P& p) {
+  const auto nodes = m.cell(c);
+  int sign = 0;
+  auto behind = [&](index_t a, index_t b, index_t d) {
+    const int o = cgal_orientation(m.points[a], m.points[b], m.points[d], p);
+    if (o == 0 || (sign != 0 && o != sign)) return false;
+    sign = o;
+    return true;
+  };
+  for (const RefFace& f : ref_cell(m.cell_types[c]).faces) {
+    std::array<index_t, 4> g{};
+    for (int k = 0; k < f.size; ++k) g[k] = nodes[f.n[k]];
+    if (f.size == 3) {
+      if (!behind(g[0], g[1], g[2])) return false;
+      continue;
+    }
+    const int k0 = static_cast<int>(std::min_element(g.begin(), g.end()) - g.begin());
+    const index_t a = g[k0], b = g[(k0 + 1) % 4], d = g[(k0 + 2) % 4], e = g[(k0 + 3) % 4];
+    if (!behind(a, b, d) || !behind(a, d, e)) return false;
+  }
+  return sign != 0;
 }
 
 void check_gap(const MeshArrays& out, Verdict& v) {
@@ -339,6 +386,10 @@ void check_gap(const MeshArrays& out, Verdict& v) {
                                     rep.intersecting_pairs)));
     return;
   }
+  // Region seeds: the centroids of filler cells, each kept only where it lies strictly inside
+  // its own cell, decided exactly (strictly behind every face triangle: a rounded centroid of a
+  // nearly flat cell can fall outside it, even into the tool, and TetGen would then count the
+  // tool's cavity as gap). A component of the gap without a seed shows as a volume mismatch.
   std::vector<std::array<double, 4>> seeds;
   for (std::size_t c : filler) {
     if (seeds.size() >= 2000) break;
@@ -346,7 +397,7 @@ void check_gap(const MeshArrays& out, Verdict& v) {
     const auto n = out.cell(c);
     for (index_t i : n)
       for (int k = 0; k < 3; ++k) s[k] += out.points[i][k] / static_cast<double>(n.size());
-    seeds.push_back(s);
+    if (strictly_inside_own_cell(out, c, {s[0], s[1], s[2]})) seeds.push_back(s);
   }
   try {
     const auto tm = tetgen::tetrahedralize(plc, "pQAYM", seeds);

@@ -20,7 +20,8 @@ enum class Side { outside = 0, inside = 1, boundary = 2 };
 /// (README "The warped-quad rule"): the region between its two triangulations, which is the
 /// tet of its four corners and holds the bilinear face, counts as tool: a point strictly
 /// inside it is inside, a point on it (on either triangulation) is on the boundary, and a cell
-/// that is not a tool cell must not reach into it. Tool against target only.
+/// that is not a tool cell must not reach into it, unless that quad is one of the cell's own
+/// faces (a filler on the tool's face meets the tool across it). Tool against target only.
 struct Sliver {
   std::array<std::array<double, 3>, 4> p;  // the quad's corners, in its order
   std::array<double, 3> lo, hi;            // their box

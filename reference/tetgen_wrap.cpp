@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <random>
 #include <regex>
 #include <stdexcept>
 #include <unistd.h>
@@ -94,41 +95,73 @@ TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::v
   return m;
 }
 
-SelfIntersectionReport detect_self_intersections(const Plc& plc) {
+namespace {
+/// One `tetgen -d` run on plc with its points written in the order `order` (a permutation of
+/// the point ids; the triangles renumbered to match). Returns TetGen's output and exit status.
+std::pair<std::string, int> run_detect(const Plc& plc, const std::vector<std::size_t>& order) {
   static std::atomic<int> counter{0};
   const auto dir = std::filesystem::temp_directory_path() /
                    fmt::format("nhmd_tetgen_{}_{}", static_cast<long>(::getpid()), counter++);
   std::filesystem::create_directories(dir);
   const auto file = dir / "plc.smesh";
   {
+    std::vector<std::size_t> where(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) where[order[k]] = k;
     std::ofstream o(file);
     o << plc.points.size() << " 3 0 0\n";
-    for (std::size_t i = 0; i < plc.points.size(); ++i)
-      o << i << ' ' << io::format_double(plc.points[i][0]) << ' ' << io::format_double(plc.points[i][1]) << ' '
-        << io::format_double(plc.points[i][2]) << '\n';
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const auto& q = plc.points[order[k]];
+      o << k << ' ' << io::format_double(q[0]) << ' ' << io::format_double(q[1]) << ' ' << io::format_double(q[2])
+        << '\n';
+    }
     o << plc.triangles.size() << " 0\n";
-    for (const auto& t : plc.triangles) o << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+    for (const auto& t : plc.triangles) o << "3 " << where[t[0]] << ' ' << where[t[1]] << ' ' << where[t[2]] << '\n';
     o << "0\n0\n";
     if (!o) throw std::runtime_error("tetgen: cannot write " + file.string());
   }
-  SelfIntersectionReport r;
+  std::string output;
   const std::string cmd = fmt::format("cd '{}' && tetgen -d plc.smesh 2>&1", dir.string());
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) throw std::runtime_error("tetgen: cannot run the tetgen program");
   char buf[4096];
   std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) output.append(buf, n);
   const int rc = ::pclose(p);
   std::error_code ec;
   std::filesystem::remove_all(dir, ec);
-  std::smatch mt;
-  if (std::regex_search(r.output, mt, std::regex(R"(Found (\d+) pairs of faces are intersecting)")))
-    r.intersecting_pairs = std::stol(mt[1]);
-  else if (r.output.find("No faces are intersecting") != std::string::npos)
-    r.intersecting_pairs = 0;
-  else
-    throw std::runtime_error(fmt::format("tetgen -d: unexpected report (exit status {}):\n{}", rc, r.output));
-  return r;
+  return {output, rc};
+}
+}  // namespace
+
+SelfIntersectionReport detect_self_intersections(const Plc& plc) {
+  // TetGen 1.5.0's -d can stop on an assertion (tetgen.cxx:11026, `locate`) for some inputs,
+  // points on a grid among them, depending on the order the points come in; the answer does not
+  // depend on that order. So where a run gives no report, the same PLC is run again with its
+  // points reversed, then in two seeded shuffles; all four failing is an error with every output.
+  std::vector<std::size_t> order(plc.points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::string outputs;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    if (attempt == 1) std::reverse(order.begin(), order.end());
+    if (attempt >= 2) {
+      std::mt19937_64 rng(static_cast<std::uint64_t>(20261217 + attempt));
+      std::shuffle(order.begin(), order.end(), rng);
+    }
+    auto [output, rc] = run_detect(plc, order);
+    SelfIntersectionReport r;
+    r.output = output;
+    std::smatch mt;
+    if (std::regex_search(r.output, mt, std::regex(R"(Found (\d+) pairs of faces are intersecting)"))) {
+      r.intersecting_pairs = std::stol(mt[1]);
+      return r;
+    }
+    if (r.output.find("No faces are intersecting") != std::string::npos) {
+      r.intersecting_pairs = 0;
+      return r;
+    }
+    outputs += fmt::format("attempt {} (exit status {}):\n{}", attempt + 1, rc, output);
+  }
+  throw std::runtime_error(fmt::format("tetgen -d: unexpected report in 4 point orders:\n{}", outputs));
 }
 
 double orient3d(const Point& a, const Point& b, const Point& c, const Point& d) {

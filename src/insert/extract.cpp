@@ -14,6 +14,7 @@
 
 #include "geometry/box_tree.hpp"
 #include "geometry/cell_star.hpp"
+#include "geometry/cell_quality.hpp"
 #include "geometry/cell_validity.hpp"
 #include "geometry/intersect.hpp"
 #include "geometry/overlap.hpp"
@@ -22,6 +23,13 @@
 namespace nhmd::insert {
 
 namespace {
+/// A cell's shape for the extraction's floors: the smaller of Gmsh's minJ/maxJ over the whole
+/// cell (a hex folding inside) and Verdict's corner scaled Jacobian (a tet going flat, where
+/// minJ/maxJ is always 1).
+double shape(CellType type, std::span<const geo::Vec3> p) {
+  return std::min(geo::scaled_jacobian_bound(type, p), geo::corner_scaled_jacobian(type, p));
+}
+
 
 using geo::Point3;
 using geo::Vec3;
@@ -136,8 +144,11 @@ class Checker {
           return fmt::format("kept cell {} ({}) at target node {} is not valid over its whole extent", c, nhmd::name(type), v);
         if (geo::face_seen_from_behind(type, nodes, corners_, /*strict=*/true) >= 0)
           return fmt::format("kept cell {} ({}) at target node {} is not star-shaped from its centroid", c, nhmd::name(type), v);
+        const double q = shape(type, corners_);
+        if (q < geo::flat_cell_floor)
+          return fmt::format("kept cell {} ({}) at target node {} is flat (scaled Jacobian {} < {})", c, nhmd::name(type),
+                             v, q, geo::flat_cell_floor);
         if (min_quality_ > 0) {
-          const double q = geo::scaled_jacobian_bound(type, corners_);
           if (q < min_quality_ && q < input_quality(c))
             return fmt::format("kept cell {} ({}) at target node {} has scaled Jacobian {} < {}", c, nhmd::name(type), v,
                                q, min_quality_);
@@ -203,7 +214,7 @@ class Checker {
     if (fresh) {
       std::vector<Vec3> p;
       for (index_t u : ctx_.target.cell(c)) p.push_back(ctx_.target.points[u]);
-      it->second = geo::scaled_jacobian_bound(ctx_.target.cell_types[c], p);
+      it->second = shape(ctx_.target.cell_types[c], p);
     }
     return it->second;
   }

@@ -47,9 +47,11 @@ struct ExtractionOptions {
   /// the paper's single projection.
   int retry_passes = 2;
   /// Beyond the paper: a move is also refused where it leaves a kept 3D cell on the node with a
-  /// scaled Jacobian (geo::scaled_jacobian_bound, min J / max J over the whole cell) below this
-  /// and below the cell's own input value. A measurement, not a verdict (validity stays exact);
-  /// 0: off.
+  /// scaled Jacobian below this and below the cell's own input value (the smaller of
+  /// geo::scaled_jacobian_bound, min J / max J over the whole cell, and Verdict's corner value,
+  /// geo::corner_scaled_jacobian). A measurement, not a verdict (validity stays exact); 0: off.
+  /// Whatever this is, a move that leaves a kept cell flatter than geo::flat_cell_floor is
+  /// refused (the guard's floor: valid by the exact signs, flat in floating point).
   double min_quality = 0.1;
   bool move = true;          // false: S'' is the terminal faces where they are (no extraction)
   /// Per target node (empty: 1 for all), the share of its move it may make: the pipeline's

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "geometry/cell_star.hpp"
+#include "geometry/cell_quality.hpp"
 #include "geometry/cell_validity.hpp"
 #include "geometry/intersect.hpp"
 #include "geometry/predicates.hpp"
@@ -214,6 +215,9 @@ bool FillerGuard::valid_volume(CellType type, std::span<const WorkNode> nodes,
   std::array<geo::Vec3, 8> p{};
   for (std::size_t i = 0; i < nodes.size(); ++i) p[i] = ctx_.point(nodes[i]);
   if (geo::whole_cell_validity(type, std::span<const geo::Vec3>(p.data(), nodes.size())) != geo::CellValidity::valid)
+    return false;
+  // Valid by the exact signs but numerically flat (geometry/cell_quality.hpp): refused.
+  if (geo::corner_scaled_jacobian(type, std::span<const geo::Vec3>(p.data(), nodes.size())) < geo::flat_cell_floor)
     return false;
   // The overlap oracle's view of the cell (geometry/cell_star.hpp): its cone from the centroid
   // must stay inside its faces (a thin cell on a warped quad can be valid and still fail it).

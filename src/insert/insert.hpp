@@ -60,8 +60,9 @@ struct InsertReport {
   std::size_t remedy_point = 0, remedy_split = 0, remedy_side = 0;
   /// Rounds of the pipeline's "move less" remedy (stuck nodes move half as far onto S').
   std::size_t remedy_move_less = 0;
-  /// The scaled Jacobian (geo::scaled_jacobian_bound: Gmsh's minJ/maxJ over the whole cell) of
-  /// the filler cells of each type: min and mean (cells: how many; 0 = none of that type).
+  /// The scaled Jacobian (geo::corner_scaled_jacobian: Verdict's, at the corners, as `nhmd
+  /// check` reports it) of the filler cells of each type: min and mean (cells: how many; 0 =
+  /// none of that type). The guard refuses cells below geo::flat_cell_floor (1e-6).
   struct Quality {
     std::size_t cells = 0;
     double min = 0, mean = 0;

@@ -13,6 +13,7 @@
 #include <limits>
 #include <map>
 
+#include "geometry/cell_quality.hpp"
 #include "geometry/cell_validity.hpp"
 #include "insert/assemble.hpp"
 #include "insert/context.hpp"
@@ -100,7 +101,7 @@ void quality(const InsertionContext& ctx, const std::vector<FillerCell>& fillers
     if (dimension(f.type) != 3) continue;
     p.clear();
     for (int i = 0; i < num_nodes(f.type); ++i) p.push_back(ctx.point(f.nodes[i]));
-    const double q = geo::scaled_jacobian_bound(f.type, p);
+    const double q = geo::corner_scaled_jacobian(f.type, p);
     InsertReport::Quality& s = r.filler_quality[static_cast<int>(f.type)];
     s.min = s.cells == 0 ? q : std::min(s.min, q);
     s.mean += q;

@@ -242,7 +242,7 @@ int main(int argc, char** argv) {
         manifest << fmt::format("# {} (nhmd_volume_campaign --seed {}{}{}): {}\n", outcome, seed, note.empty() ? "" : ", ",
                                 note, first_line(why));
         manifest << fmt::format("regression-{} | regression | regressions/{} | regressions/{} | ok tool-kept outside "
-                                "conforming valid {} deterministic | regression,smoke{} | {}\n",
+                                "conforming valid {} deterministic | regression,smoke,volume{} | {}\n",
                                 id, target_file, tool_file, volume, outcome == "failed" ? ",pending" : "",
                                 spec.command(target_file, tool_file))
                  << std::flush;

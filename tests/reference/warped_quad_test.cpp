@@ -5,7 +5,8 @@
 // placed exactly (dyadic coordinates) between the triangulations, on each of the four triangles,
 // and on both sides of the sliver, by both inside oracles; on a hex cylinder with jittered
 // nodes (the centres of every warped boundary quad's tet); and in the insertion oracle, where a
-// target line reaching between the triangulations overlaps the tool.
+// target line reaching between the triangulations overlaps the tool, while a cell that has the
+// warped quad as its own face (a filler hex on the tool's face) does not.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -95,6 +96,45 @@ TEST(WarpedQuadRule, TargetLineBetweenTheTriangulationsOverlapsTheTool) {
     bool warped = false;
     for (const auto& o : v.offenders) warped = warped || (o.kind == "overlaps_tool" && o.detail.find("warped") != std::string::npos);
     EXPECT_EQ(warped, between) << (between ? "line between the triangulations" : "line above the tool");
+  }
+}
+
+
+// A hex on the twisted hex's warped top face (its bottom face is that quad, by the same node
+// ids): it meets the tool face to face, so it does not overlap the tool whichever diagonal the
+// split takes; the same hex with one bottom corner pushed down into the sliver (so its bottom
+// face is no longer the tool's quad) overlaps it.
+TEST(WarpedQuadRule, CellOnTheWarpedFaceDoesNotOverlapTheTool) {
+  for (bool lower : {false, true}) {
+    const MeshArrays tool = twisted_hex(lower);
+    const auto top = tool.cell(0).subspan(4, 4);  // the warped quad 4 5 6 7 (tool ids)
+    for (bool on_face : {true, false}) {
+      MeshArrays out = tool;
+      std::array<index_t, 8> hex{};
+      for (int k = 0; k < 4; ++k) hex[k] = top[k];
+      for (int k = 0; k < 4; ++k) {
+        P q = tool.points[top[k]];
+        q[2] += 1;
+        hex[4 + k] = static_cast<index_t>(out.points.size());
+        out.points.push_back(q);
+      }
+      if (!on_face) {  // corner 6 (z 1.25) moved to z 1.0625, inside the sliver's box, as a new node
+        P q = tool.points[top[2]];
+        q[2] = 1.0625;
+        hex[2] = static_cast<index_t>(out.points.size());
+        out.points.push_back(q);
+      }
+      out.add_cell(CellType::hexahedron, hex);
+      out.cell_data[ref::origin::cell_data_name] = {ref::origin::tool, ref::origin::filler};
+      MeshArrays target;  // the hex alone, as a volume target the tool is inserted into
+      for (index_t i : hex) target.points.push_back(out.points[i]);
+      target.add_cell(CellType::hexahedron, {0, 1, 2, 3, 4, 5, 6, 7});
+      const ref::Verdict v = ref::check_insertion(out, target, tool);
+      bool overlaps = false;
+      for (const auto& o : v.offenders) overlaps = overlaps || o.kind == "overlaps_tool";
+      EXPECT_EQ(overlaps, !on_face) << (lower ? "split 5-7, " : "split 4-6, ")
+                                  << (on_face ? "hex on the warped face" : "hex reaching into the sliver");
+    }
   }
 }
 
