@@ -206,6 +206,23 @@ void judge_insertion(Failures& fail, const CaseRow& row, const CaseInputs& in, c
   for (const std::string& p : props)
     if (std::find(known_properties().begin(), known_properties().end(), p) == known_properties().end())
       fail.check(false, "manifest: known property", p);
+  if (row.has_label("unfilled")) {
+    // A part-2 gap (issue 13): the tool lies inside, clear of the boundary (the gate above
+    // judged it so), and the volume front cannot fill every pocket yet. What must hold today:
+    // the failure is reported (exit 1, the pockets named) and nothing is written. The day the
+    // insertion succeeds this fails, and the fixing commit drops the label; the row is then
+    // judged on everything its expect lists.
+    fail.check(volume_target && !row.has_label("pending"), "manifest: 'unfilled' is on judged volume rows only",
+               volume_target ? "a pending row waits for part 3: drop 'unfilled'" : "not a volume target");
+    const bool reported = run.exit_code == 1 && run.stderr_text.find("breaks a guarantee") != std::string::npos;
+    fail.check(reported, "unfilled (part 2's open gap): nhmd insert reports the pockets it cannot fill and exits 1",
+               reported ? first_lines(run.stderr_text, 2)
+                        : fmt::format("exit {}: if the insertion now succeeds, drop 'unfilled' from this row{}",
+                                      run.exit_code, first_lines(run.stderr_text, 4)));
+    no_output(run, "known failure");
+    for (const std::string& p : props) std::cout << "SKIP " << p << ": unfilled (part 2's open gap, reported, not written)\n";
+    return;
+  }
   if (row.has_label("pending")) {
     // A known failure: the row's expect is the correct behaviour, which nhmd does not reach
     // yet. What must hold today is that the failure is reported and nothing is written; the

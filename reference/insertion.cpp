@@ -400,12 +400,7 @@ void check_gap(const MeshArrays& out, Verdict& v) {
     if (strictly_inside_own_cell(out, c, {s[0], s[1], s[2]})) seeds.push_back(s);
   }
   try {
-    const auto tm = tetgen::tetrahedralize(plc, "pQAYM", seeds);
-    double tv = 0;
-    for (std::size_t t = 0; t < tm.tets.size(); ++t)
-      if (!tm.attributes.empty() && tm.attributes[t] == 1)
-        tv += std::abs(tet6(tm.points[tm.tets[t][0]], tm.points[tm.tets[t][1]], tm.points[tm.tets[t][2]],
-                            tm.points[tm.tets[t][3]])) / 6;
+    const double tv = tetgen::region_volume(plc, "pQAYM", seeds, 1);
     v.measures["gap_tetgen_volume"] = tv;
     if (std::abs(tv - filler_volume) > 1e-9 * std::max(std::abs(filler_volume), 1e-300))
       v.add(face_offender("gap_volume_mismatch", {},

@@ -6,6 +6,7 @@
 #include "reference/tetgen_wrap.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include <random>
 #include <regex>
 #include <stdexcept>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "io/file_util.hpp"
@@ -96,6 +98,31 @@ TetMesh tetrahedralize(const Plc& plc, const std::string& switches, const std::v
 }
 
 namespace {
+/// The point orders of the retries (detect_self_intersections, region_volume): as given,
+/// reversed, then two seeded shuffles.
+std::vector<std::size_t> point_order(std::size_t n, int attempt) {
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  if (attempt >= 1) std::reverse(order.begin(), order.end());
+  if (attempt >= 2) {
+    std::mt19937_64 rng(static_cast<std::uint64_t>(20261217 + attempt));
+    std::shuffle(order.begin(), order.end(), rng);
+  }
+  return order;
+}
+
+Plc reordered(const Plc& plc, const std::vector<std::size_t>& order) {
+  Plc r;
+  r.markers = plc.markers;
+  std::vector<index_t> where(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    where[order[k]] = static_cast<index_t>(k);
+    r.points.push_back(plc.points[order[k]]);
+  }
+  for (const auto& t : plc.triangles) r.triangles.push_back({where[t[0]], where[t[1]], where[t[2]]});
+  return r;
+}
+
 /// One `tetgen -d` run on plc with its points written in the order `order` (a permutation of
 /// the point ids; the triangles renumbered to match). Returns TetGen's output and exit status.
 std::pair<std::string, int> run_detect(const Plc& plc, const std::vector<std::size_t>& order) {
@@ -138,16 +165,9 @@ SelfIntersectionReport detect_self_intersections(const Plc& plc) {
   // points on a grid among them, depending on the order the points come in; the answer does not
   // depend on that order. So where a run gives no report, the same PLC is run again with its
   // points reversed, then in two seeded shuffles; all four failing is an error with every output.
-  std::vector<std::size_t> order(plc.points.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::string outputs;
   for (int attempt = 0; attempt < 4; ++attempt) {
-    if (attempt == 1) std::reverse(order.begin(), order.end());
-    if (attempt >= 2) {
-      std::mt19937_64 rng(static_cast<std::uint64_t>(20261217 + attempt));
-      std::shuffle(order.begin(), order.end(), rng);
-    }
-    auto [output, rc] = run_detect(plc, order);
+    auto [output, rc] = run_detect(plc, point_order(plc.points.size(), attempt));
     SelfIntersectionReport r;
     r.output = output;
     std::smatch mt;
@@ -162,6 +182,56 @@ SelfIntersectionReport detect_self_intersections(const Plc& plc) {
     outputs += fmt::format("attempt {} (exit status {}):\n{}", attempt + 1, rc, output);
   }
   throw std::runtime_error(fmt::format("tetgen -d: unexpected report in 4 point orders:\n{}", outputs));
+}
+
+double region_volume(const Plc& plc, const std::string& switches, const std::vector<std::array<double, 4>>& regions,
+                     double attribute) {
+  std::string ends;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    const Plc p = reordered(plc, point_order(plc.points.size(), attempt));
+    int fd[2];
+    if (::pipe(fd) != 0) throw std::runtime_error("tetgen: pipe failed");
+    std::fflush(nullptr);
+    const pid_t child = ::fork();
+    if (child < 0) throw std::runtime_error("tetgen: fork failed");
+    if (child == 0) {  // the child: TetGen, the sum, one message, _exit
+      ::close(fd[0]);
+      char msg[512];
+      int len;
+      try {
+        const TetMesh tm = tetrahedralize(p, switches, regions);
+        double v = 0;
+        for (std::size_t t = 0; t < tm.tets.size(); ++t) {
+          if (tm.attributes.empty() || tm.attributes[t] != attribute) continue;
+          const Point &a = tm.points[tm.tets[t][0]], &b = tm.points[tm.tets[t][1]], &c = tm.points[tm.tets[t][2]],
+                      &d = tm.points[tm.tets[t][3]];
+          const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},
+                       z[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+          v += std::abs(u[0] * (w[1] * z[2] - w[2] * z[1]) - u[1] * (w[0] * z[2] - w[2] * z[0]) +
+                        u[2] * (w[0] * z[1] - w[1] * z[0])) / 6;
+        }
+        len = std::snprintf(msg, sizeof msg, "ok %.17g\n", v);
+      } catch (const std::exception& e) {
+        len = std::snprintf(msg, sizeof msg, "error %s\n", e.what());
+      }
+      const ssize_t n = ::write(fd[1], msg, static_cast<std::size_t>(std::max(len, 0)));
+      ::_exit(n == len ? 0 : 1);
+    }
+    ::close(fd[1]);
+    std::string msg;
+    char buf[512];
+    ssize_t n;
+    while ((n = ::read(fd[0], buf, sizeof buf)) > 0) msg.append(buf, static_cast<std::size_t>(n));
+    ::close(fd[0]);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && msg.rfind("ok ", 0) == 0) return std::stod(msg.substr(3));
+    if (msg.rfind("error ", 0) == 0) throw std::runtime_error(msg.substr(6, msg.find_last_not_of('\n') - 5));
+    ends += fmt::format("; attempt {}: {}", attempt + 1,
+                        WIFSIGNALED(status) ? fmt::format("stopped by signal {} (a TetGen assertion)", WTERMSIG(status))
+                                            : fmt::format("exit status {}", WEXITSTATUS(status)));
+  }
+  throw std::runtime_error("tetgen: tetrahedralize did not come back in 4 point orders" + ends);
 }
 
 double orient3d(const Point& a, const Point& b, const Point& c, const Point& d) {

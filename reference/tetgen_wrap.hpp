@@ -32,6 +32,15 @@ struct TetMesh {
 [[nodiscard]] TetMesh tetrahedralize(const Plc& plc, const std::string& switches,
                                      const std::vector<std::array<double, 4>>& regions = {});
 
+/// The volume of the tets of tetrahedralize(plc, switches, regions) whose region attribute is
+/// `attribute` (switch A expected), computed in a child process: TetGen 1.5.0 as Debian builds
+/// it keeps its assertions, and on some inputs one fires (insphere_s, locate) and would abort
+/// the caller. Where the child does not come back, the same PLC is run again with its points
+/// reversed, then in two seeded shuffles (the region is the same whatever the order); throws
+/// std::runtime_error naming each attempt's end if all four fail, or TetGen's error code.
+[[nodiscard]] double region_volume(const Plc& plc, const std::string& switches,
+                                   const std::vector<std::array<double, 4>>& regions, double attribute);
+
 struct SelfIntersectionReport {
   long intersecting_pairs = 0;   // TetGen's "Found N pairs of faces are intersecting"
   std::string output;            // the program's stdout, for evidence

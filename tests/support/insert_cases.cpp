@@ -238,7 +238,8 @@ std::vector<Violation> insertion_violations(const MeshArrays& target, const Mesh
 
   // 3. Conformity: every edge of a 2D cell of O that is not a tool cell is shared by two such
   // cells, or is an edge of a tool face, or lies on the target's own boundary (an edge of T's
-  // boundary, or the side edge from a node on it to a tool node).
+  // boundary, or the side edge from a node on it to a tool node), or (volume targets) is an
+  // edge of a filler 3D cell.
   std::map<P, index_t> target_id;
   for (index_t v = 0; v < target.num_points(); ++v) target_id[target.points[v]] = v;
   std::map<std::pair<index_t, index_t>, int> t_uses;  // target's 2D edges
@@ -275,10 +276,19 @@ std::vector<Violation> insertion_violations(const MeshArrays& target, const Mesh
     }
     for (std::size_t i = 0; i < n.size(); ++i) ++o_uses[std::minmax(n[i], n[(i + 1) % n.size()])];
   }
+  // Volume targets: a target 2D cell (a boundary or interface face, as Gmsh writes them) that
+  // the hole cut ends at the filled gap, on an edge of a filler 3D cell (on S'').
+  std::set<std::pair<index_t, index_t>> filler_edges;
+  for (std::size_t c = ncs; c < out.num_cells(); ++c) {
+    if (origin[c] != 3 || dimension(out.cell_types[c]) != 3) continue;
+    const auto n = out.cell(c);
+    const CellDescriptor& d = descriptor(out.cell_types[c]);
+    for (int i = 0; i < d.num_edges; ++i) filler_edges.insert(std::minmax(n[d.edges[i][0]], n[d.edges[i][1]]));
+  }
   for (const auto& [e, k] : o_uses) {
     if (k >= 2) continue;
     const auto [a, b] = e;
-    if (tool_edges.count(e)) continue;
+    if (tool_edges.count(e) || filler_edges.count(e)) continue;
     const index_t ta = to_target(a), tb = to_target(b);
     if (ta != invalid_index && tb != invalid_index && t_uses.count(std::minmax(ta, tb)) &&
         t_uses.at(std::minmax(ta, tb)) == 1)
