@@ -28,7 +28,7 @@ for manifest in "$here/corpus/manifest" "$here/corpus/regressions/manifest"; do
     id=$(echo $id); target=$(echo $target); tool=$(echo $tool); prov=$(echo $prov)
     resolve() {
       case $1 in
-        cases/*|regressions/*) echo "$here/corpus/$1" ;;
+        cases/*|regressions/*|gmsh/*) echo "$here/corpus/$1" ;;
         gen/*) echo "$scratch/$id/${1#gen/}" ;;
         data/*) echo "$here/$1" ;;
       esac
