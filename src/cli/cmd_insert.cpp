@@ -28,6 +28,7 @@ struct InsertArgs {
   bool trust_inputs = false;
   bool paper_only = false;
   bool no_extraction = false;
+  double offset_fraction = 0.5;
 };
 
 nlohmann::json per_type(const std::array<std::size_t, 7>& n) {
@@ -85,7 +86,7 @@ nlohmann::json report_json(const InsertArgs& a, const insert::InsertReport& r, d
                               {"pockets_over_tool_faces", r.pockets_s3}, {"added_points", r.added_points}}},
                    {"remedies", {{"other_interior_point", r.remedy_point}, {"split_pocket", r.remedy_split},
                                  {"side_off_shortest_path", r.remedy_side},
-                                 {"move_less_rounds", r.remedy_move_less}, {"room_rounds", r.room_rounds},
+                                 {"move_less_rounds", r.remedy_move_less}, {"offset_runs", r.remedy_offset}, {"room_rounds", r.room_rounds},
                                  {"cells_removed_for_room", r.removed_room}}},
                    {"filler_quality", q}};
   }
@@ -126,6 +127,10 @@ Command add_insert(CLI::App& root) {
   app->add_flag("--no-extraction", a->no_extraction,
                 "Volume targets: leave the terminal nodes where they are instead of moving them onto the offset "
                 "surface S' (a wider gap; for comparison and diagnosis)");
+  app->add_option("--offset-fraction", a->offset_fraction,
+                  "Volume targets: S' moves each node of the tool's surface this share of the shortest edge at "
+                  "the node (the paper's 0.5; larger: a thicker gap)")
+      ->check(CLI::Range(0.01, 100.0));
   app->add_flag("--quiet", a->quiet, "No progress messages on stderr");
   app->add_flag("--trust-inputs", a->trust_inputs,
                 "Skip the check of both inputs (valid cells, a conforming tool with a closed, oriented, "
@@ -152,6 +157,7 @@ Command add_insert(CLI::App& root) {
             options.trust_inputs = a->trust_inputs;
             options.paper_only = a->paper_only;
             options.extract = !a->no_extraction;
+            options.offset_fraction = a->offset_fraction;
             options.progress = progress;
             const insert::InsertResult result = insert::insert_mesh(target, tool, options, a->target, a->tool);
             double write_s = 0;

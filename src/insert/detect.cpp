@@ -170,7 +170,7 @@ void detect_undesired(InsertionContext& ctx, int extra_layers, unsigned threads)
   mark_terminals(target, mesh, d);
 }
 
-std::size_t make_room(InsertionContext& ctx, const std::vector<index_t>& nodes) {
+std::size_t make_room(InsertionContext& ctx, const std::vector<index_t>& nodes, const std::vector<char>* keep) {
   const Nhmd& mesh = ctx.target_mesh;
   Detection& d = ctx.detection;
   std::vector<CellId> around;
@@ -179,7 +179,7 @@ std::size_t make_room(InsertionContext& ctx, const std::vector<index_t>& nodes) 
     mesh.cells_around_node(NodeId(v), around);
     for (CellId c : around) {
       Removal& r = d.cell_removal[mesh.input_cell(c)];
-      if (r != Removal::kept) continue;
+      if (r != Removal::kept || (keep && (*keep)[mesh.input_cell(c)])) continue;
       r = Removal::room;
       ++grown;
     }

@@ -66,7 +66,10 @@ void detect_undesired(InsertionContext& ctx, int extra_layers, unsigned threads 
 /// terminal entities of the grown removal again. For a connection that found no valid filler
 /// at those terminal nodes: the hole grows by one local layer there, and the new terminal nodes
 /// lie further from the tool. Returns how many cells were removed (0: nothing changed).
-std::size_t make_room(InsertionContext& ctx, const std::vector<index_t>& nodes);
+/// `keep` (optional, one entry per target cell): cells marked 1 are never removed for room
+/// (the volume pipeline keeps the target's boundary cells, so the hole stays closed).
+std::size_t make_room(InsertionContext& ctx, const std::vector<index_t>& nodes,
+                      const std::vector<char>* keep = nullptr);
 
 // --- shared with the removal for volume targets (detect_volume.cpp) ---
 

@@ -23,6 +23,10 @@ struct InsertOptions {
   /// Volume targets: move the terminal nodes onto S' (the paper's extraction). Off: S'' is the
   /// terminal faces where they are (a wider gap; for comparison and diagnosis).
   bool extract = true;
+  /// Volume targets: S' moves each node of S this share of d_m (the shortest edge at the node;
+  /// the paper's 0.5, offset.hpp). Larger: a thicker gap (more target cells removed), for
+  /// diagnosis and comparison.
+  double offset_fraction = 0.5;
   unsigned threads = 1;  // for the inside classification and the input check; the output does not depend on it
   /// Skip the input check (check/input_check.hpp) for inputs checked already.
   bool trust_inputs = false;
@@ -60,6 +64,9 @@ struct InsertReport {
   std::size_t remedy_point = 0, remedy_split = 0, remedy_side = 0;
   /// Rounds of the pipeline's "move less" remedy (stuck nodes move half as far onto S').
   std::size_t remedy_move_less = 0;
+  /// Runs of the pipeline again with S' twice and four times as far (the "thicker gap" remedy,
+  /// insert_volume.cpp; none with paper_only).
+  std::size_t remedy_offset = 0;
   /// The scaled Jacobian (geo::corner_scaled_jacobian: Verdict's, at the corners, as `nhmd
   /// check` reports it) of the filler cells of each type: min and mean (cells: how many; 0 =
   /// none of that type). The guard refuses cells below geo::flat_cell_floor (1e-6).

@@ -52,6 +52,27 @@ std::size_t removed_boundary_faces(const InsertionContext& ctx, std::string& fir
   return n;
 }
 
+// Beyond the paper: the target cells the room rounds must not remove, one entry per target
+// cell: the 3D cells with a face on the target's outer boundary (no cell across it). The hole
+// of a tool inside the target then stays closed however often it grows (part 2's case); a
+// front that needs those cells fails with its own evidence instead.
+std::vector<char> boundary_cells(const InsertionContext& ctx) {
+  const Nhmd& mesh = ctx.target_mesh;
+  std::vector<char> keep(ctx.target.num_cells(), 0);
+  std::vector<FaceId> across;
+  for (index_t c = mesh.cell_begin()[0]; c < mesh.cell_begin()[4]; ++c) {
+    const CellDescriptor& d = descriptor(mesh.type(CellId(c)));
+    for (int lf = 0; lf < d.num_faces; ++lf) {
+      mesh.faces_across({CellId(c), static_cast<std::uint8_t>(lf)}, across);
+      if (across.empty()) {
+        keep[mesh.input_cell(CellId(c))] = 1;
+        break;
+      }
+    }
+  }
+  return keep;
+}
+
 // S''' for a tool inside the target: S itself, outward (a closed shell given inward is turned).
 std::vector<FrontFace> tool_side_faces(const InsertionContext& ctx) {
   const bool inward = signed_volume6(ctx.surface) < 0;
@@ -111,14 +132,14 @@ void quality(const InsertionContext& ctx, const std::vector<FillerCell>& fillers
     if (s.cells) s.mean /= static_cast<double>(s.cells);
 }
 
-}  // namespace
-
-void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& phases, InsertResult& result) {
+// One run of the pipeline with S' at `fraction` of d_m. Leaves its failures in the report.
+void run_volume(InsertionContext& ctx, const InsertOptions& options, double fraction, Phases& phases,
+                InsertResult& result) {
   InsertReport& r = result.report;
-  r.volume_target = true;
   phases.start("offset");
   OffsetOptions oo;
   oo.kernel_direction = !options.paper_only;  // beyond the paper (offset.hpp)
+  oo.fraction = fraction;
   const OffsetSurface offset = make_offset(ctx, oo);
   r.offset_halved_nodes = offset.halved_nodes;
   r.offset_halvings = offset.halvings;
@@ -141,6 +162,7 @@ void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& 
   Extraction s2;
   VolumeConnection front;
   std::vector<double> move_scale;  // the "move less" remedy, per target node
+  std::vector<char> keep_boundary;  // cells the room rounds keep (boundary_cells), made at the first
   std::vector<std::string> self_check;
   for (int round = 0;; ++round) {
     const std::string again = round > 0 ? fmt::format(" (room round {})", round) : "";
@@ -208,7 +230,8 @@ void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& 
       continue;
     }
     phases.start("make room");
-    if (make_room(ctx, stuck) == 0) break;
+    if (keep_boundary.empty()) keep_boundary = boundary_cells(ctx);
+    if (make_room(ctx, stuck, &keep_boundary) == 0) break;
     ++r.room_rounds;
   }
 
@@ -248,4 +271,28 @@ void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& 
   r.output_cells = result.mesh.num_cells();
 }
 
+}  // namespace
+
+void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& phases, InsertResult& result) {
+  InsertReport& r = result.report;
+  r.volume_target = true;
+  // Beyond the paper, the "thicker gap" remedy: where the pipeline fails with the paper's S'
+  // (options.offset_fraction, 0.5 d_m), it runs again from the offset with S' twice, then four
+  // times as far (a fine tool in a coarse target: S' so close to S that the pockets over the
+  // large S'' faces cannot be filled from one point). Counted in remedy_offset; none with
+  // --paper-only. The failures reported are those of the last run.
+  const int runs = options.paper_only ? 1 : 3;
+  for (int k = 0; k < runs; ++k) {
+    if (k > 0) {
+      r.failures.clear();
+      r.added = {};
+      r.modified = {};
+      r.filler_quality = {};
+      result.violations = MeshArrays{};
+      ++r.remedy_offset;
+    }
+    run_volume(ctx, options, options.offset_fraction * static_cast<double>(1 << k), phases, result);
+    if (r.ok()) return;
+  }
+}
 }  // namespace nhmd::insert

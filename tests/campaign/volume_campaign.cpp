@@ -5,7 +5,7 @@
 // and judges every output with the reference oracles (ref::check_insertion_output: the
 // oracles share no code with src/insert). Each case ends as
 //   passed     inserted, the output passes every oracle (remedied: the report counts a room
-//              round or a remedy of the front: room_rounds, remedy_point/split/side);
+//              round or a remedy: room_rounds, remedy_point/split/side/move_less/offset);
 //   failed     insert_mesh reported failures (nothing would be written);
 //   oracle     inserted, but the output fails an oracle: a bug (exit 1);
 //   error      an exception: from the pipeline or an oracle (exit 1).
@@ -48,6 +48,8 @@ template <typename Report>
 std::size_t remedies(const Report& r) {
   std::size_t n = r.room_rounds;
   if constexpr (requires { r.remedy_point; }) n += r.remedy_point + r.remedy_split + r.remedy_side;
+  if constexpr (requires { r.remedy_move_less; }) n += r.remedy_move_less;
+  if constexpr (requires { r.remedy_offset; }) n += r.remedy_offset;
   return n;
 }
 
