@@ -4,7 +4,9 @@
 // pocket, two remedies (beyond the paper; rounds bounded by --room-rounds, none with
 // --paper-only) extract and connect again, reusing the context's structures: "move less" (the
 // pocket's nodes move half as far onto S', down to not at all: a thicker gap there), then a room
-// round (the hole grows by one local layer around them).
+// round (the hole grows by one local layer around them, never into the target's boundary
+// cells). Where that still fails, the whole pipeline runs again from the offset with S' twice,
+// then four times as far (the "thicker gap" runs, remedy_offset; none with --paper-only).
 // Part 2 handles a tool inside the target, away from its boundary: a removal that reaches the
 // target's boundary (the tool meets it or pokes out, part 3: issue 14) is reported, not written.
 #include <fmt/format.h>
@@ -52,25 +54,29 @@ std::size_t removed_boundary_faces(const InsertionContext& ctx, std::string& fir
   return n;
 }
 
-// Beyond the paper: the target cells the room rounds must not remove, one entry per target
-// cell: the 3D cells with a face on the target's outer boundary (no cell across it). The hole
-// of a tool inside the target then stays closed however often it grows (part 2's case); a
-// front that needs those cells fails with its own evidence instead.
-std::vector<char> boundary_cells(const InsertionContext& ctx) {
+// The target's outer boundary (faces of one 3D cell only): its nodes and the 3D cells with
+// such a face. Beyond the paper: the room rounds never remove those cells, so the hole of a
+// tool inside the target stays closed however often it grows (part 2's case); and a terminal
+// node on the boundary never moves (its move_scale is 0), so the target's boundary is kept
+// exactly even where the hole reaches one of its nodes.
+struct TargetBoundary {
+  std::vector<char> nodes, cells;  // per target node, per target cell: 1 on the boundary
+};
+TargetBoundary target_boundary(const InsertionContext& ctx) {
   const Nhmd& mesh = ctx.target_mesh;
-  std::vector<char> keep(ctx.target.num_cells(), 0);
+  TargetBoundary b{std::vector<char>(ctx.target.num_points(), 0), std::vector<char>(ctx.target.num_cells(), 0)};
   std::vector<FaceId> across;
   for (index_t c = mesh.cell_begin()[0]; c < mesh.cell_begin()[4]; ++c) {
     const CellDescriptor& d = descriptor(mesh.type(CellId(c)));
     for (int lf = 0; lf < d.num_faces; ++lf) {
       mesh.faces_across({CellId(c), static_cast<std::uint8_t>(lf)}, across);
-      if (across.empty()) {
-        keep[mesh.input_cell(CellId(c))] = 1;
-        break;
-      }
+      if (!across.empty()) continue;
+      b.cells[mesh.input_cell(CellId(c))] = 1;
+      const LocalNodes fn = mesh.face_nodes({CellId(c), static_cast<std::uint8_t>(lf)});
+      for (int i = 0; i < fn.size; ++i) b.nodes[fn.nodes[i].value] = 1;
     }
   }
-  return keep;
+  return b;
 }
 
 // S''' for a tool inside the target: S itself, outward (a closed shell given inward is turned).
@@ -133,7 +139,8 @@ void quality(const InsertionContext& ctx, const std::vector<FillerCell>& fillers
 }
 
 // One run of the pipeline with S' at `fraction` of d_m. Leaves its failures in the report.
-void run_volume(InsertionContext& ctx, const InsertOptions& options, double fraction, Phases& phases,
+// At most `rounds` rounds of remedies (move less, room).
+void run_volume(InsertionContext& ctx, const InsertOptions& options, double fraction, int rounds, Phases& phases,
                 InsertResult& result) {
   InsertReport& r = result.report;
   phases.start("offset");
@@ -162,7 +169,10 @@ void run_volume(InsertionContext& ctx, const InsertOptions& options, double frac
   Extraction s2;
   VolumeConnection front;
   std::vector<double> move_scale;  // the "move less" remedy, per target node
-  std::vector<char> keep_boundary;  // cells the room rounds keep (boundary_cells), made at the first
+  const TargetBoundary boundary = target_boundary(ctx);
+  move_scale.assign(ctx.target.num_points(), 1.0);
+  for (std::size_t v = 0; v < move_scale.size(); ++v)
+    if (boundary.nodes[v]) move_scale[v] = 0.0;  // the target's boundary never moves
   std::vector<std::string> self_check;
   for (int round = 0;; ++round) {
     const std::string again = round > 0 ? fmt::format(" (room round {})", round) : "";
@@ -212,13 +222,12 @@ void run_volume(InsertionContext& ctx, const InsertOptions& options, double frac
       ev.close();
       stuck = ev.stuck();
     }
-    if ((front.ok() && self_check.empty()) || options.paper_only || round >= options.room_rounds) break;
+    if ((front.ok() && self_check.empty()) || options.paper_only || round >= rounds) break;
     // Remedies, beyond the paper. First "move less": the stuck nodes that the extraction moved
     // go half as far (after kMoveHalvings halvings, not at all), which opens the gap there.
     // Where every stuck node is already in place, the hole grows by one local layer instead.
     bool held_back = false;
     if (options.extract) {
-      if (move_scale.empty()) move_scale.assign(ctx.target.num_points(), 1.0);
       for (index_t v : stuck) {
         if (move_scale[v] == 0) continue;
         move_scale[v] = move_scale[v] <= 0.25 ? 0.0 : move_scale[v] * 0.5;
@@ -230,8 +239,7 @@ void run_volume(InsertionContext& ctx, const InsertOptions& options, double frac
       continue;
     }
     phases.start("make room");
-    if (keep_boundary.empty()) keep_boundary = boundary_cells(ctx);
-    if (make_room(ctx, stuck, &keep_boundary) == 0) break;
+    if (make_room(ctx, stuck, &boundary.cells) == 0) break;
     ++r.room_rounds;
   }
 
@@ -281,8 +289,11 @@ void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& 
   // times as far (a fine tool in a coarse target: S' so close to S that the pockets over the
   // large S'' faces cannot be filled from one point). Counted in remedy_offset; none with
   // --paper-only. The failures reported are those of the last run.
-  const int runs = options.paper_only ? 1 : 3;
+  // The paper's S' gets the whole --room-rounds budget (a case that inserts in the first run
+  // does exactly what it did without the thicker runs); each thicker run an eighth of it.
+  const int runs = options.paper_only || options.room_rounds == 0 ? 1 : 3;
   for (int k = 0; k < runs; ++k) {
+    const int rounds = k == 0 ? options.room_rounds : options.room_rounds / 8;
     if (k > 0) {
       r.failures.clear();
       r.added = {};
@@ -291,7 +302,7 @@ void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& 
       result.violations = MeshArrays{};
       ++r.remedy_offset;
     }
-    run_volume(ctx, options, options.offset_fraction * static_cast<double>(1 << k), phases, result);
+    run_volume(ctx, options, options.offset_fraction * static_cast<double>(1 << k), rounds, phases, result);
     if (r.ok()) return;
   }
 }
