@@ -56,8 +56,9 @@ class FrontBuilder {
   [[nodiscard]] std::pair<std::vector<FrontFace>, std::vector<index_t>> side(WorkNode p, WorkNode q) const;
   // Steps 2 and 3 (front_pockets.cpp).
   /// How a pocket was filled: not, by one cell, by the star from the kernel point (the
-  /// paper's), or (remedies) the star from a pocket node or from another point.
-  enum class Filled : std::uint8_t { no, cell, star, node_star, other_point };
+  /// paper's), or (remedies) the star from a pocket node or from another point, or cell by cell
+  /// by a local front (front_fill.cpp).
+  enum class Filled : std::uint8_t { no, cell, star, node_star, other_point, split };
   struct Pocket {  // step 2, per S'' face
     Filled how = Filled::no;
     std::vector<FrontFace> faces;            // outward
@@ -73,6 +74,9 @@ class FrontBuilder {
   /// Fills a closed pocket (faces outward): how, or Filled::no and why not.
   [[nodiscard]] Filled fill(const std::vector<FrontFace>& pocket, std::string& why);
   void count(Filled how);
+  /// The pocket (faces outward) filled cell by cell by a local advancing front (front_fill.cpp,
+  /// remedy_split); false, with nothing left in the guard, where it stalls.
+  [[nodiscard]] bool fill_by_front(const std::vector<FrontFace>& pocket);
   void compact_added_points();
   [[nodiscard]] bool accept_all(const std::vector<FillerCell>& cells);
   /// Records a failure at `where` (an S'' face; for a void of step 3, an S''' face of it); the

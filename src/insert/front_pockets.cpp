@@ -7,7 +7,8 @@
 // bounded by S''' faces no pocket took and faces made before, filled the same way.
 // Beyond the paper (off with paper_only): the star from a node of the pocket or from other
 // points than the kernel's (remedy_point); where a pocket fails, its side quads split into
-// triangles and the pockets next to them filled again (remedy_side, a few rounds).
+// triangles and the pockets next to them filled again (remedy_side, a few rounds); a pocket no
+// star fills, cell by cell by a local front (front_fill.cpp, remedy_split).
 #include <algorithm>
 #include <deque>
 
@@ -109,14 +110,16 @@ FrontBuilder::Filled FrontBuilder::fill(const std::vector<FrontFace>& pocket, st
     if (accept_all(star_cells(pocket, apex))) return i == 0 ? Filled::star : Filled::other_point;
     ctx_.added_points.pop_back();
   }
-  why = fmt::format("no valid cell, and no valid star from {} point(s) (kernel depth {:.3g})", candidates.size(),
-                    k.depth);
+  if (!paper_only_ && fill_by_front(pocket)) return Filled::split;
+  why = fmt::format("no valid cell, no valid star from {} point(s) (kernel depth {:.3g}){}", candidates.size(),
+                    k.depth, paper_only_ ? "" : ", and the local front stalls");
   return Filled::no;
 }
 
 void FrontBuilder::count(Filled how) {
   (how == Filled::cell ? out_.pockets_primitive : out_.pockets_star) += 1;
   out_.remedy_point += how == Filled::node_star || how == Filled::other_point;
+  out_.remedy_split += how == Filled::split;
 }
 
 bool FrontBuilder::split_side_quad(SideFaces& s) {
@@ -319,6 +322,7 @@ void FrontBuilder::fill_s3_pockets() {
     }
     ++out_.pockets_s3;
     out_.remedy_point += how == Filled::node_star || how == Filled::other_point;
+    out_.remedy_split += how == Filled::split;
   }
 }
 

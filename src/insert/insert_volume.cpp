@@ -288,10 +288,14 @@ void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& 
   // (options.offset_fraction, 0.5 d_m), it runs again from the offset with S' twice, then four
   // times as far (a fine tool in a coarse target: S' so close to S that the pockets over the
   // large S'' faces cannot be filled from one point). Counted in remedy_offset; none with
-  // --paper-only. The failures reported are those of the last run.
+  // --paper-only. Where every run fails, the failures (and --violations) reported are those of
+  // the paper's run, and the last run's first failure follows them; the counts are the last
+  // run's.
   // The paper's S' gets the whole --room-rounds budget (a case that inserts in the first run
   // does exactly what it did without the thicker runs); each thicker run an eighth of it.
   const int runs = options.paper_only || options.room_rounds == 0 ? 1 : 3;
+  std::vector<std::string> first_failures;
+  MeshArrays first_violations;
   for (int k = 0; k < runs; ++k) {
     const int rounds = k == 0 ? options.room_rounds : options.room_rounds / 8;
     if (k > 0) {
@@ -304,6 +308,18 @@ void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& 
     }
     run_volume(ctx, options, options.offset_fraction * static_cast<double>(1 << k), rounds, phases, result);
     if (r.ok()) return;
+    if (k == 0) {
+      first_failures = r.failures;
+      first_violations = result.violations;
+    }
+  }
+  if (runs > 1) {
+    const std::string last = r.failures.empty() ? std::string("none") : r.failures.front();
+    r.failures = std::move(first_failures);
+    r.failures.push_back(fmt::format("the thicker-gap runs (S' at {} times the paper's offset) failed too; the "
+                                     "first failure of the last: {}",
+                                     1 << (runs - 1), last));
+    result.violations = std::move(first_violations);
   }
 }
 }  // namespace nhmd::insert
