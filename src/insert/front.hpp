@@ -60,9 +60,9 @@ struct VolumeConnection {
   std::size_t pockets_star = 0;       // pockets filled from an added point (or, a remedy, a node)
   std::size_t pockets_s3 = 0;         // step 3: pockets over S''' faces
   /// Remedies (beyond the paper; none with paper_only): pockets that needed another interior
-  /// point than the first candidate (or the star from one of their nodes), pockets split
-  /// before they could be filled (no split is made yet: 0), side faces that were not the
-  /// plain ones (another mapped node, fan split or path; a quad as two triangles).
+  /// point than the first candidate (or the star from one of their nodes), pockets split cell
+  /// by cell by the local front (front_fill.cpp; only with split_pockets), side faces that
+  /// were not the plain ones (another mapped node, fan split or path; a quad as two triangles).
   std::size_t remedy_point = 0, remedy_split = 0, remedy_side = 0;
   std::vector<std::string> failures;   // one line per failure, naming the place
   std::vector<FailedPocket> failed_pockets;
@@ -71,8 +71,10 @@ struct VolumeConnection {
 };
 
 /// Fills the gap between s2 (S'') and s3 (S''') with cells; writes ctx.added_points (cleared
-/// first). Positions through ctx.point. Deterministic.
+/// first). Positions through ctx.point. Deterministic. split_pockets lets a pocket no star
+/// fills be split by the local front (a remedy, off with paper_only whatever it says).
 [[nodiscard]] VolumeConnection connect_volume(InsertionContext& ctx, const std::vector<FrontFace>& s2,
-                                              const std::vector<FrontFace>& s3, bool paper_only);
+                                              const std::vector<FrontFace>& s3, bool paper_only,
+                                              bool split_pockets = true);
 
 }  // namespace nhmd::insert

@@ -9,8 +9,9 @@
 // kept cells, the tool, side faces or earlier fillers; whole-cell validity), and a new triangle
 // may not lie on three nodes of a front quad (the quad would be met by triangles) nor fold onto a
 // front face (coplanar across a shared edge: a void no cell can close). The pocket is
-// filled when the front is empty; where it stalls, its cells are withdrawn and the pocket fails
-// as before.
+// filled when the front is empty; where it stalls (every open face failed since the last cell, a
+// quad no pyramid fits, or a budget of cells, points and guard calls per face of the pocket),
+// its cells are withdrawn and the pocket fails as before.
 #include <algorithm>
 #include <limits>
 #include <map>
@@ -147,7 +148,10 @@ bool FrontBuilder::fill_by_front(const std::vector<FrontFace>& pocket) {
       ++open;
     }
   };
+  std::size_t checks = 0;  // guard calls, bounded: a pocket that stalls is cut short
+  const std::size_t max_checks = 64 * pocket.size() + 256;
   const auto valid = [&](const FillerCell& c) {
+    ++checks;
     return guard_.valid(c.type, std::span<const WorkNode>(c.nodes.data(), num_nodes(c.type)));
   };
   // One cell on face `i`. Candidates: the front's nodes first (a pocket is closed with as few
@@ -251,10 +255,13 @@ bool FrontBuilder::fill_by_front(const std::vector<FrontFace>& pocket) {
     };
     for (std::size_t j = 0; j < front.size(); ++j)
       if (alive[j] && failed_at[j] != version && (best == front.size() || before(j, best))) best = j;
-    if (best == front.size()) break;  // every open face failed since the last change
+    if (best == front.size() || checks > max_checks) break;  // every open face failed since the last change
     if (advance(best)) {
       ++version;
     } else {
+      // A quad no pyramid fits (from a front node or a new point) stays so as cells fill the
+      // space around it: the pocket stalls at once.
+      if (front[best].size == 4) break;
       failed_at[best] = version;
     }
   }

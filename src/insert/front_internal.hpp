@@ -39,7 +39,7 @@ struct SideFaces {
 class FrontBuilder {
  public:
   FrontBuilder(InsertionContext& ctx, const std::vector<FrontFace>& s2, const std::vector<FrontFace>& s3,
-               bool paper_only, VolumeConnection& out);
+               bool paper_only, bool split_pockets, VolumeConnection& out);
   void run();
 
  private:
@@ -89,6 +89,7 @@ class FrontBuilder {
   const std::vector<FrontFace>& s2_;
   const std::vector<FrontFace>& s3_;
   bool paper_only_;
+  bool split_;  // the local front for pockets no star fills (front_fill.cpp)
   VolumeConnection& out_;
   FillerGuard guard_;
   S3Surface s3s_;

@@ -110,9 +110,9 @@ FrontBuilder::Filled FrontBuilder::fill(const std::vector<FrontFace>& pocket, st
     if (accept_all(star_cells(pocket, apex))) return i == 0 ? Filled::star : Filled::other_point;
     ctx_.added_points.pop_back();
   }
-  if (!paper_only_ && fill_by_front(pocket)) return Filled::split;
+  if (split_ && fill_by_front(pocket)) return Filled::split;
   why = fmt::format("no valid cell, no valid star from {} point(s) (kernel depth {:.3g}){}", candidates.size(),
-                    k.depth, paper_only_ ? "" : ", and the local front stalls");
+                    k.depth, split_ ? ", and the local front stalls" : "");
   return Filled::no;
 }
 
@@ -363,10 +363,10 @@ void FrontBuilder::run() {
 }  // namespace detail
 
 VolumeConnection connect_volume(InsertionContext& ctx, const std::vector<FrontFace>& s2,
-                                const std::vector<FrontFace>& s3, bool paper_only) {
+                                const std::vector<FrontFace>& s3, bool paper_only, bool split_pockets) {
   ctx.added_points.clear();
   VolumeConnection out;
-  detail::FrontBuilder(ctx, s2, s3, paper_only, out).run();
+  detail::FrontBuilder(ctx, s2, s3, paper_only, split_pockets, out).run();
   return out;
 }
 

@@ -3,9 +3,9 @@
 // self-check (volume_check.cpp), the output (assemble.cpp). Where the front cannot fill a
 // pocket, two remedies (beyond the paper; rounds bounded by --room-rounds, none with
 // --paper-only) extract and connect again, reusing the context's structures: "move less" (the
-// pocket's nodes move half as far onto S', down to not at all: a thicker gap there), then a room
-// round (the hole grows by one local layer around them, never into the target's boundary
-// cells). Where that still fails, the whole pipeline runs again from the offset with S' twice,
+// pocket's nodes move half as far onto S', down to not at all: a thicker gap there), then the
+// local front for the pockets no star fills (front_fill.cpp, remedy_split), then a room round
+// (the hole grows by one local layer around them, never into the target's boundary cells). Where that still fails, the whole pipeline runs again from the offset with S' twice,
 // then four times as far (the "thicker gap" runs, remedy_offset; none with --paper-only).
 // Part 2 handles a tool inside the target, away from its boundary: a removal that reaches the
 // target's boundary (the tool meets it or pokes out, part 3: issue 14) is reported, not written.
@@ -174,6 +174,7 @@ void run_volume(InsertionContext& ctx, const InsertOptions& options, double frac
   for (std::size_t v = 0; v < move_scale.size(); ++v)
     if (boundary.nodes[v]) move_scale[v] = 0.0;  // the target's boundary never moves
   std::vector<std::string> self_check;
+  bool split = false;  // the local front (front_fill.cpp): once "move less" has nothing left to hold back
   for (int round = 0;; ++round) {
     const std::string again = round > 0 ? fmt::format(" (room round {})", round) : "";
     std::string first;
@@ -212,7 +213,7 @@ void run_volume(InsertionContext& ctx, const InsertOptions& options, double frac
     ctx.index_work_region();  // the kept 1D/2D cells near the hole, for the filler guard
     phases.start("connect volume", again.empty() ? "" : "connect volume" + again);
     const std::vector<FrontFace> s2_faces = target_side_faces(ctx, s2);
-    front = connect_volume(ctx, s2_faces, s3, options.paper_only);
+    front = connect_volume(ctx, s2_faces, s3, options.paper_only, split);
     std::vector<index_t> stuck = front.stuck_nodes;
     self_check.clear();
     if (front.ok()) {
@@ -225,7 +226,8 @@ void run_volume(InsertionContext& ctx, const InsertOptions& options, double frac
     if ((front.ok() && self_check.empty()) || options.paper_only || round >= rounds) break;
     // Remedies, beyond the paper. First "move less": the stuck nodes that the extraction moved
     // go half as far (after kMoveHalvings halvings, not at all), which opens the gap there.
-    // Where every stuck node is already in place, the hole grows by one local layer instead.
+    // Where every stuck node is already in place, the local front (front_fill.cpp) gets its turn
+    // on the pockets no star fills; where that fails too, the hole grows by one local layer.
     bool held_back = false;
     if (options.extract) {
       for (index_t v : stuck) {
@@ -236,6 +238,11 @@ void run_volume(InsertionContext& ctx, const InsertOptions& options, double frac
     }
     if (held_back) {
       ++r.remedy_move_less;
+      continue;
+    }
+    // Then the local front for the pockets no star fills, before the hole grows.
+    if (!split) {
+      split = true;
       continue;
     }
     phases.start("make room");
