@@ -156,6 +156,11 @@ class Nhmd {
   /// Cells around node n, ascending, appended to out (cleared first).
   void cells_around_node(NodeId n, std::vector<CellId>& out) const;
   [[nodiscard]] std::vector<CellId> cells_around_node(NodeId n) const;
+  /// The distinct nodes joined to n by an edge of some cell (n itself excluded, also where a
+  /// degenerate cell has an edge {n, n}), ascending, into out (cleared first). Reads, per cell
+  /// of n, only the rows' entries at the positions next to n's (cell_lookup.hpp neighbours).
+  void nodes_around_node(NodeId n, std::vector<NodeId>& out) const;
+  [[nodiscard]] std::vector<NodeId> nodes_around_node(NodeId n) const;
   [[nodiscard]] bool is_isolated(NodeId n) const { return cells_begin(n) == cells_end(n); }
   [[nodiscard]] std::vector<NodeId> isolated_nodes() const;
 
@@ -164,8 +169,13 @@ class Nhmd {
   /// Local index of edge {a, b} in cell c, or -1 if it is not one of c's edges.
   [[nodiscard]] int local_edge(CellId c, NodeId a, NodeId b) const;
   /// All (cell, local edge) pairs whose edge is {a, b}, ascending (a degenerate cell that
-  /// repeats a node may contribute two). Their cells are the cells around the edge.
+  /// repeats a node may contribute two). Their cells are the cells around the edge. Intersects
+  /// the CJ runs of a and b (both ascend by cell) and reads the local edge from the two nodes'
+  /// local positions (CJ entry minus the cell's first entry, cell_lookup.hpp): no cell row is
+  /// read. Time O(valence(a) + valence(b)).
   void edge_occurrences(NodeId a, NodeId b, std::vector<EdgeId>& out) const;
+  /// The distinct cells that have {a, b} as an edge, ascending, into out (cleared first).
+  void cells_around_edge(NodeId a, NodeId b, std::vector<CellId>& out) const;
   /// The distinct cells that have e's node pair as an edge, ascending.
   [[nodiscard]] std::vector<CellId> cells_around_edge(EdgeId e) const;
   /// Faces (of 2D and 3D cells) that have e's node pair as a side, each (cell, local face)
@@ -182,7 +192,8 @@ class Nhmd {
   /// All (cell, local face) pairs with the same node set as f, f itself excluded, ascending:
   /// the cell(s) across f. Only cells of the same dimension as f's parent are considered, so
   /// a volume face is matched by volume cells (several if non-manifold) and a surface cell by
-  /// surface cells (duplicates).
+  /// surface cells (duplicates). Intersects the CJ runs of f's nodes and finds the local face
+  /// from their local positions (cell_lookup.hpp); only f's own row is read.
   void faces_across(FaceId f, std::vector<FaceId>& out) const;
   [[nodiscard]] std::vector<FaceId> faces_across(FaceId f) const;
   /// Faces of 3D cells matched by no other 3D cell.
@@ -190,6 +201,12 @@ class Nhmd {
   [[nodiscard]] bool is_canonical(FaceId f) const;
   /// Each distinct face once: faces of 3D cells and the 2D cells themselves.
   [[nodiscard]] std::vector<FaceId> unique_faces() const;
+
+  // Whole-mesh passes (boundary_faces, unique_edges, unique_faces, boundary_edges and the
+  // non-manifold ones) visit each node once and group the entities whose lowest node it is
+  // (nhmd_passes.cpp): O(nnz) work plus small per-node sorts. Each uses a transient bitmap of
+  // 8 (faces) or 16 (edges) bits per cell while it runs, freed before it returns; nothing is
+  // added to the structure.
 
   // --- surface (2D cells) topology ------------------------------------------------------------
   // Counts below are of occurrences, i.e. (2D cell, local edge) or (3D cell, local face)
@@ -206,6 +223,30 @@ class Nhmd {
   [[nodiscard]] std::vector<NodeId> non_manifold_nodes() const;
 
  private:
+  // Where CI entry k lies: its cell, the cell's type and first CI entry (k - first is the
+  // node's local position). Hex-only meshes (only_shift_) need no block lookup.
+  struct EntryLocation {
+    index_t cell;
+    int type;
+    index_t first;
+  };
+  [[nodiscard]] EntryLocation locate(index_t k) const {
+    const int t = block_of_entry(k);
+    const index_t c = cell_in_block(k, t).value;
+    return {c, t, entry_begin_[t] + (c - cell_begin_[t]) * nodes_per_type_[t]};
+  }
+  template <class F>
+  void for_each_edge_occurrence(NodeId a, NodeId b, F&& f) const;
+  template <class Locate, class F>
+  void edge_occurrences_with(Locate loc, NodeId a, NodeId b, F& f) const;
+  template <class Locate>
+  bool faces_across_with(Locate loc, FaceId f, int dim, std::vector<FaceId>& out) const;
+  void same_faces(FaceId f, int dim, std::vector<FaceId>& out) const;
+  template <class G>
+  void for_each_face_group(unsigned dims, G&& group) const;
+  template <class G>
+  void for_each_edge_group(unsigned dims, G&& group) const;
+
   std::array<index_t, 7> num_elements_{};
   big_vector<index_t> ci_, cj_, ck_;
   big_vector<double> x_, y_, z_;
@@ -218,6 +259,8 @@ class Nhmd {
   // block then starts at entry 0 and cell 0 (every block before it is empty), so its cells
   // are entry >> shift.
   int only_shift_ = -1;
+  // The type of the one non-empty block, or -1 (several or none).
+  int only_type_ = -1;
   // only_shift_ >= 0: N - 1 (the nodes for_each_node_cell maps by the shift with CK[n + 1] as
   // the end; the last node ends at nnz), else 0.
   index_t shift_nodes_ = 0;

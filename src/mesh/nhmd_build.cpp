@@ -143,6 +143,7 @@ Nhmd::Nhmd(const MeshArrays& mesh) {
   }
 
   if (only_block < 0) only_block = -1;
+  only_type_ = only_block;
 #if !defined(NHMD_INDEX64)
   if (only_block >= 0 && divider_[only_block].magic == 1 && entry_begin_[only_block] == 0 &&
       cell_begin_[only_block] == 0)

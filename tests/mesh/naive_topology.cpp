@@ -49,6 +49,17 @@ NaiveTopology::NaiveTopology(const MeshArrays& m) {
   }
 }
 
+std::vector<NodeId> NaiveTopology::nodes_around_node(NodeId n) const {
+  std::set<index_t> around;
+  for (const auto& [key, occurrences] : edges) {
+    if (key.first == n.value && key.second != n.value) around.insert(key.second);
+    if (key.second == n.value && key.first != n.value) around.insert(key.first);
+  }
+  std::vector<NodeId> out;
+  for (index_t m : around) out.push_back(NodeId(m));
+  return out;
+}
+
 NaiveTopology::EdgeKey NaiveTopology::edge_key(EdgeId e) const {
   const auto& d = descriptor(types[e.cell.value]);
   const auto& n = cells[e.cell.value];

@@ -40,6 +40,8 @@ struct NaiveTopology {
   [[nodiscard]] std::vector<EdgeId> unique_edges() const;
   [[nodiscard]] std::vector<FaceId> unique_faces() const;
   [[nodiscard]] std::vector<NodeId> isolated_nodes() const;
+  /// Distinct nodes m != n such that {n, m} is an edge of some cell, ascending.
+  [[nodiscard]] std::vector<NodeId> nodes_around_node(NodeId n) const;
   [[nodiscard]] std::vector<EdgeId> boundary_edges() const;
   [[nodiscard]] std::vector<EdgeId> non_manifold_edges() const;
   [[nodiscard]] std::vector<FaceId> non_manifold_faces() const;

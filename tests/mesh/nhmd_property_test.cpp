@@ -62,6 +62,7 @@ void check_queries(const Nhmd& m, const NaiveTopology& naive) {
   for (index_t v = 0; v < m.num_nodes(); ++v) {
     RC_ASSERT(m.cells_around_node(NodeId(v)) == naive.node_cells[v]);
     RC_ASSERT(m.is_isolated(NodeId(v)) == naive.node_cells[v].empty());
+    RC_ASSERT(m.nodes_around_node(NodeId(v)) == naive.nodes_around_node(NodeId(v)));
   }
   std::vector<EdgeId> occ;
   std::vector<FaceId> across;
@@ -81,6 +82,9 @@ void check_queries(const Nhmd& m, const NaiveTopology& naive) {
       RC_ASSERT(le >= 0 && le <= e);
       RC_ASSERT(naive.edge_key({id, static_cast<std::uint8_t>(le)}) == naive.edge_key(eid));
       RC_ASSERT(m.cells_around_edge(eid) == naive.cells_around_edge(eid));
+      std::vector<CellId> around;
+      m.cells_around_edge(b, a, around);
+      RC_ASSERT(around == naive.cells_around_edge(eid));
       RC_ASSERT(m.faces_around_edge(eid) == naive.faces_around_edge(eid));
       RC_ASSERT(m.is_canonical(eid) == (naive.edges.at(naive.edge_key(eid)).front() == eid));
     }

@@ -1,0 +1,189 @@
+// Whole-mesh passes of NHMD: boundary faces, unique edges and faces, and the surface and
+// non-manifold counts. Each visits the nodes once, in id order; at node v it groups the edges
+// or faces whose lowest node is v (every entity is seen at exactly one node) by their sorted
+// node ids, a sort of a few dozen keys, and decides from the group's size and its lowest
+// (cell, local) occurrence. The answers are marked in a transient bitmap (8 bits per cell for
+// faces, 16 for edges: 1 or 2 bytes per cell, freed on return) and read out in cell order, so
+// each result stays ascending as before. Work: O(nnz * entities per cell) plus the sorts,
+// against one query per entity (each a walk of its nodes' cells) before.
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstdint>
+#include <tuple>
+#include <vector>
+
+#include "mesh/cell_lookup.hpp"
+#include "mesh/nhmd.hpp"
+
+namespace nhmd {
+
+namespace {
+
+// The nodes of a face other than its lowest, sorted (a degenerate face may repeat the lowest).
+struct FaceKey {
+  std::array<index_t, 3> rest;
+  std::uint8_t size;
+  FaceId face;
+  bool operator<(const FaceKey& o) const { return std::tie(size, rest, face) < std::tie(o.size, o.rest, o.face); }
+  [[nodiscard]] bool same(const FaceKey& o) const { return size == o.size && rest == o.rest; }
+};
+struct EdgeKey {
+  index_t other;
+  EdgeId edge;
+  bool operator<(const EdgeKey& o) const { return std::tie(other, edge) < std::tie(o.other, o.edge); }
+  [[nodiscard]] bool same(const EdgeKey& o) const { return other == o.other; }
+};
+
+// Bits per cell of the transient result bitmap: local index < stride.
+template <unsigned Stride>
+class CellBits {
+ public:
+  explicit CellBits(std::size_t cells) : words_((cells * Stride + 63) / 64, 0) {}
+  void set(index_t cell, unsigned local) {
+    const std::size_t i = static_cast<std::size_t>(cell) * Stride + local;
+    words_[i >> 6] |= std::uint64_t{1} << (i & 63);
+  }
+  template <class Id>
+  [[nodiscard]] std::vector<Id> ids() const {
+    std::vector<Id> out;
+    for (std::size_t w = 0; w < words_.size(); ++w)
+      for (std::uint64_t bits = words_[w]; bits != 0; bits &= bits - 1) {
+        const std::size_t i = w * 64 + static_cast<unsigned>(std::countr_zero(bits));
+        out.push_back({CellId(static_cast<index_t>(i / Stride)), static_cast<std::uint8_t>(i % Stride)});
+      }
+    return out;
+  }
+
+ private:
+  std::vector<std::uint64_t> words_;
+};
+
+// Calls group(first, last) for each run of equal keys (sorted, so each run ascends by id).
+template <class Key, class G>
+void for_each_run(std::vector<Key>& keys, G& group) {
+  std::sort(keys.begin(), keys.end());
+  for (std::size_t g = 0; g < keys.size();) {
+    std::size_t h = g + 1;
+    while (h < keys.size() && keys[h].same(keys[g])) ++h;
+    group(keys.data() + g, keys.data() + h);
+    g = h;
+  }
+}
+
+constexpr unsigned dims_bit(int d) { return 1u << d; }
+
+}  // namespace
+
+// Groups of equal faces (node sets) among the faces of the cells whose dimension is in `dims`
+// (bits 1 << d), each group once: group(const FaceKey* first, const FaceKey* last).
+template <class G>
+void Nhmd::for_each_face_group(unsigned dims, G&& group) const {
+  std::vector<FaceKey> keys;
+  const index_t* const ci = ci_.data();
+  for (index_t v = 0; v < num_nodes(); ++v) {
+    keys.clear();
+    const index_t e = cells_end(NodeId(v));
+    for (index_t k = cells_begin(NodeId(v)); k < e;) {
+      const EntryLocation l = locate(cj_[k]);
+      const index_t row_end = l.first + nodes_per_type_[l.type];
+      const auto& lk = lookup::of(l.type);
+      unsigned faces = 0;  // the faces through v's positions in this cell (several if degenerate)
+      for (; k < e && cj_[k] < row_end; ++k) faces |= lk.faces_at[cj_[k] - l.first];
+      const auto& d = descriptor(static_cast<CellType>(l.type));
+      if ((dims & dims_bit(d.dimension)) == 0) continue;
+      for (; faces != 0; faces &= faces - 1) {
+        const int lf = std::countr_zero(faces);
+        const LocalFace& f = d.faces[lf];
+        std::array<index_t, 4> ids{invalid_index, invalid_index, invalid_index, invalid_index};
+        bool lowest = true;
+        for (int i = 0; i < f.size; ++i) {
+          ids[i] = ci[l.first + f.nodes[i]];
+          lowest &= ids[i] >= v;
+        }
+        if (!lowest) continue;  // seen at its lowest node
+        for (int i = 1; i < f.size; ++i)  // insertion sort of 3 or 4 ids; then ids[0] == v
+          for (int j = i; j > 0 && ids[j] < ids[j - 1]; --j) std::swap(ids[j], ids[j - 1]);
+        keys.push_back({{ids[1], ids[2], ids[3]}, f.size, {CellId(l.cell), static_cast<std::uint8_t>(lf)}});
+      }
+    }
+    for_each_run(keys, group);
+  }
+}
+
+// Groups of equal edges (node pairs) among the edges of the cells whose dimension is in `dims`.
+template <class G>
+void Nhmd::for_each_edge_group(unsigned dims, G&& group) const {
+  std::vector<EdgeKey> keys;
+  const index_t* const ci = ci_.data();
+  for (index_t v = 0; v < num_nodes(); ++v) {
+    keys.clear();
+    const index_t e = cells_end(NodeId(v));
+    for (index_t k = cells_begin(NodeId(v)); k < e;) {
+      const EntryLocation l = locate(cj_[k]);
+      const index_t row_end = l.first + nodes_per_type_[l.type];
+      const auto& lk = lookup::of(l.type);
+      unsigned edges = 0;
+      for (; k < e && cj_[k] < row_end; ++k) edges |= lk.edges_at[cj_[k] - l.first];
+      const auto& d = descriptor(static_cast<CellType>(l.type));
+      if ((dims & dims_bit(d.dimension)) == 0) continue;
+      for (; edges != 0; edges &= edges - 1) {
+        const int le = std::countr_zero(edges);
+        const index_t p = ci[l.first + d.edges[le][0]], q = ci[l.first + d.edges[le][1]];
+        if (p < v || q < v) continue;  // seen at its lowest node
+        keys.push_back({p == v ? q : p, {CellId(l.cell), static_cast<std::uint8_t>(le)}});
+      }
+    }
+    for_each_run(keys, group);
+  }
+}
+
+std::vector<FaceId> Nhmd::boundary_faces() const {
+  CellBits<8> bits(num_cells());
+  for_each_face_group(dims_bit(3), [&](const FaceKey* f, const FaceKey* l) {
+    if (l - f == 1) bits.set(f->face.cell.value, f->face.local);
+  });
+  return bits.ids<FaceId>();
+}
+
+std::vector<FaceId> Nhmd::non_manifold_faces() const {
+  CellBits<8> bits(num_cells());
+  for_each_face_group(dims_bit(3), [&](const FaceKey* f, const FaceKey* l) {
+    if (l - f >= 3) bits.set(f->face.cell.value, f->face.local);
+  });
+  return bits.ids<FaceId>();
+}
+
+std::vector<FaceId> Nhmd::unique_faces() const {
+  CellBits<8> bits(num_cells());
+  for_each_face_group(dims_bit(2) | dims_bit(3), [&](const FaceKey* f, const FaceKey*) {
+    bits.set(f->face.cell.value, f->face.local);
+  });
+  return bits.ids<FaceId>();
+}
+
+std::vector<EdgeId> Nhmd::unique_edges() const {
+  CellBits<16> bits(num_cells());
+  for_each_edge_group(dims_bit(1) | dims_bit(2) | dims_bit(3), [&](const EdgeKey* f, const EdgeKey*) {
+    bits.set(f->edge.cell.value, f->edge.local);
+  });
+  return bits.ids<EdgeId>();
+}
+
+std::vector<EdgeId> Nhmd::boundary_edges() const {
+  CellBits<16> bits(num_cells());
+  for_each_edge_group(dims_bit(2), [&](const EdgeKey* f, const EdgeKey* l) {
+    if (l - f == 1) bits.set(f->edge.cell.value, f->edge.local);
+  });
+  return bits.ids<EdgeId>();
+}
+
+std::vector<EdgeId> Nhmd::non_manifold_edges() const {
+  CellBits<16> bits(num_cells());
+  for_each_edge_group(dims_bit(2), [&](const EdgeKey* f, const EdgeKey* l) {
+    if (l - f >= 3) bits.set(f->edge.cell.value, f->edge.local);
+  });
+  return bits.ids<EdgeId>();
+}
+
+}  // namespace nhmd
