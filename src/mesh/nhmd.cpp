@@ -80,7 +80,7 @@ template <class Locate, class F>
 void Nhmd::edge_occurrences_with(Locate loc, NodeId a, NodeId b, F& f) const {
   const index_t* const cj = cj_.data();
   const index_t* pa = cj + cells_begin(a);
-  const index_t* const ea = cj + cells_end(a);
+  const index_t* ea = cj + cells_end(a);
   // The entries of one cell are consecutive in a node's run; a second one means the cell
   // repeats the node (degenerate). Its edges are then collected and emitted in local order.
   std::array<std::uint8_t, 64> found{};
@@ -105,43 +105,39 @@ void Nhmd::edge_occurrences_with(Locate loc, NodeId a, NodeId b, F& f) const {
     }
     return;
   }
+  // The shorter run is walked cell by cell (loc per entry); the other is only compared with
+  // each cell's CI row [first, row_end), never located: its entries ascend too.
   const index_t* pb = cj + cells_begin(b);
-  const index_t* const eb = cj + cells_end(b);
-  if (pa == ea || pb == eb) return;
-  EntryLocation la = loc(*pa), lb = loc(*pb);
-  for (;;) {
-    if (la.cell < lb.cell) {
-      if (++pa == ea) return;
-      la = loc(*pa);
-      continue;
-    }
-    if (lb.cell < la.cell) {
-      if (++pb == eb) return;
-      lb = loc(*pb);
-      continue;
-    }
-    const index_t row_end = la.first + nodes_per_type_[la.type];
-    const auto& lk = lookup::of(la.type);
+  const index_t* eb = cj + cells_end(b);
+  if (ea - pa > eb - pb) {
+    std::swap(pa, pb);
+    std::swap(ea, eb);
+  }
+  while (pa != ea) {
+    const EntryLocation l = loc(*pa);
+    const index_t row_end = l.first + nodes_per_type_[l.type];
     const index_t* ra = pa + 1;
-    const index_t* rb = pb + 1;
     while (ra != ea && *ra < row_end) ++ra;
-    while (rb != eb && *rb < row_end) ++rb;
-    if (ra == pa + 1 && rb == pb + 1) [[likely]] {
-      if (const std::uint8_t le = lk.edge_of_pair[*pa - la.first][*pb - la.first]; le != lookup::none)
-        f(CellId(la.cell), le);
-    } else {
-      int nf = 0;
-      for (const index_t* p = pa; p != ra; ++p)
-        for (const index_t* q = pb; q != rb; ++q)
-          if (const std::uint8_t le = lk.edge_of_pair[*p - la.first][*q - la.first]; le != lookup::none)
-            found[nf++] = le;
-      emit_sorted(la.cell, nf);
+    while (pb != eb && *pb < l.first) ++pb;
+    if (pb == eb) return;
+    if (*pb < row_end) {
+      const auto& lk = lookup::of(l.type);
+      const index_t* rb = pb + 1;
+      while (rb != eb && *rb < row_end) ++rb;
+      if (ra == pa + 1 && rb == pb + 1) [[likely]] {
+        if (const std::uint8_t le = lk.edge_of_pair[*pa - l.first][*pb - l.first]; le != lookup::none)
+          f(CellId(l.cell), le);
+      } else {
+        int nf = 0;
+        for (const index_t* p = pa; p != ra; ++p)
+          for (const index_t* q = pb; q != rb; ++q)
+            if (const std::uint8_t le = lk.edge_of_pair[*p - l.first][*q - l.first]; le != lookup::none)
+              found[nf++] = le;
+        emit_sorted(l.cell, nf);
+      }
+      pb = rb;
     }
     pa = ra;
-    pb = rb;
-    if (pa == ea || pb == eb) return;
-    la = loc(*pa);
-    lb = loc(*pb);
   }
 }
 
