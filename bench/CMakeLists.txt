@@ -20,6 +20,16 @@ else()
   message(STATUS "nhmd bench: VTK not found, building the NHMD-only benchmark")
 endif()
 
+# nhmd_queries_bench (issue 21): edge->cells, edge->(cell, local edge), face->cells across and
+# node->nodes against VTK's links in the same run, and the whole-mesh passes against a
+# sort-based baseline and the time nhmd takes to read the mesh. See bench/README.md.
+add_executable(nhmd_queries_bench queries_bench.cpp)
+target_link_libraries(nhmd_queries_bench PRIVATE nhmd::core nhmd::generators benchmark::benchmark fmt::fmt)
+if(VTK_FOUND)
+  target_link_libraries(nhmd_queries_bench PRIVATE nhmd_bench_vtk)
+  target_compile_definitions(nhmd_queries_bench PRIVATE NHMD_BENCH_HAVE_VTK=1)
+endif()
+
 # nhmd_inside_bench: nhmd's inside test against CGAL's Side_of_triangle_mesh on 1M points and
 # a ~100k-triangle torus, answers compared before timing. CGAL is allowed here (not in src/).
 find_package(CGAL QUIET)

@@ -19,6 +19,9 @@ class VtkLinks {
   /// Moves the cell offsets (num_cells + 1) and connectivity into a vtkCellArray with 32-bit
   /// storage (what MeshArrays holds, as VTK's signed 32-bit ids).
   VtkLinks(std::size_t num_points, const Ids& offsets, const Ids& connectivity);
+  /// The same for a mesh of several types: `vtk_types` holds each cell's VTK type id (10 tetra,
+  /// 12 hexahedron, 13 wedge, 14 pyramid), the connectivity is in VTK's node order.
+  VtkLinks(std::size_t num_points, const Ids& offsets, const Ids& connectivity, std::vector<std::uint8_t> vtk_types);
   ~VtkLinks();
   VtkLinks(const VtkLinks&) = delete;
   VtkLinks& operator=(const VtkLinks&) = delete;
@@ -43,9 +46,27 @@ class VtkLinks {
   [[nodiscard]] std::uint64_t node_query_batch(const Ids& nodes) const;
   /// Sum over edges of the ids of the cells holding both nodes: GetCells(2, pts, vtkIdList).
   [[nodiscard]] std::uint64_t edge_query_batch(const Edges& edges) const;
+  /// Edge -> (cell, local edge): GetCells(2, pts, vtkIdList*), then in each cell the local edge
+  /// whose nodes are the pair (the cell's edge table, vtkHexahedron::GetEdgeArray etc., over
+  /// the raw 32-bit connectivity). Sum of cell ids + local edges.
+  [[nodiscard]] std::uint64_t edge_local_batch(const Edges& edges) const;
+  /// Face -> cells across: (cell, VTK local face) pairs; the face's points from the cell's
+  /// connectivity and the type's face table, GetCells(npts, pts, vtkIdList*), the cell itself
+  /// dropped (what vtkUnstructuredGrid::GetCellNeighbors answers). Sum of the cell ids.
+  [[nodiscard]] std::uint64_t face_query_batch(const Edges& cell_faces) const;
+  /// Node -> nodes, the sort-based baseline on VTK's links (VTK has no such query): the cells
+  /// of the node, in each the node's local index and the type's one-ring table
+  /// (GetPointToOneRingPointsArray), all into a vector, std::sort + std::unique. Sum of the ids.
+  [[nodiscard]] std::uint64_t node_nodes_batch(const Ids& nodes) const;
+  /// VTK's local face of `cell` whose points are `nodes` (any order), or -1.
+  [[nodiscard]] int vtk_face_of(std::int32_t cell, const std::vector<std::int32_t>& nodes) const;
   /// One query each, ascending (for the agreement check against NHMD).
   [[nodiscard]] std::vector<std::int64_t> node_cells(std::int32_t node) const;
   [[nodiscard]] std::vector<std::int64_t> edge_cells(std::int32_t a, std::int32_t b) const;
+  /// (cell, the local edge's two node ids, sorted) per occurrence, ascending.
+  [[nodiscard]] std::vector<std::array<std::int64_t, 3>> edge_locals(std::int32_t a, std::int32_t b) const;
+  [[nodiscard]] std::vector<std::int64_t> face_cells(std::int32_t cell, std::int32_t face) const;
+  [[nodiscard]] std::vector<std::int64_t> node_nodes(std::int32_t node) const;
 
   /// "TBB, 2 threads" etc.: what vtkSMPTools runs the threaded build on.
   [[nodiscard]] static std::string smp_backend();
