@@ -242,6 +242,7 @@ class Nhmd {
   template <class Locate>
   bool faces_across_with(Locate loc, FaceId f, int dim, std::vector<FaceId>& out) const;
   void same_faces(FaceId f, int dim, std::vector<FaceId>& out) const;
+  void prefetch_rows(index_t b, index_t e) const;
   template <class G>
   void for_each_face_group(unsigned dims, G&& group) const;
   template <class G>
