@@ -5,7 +5,8 @@
 // to read the mesh. Every answer of both sides is compared before anything is timed.
 // Names: q/<query>/<mesh>/<order> (pairs NHMD, peer back to back: counters nhmd_ns, peer_ns,
 // ratio = peer / nhmd, the median over pairs), pass/<pass>/<mesh>/<order> (NHMD against the
-// sort baseline, paired the same way), read/<mesh>/<format>. See bench/README.md.
+// sort baseline, paired the same way), vs_read/<pass>/tet/<order> (the pass paired with
+// reading the same mesh: ratio = read / pass), read/<mesh>/<format>. See bench/README.md.
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
@@ -353,6 +354,30 @@ void pass_pair(benchmark::State& state, std::string kind, bool shuffled, std::st
     paired(state, per, [&] { return digest(m.unique_edges()); }, [&] { return digest(baseline_unique_edges(m)); }, true);
 }
 
+// A pass against reading the same mesh (io::read_mesh of a binary legacy VTK file, nhmd's
+// fastest reader, written once untimed), back to back: ratio = read time / pass time, so the
+// issue's "within 2x of the read" is ratio >= 0.5.
+void pass_vs_read(benchmark::State& state, std::string kind, bool shuffled, std::string pass) {
+  const Case& c = get_case(kind, shuffled);
+  const Nhmd& m = *c.nh;
+  const std::string path = fmt::format("/tmp/nhmd_queries_bench_vs_read_{}.vtk", shuffled ? "s" : "o");
+  io::write_mesh(path, c.mesh, {.binary = true});
+  auto read = [&] {
+    MeshArrays r = io::read_mesh(path);
+    return static_cast<std::uint64_t>(r.num_cells());
+  };
+  auto run = [&]() -> std::uint64_t {
+    if (pass == "boundary_faces") return m.boundary_faces().size();
+    if (pass == "non_manifold_faces") return m.non_manifold_faces().size();
+    if (pass == "unique_faces") return m.unique_faces().size();
+    if (pass == "unique_edges") return m.unique_edges().size();
+    if (pass == "non_manifold_edges") return m.non_manifold_edges().size();
+    return m.non_manifold_nodes().size();
+  };
+  paired(state, 1.0, run, read, false);
+  std::remove(path.c_str());
+}
+
 // non_manifold_nodes has no baseline here (a per-node star walk either way): its time alone.
 void pass_alone(benchmark::State& state, std::string kind, bool shuffled) {
   const Case& c = get_case(kind, shuffled);
@@ -398,6 +423,11 @@ void register_all() {
             ->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(4);
       benchmark::RegisterBenchmark(fmt::format("pass/non_manifold_nodes/{}", base).c_str(), pass_alone, kind, shuffled)
           ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+      if (kind == "tet")
+        for (const std::string p : {"boundary_faces", "non_manifold_faces", "unique_faces", "unique_edges",
+                                    "non_manifold_edges", "non_manifold_nodes"})
+          benchmark::RegisterBenchmark(fmt::format("vs_read/{}/{}", p, base).c_str(), pass_vs_read, kind, shuffled, p)
+              ->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(4);
       if (!shuffled) {
         for (bool binary : {true, false})
           for (const std::string ext : {"msh", "vtk"})

@@ -19,6 +19,7 @@ PEER = {
     "unique_faces": "sort of all faces",
     "unique_edges": "sort of all edges",
 }
+VS_READ = "io::read_mesh, binary .vtk"
 SCALE = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 
 
@@ -45,7 +46,7 @@ def main(paths):
     print("|---|---|---|---|---|---|---|")
     for name, b in sorted(rows.items()):
         parts = name.split("/")
-        if parts[0] not in ("q", "pass"):
+        if parts[0] not in ("q", "pass", "vs_read"):
             continue
         _, what, mesh, order = parts
         if b.get("error_occurred"):
@@ -56,7 +57,8 @@ def main(paths):
             print(f"| {what} | {mesh} | {order} | {fmt_ns(b['real_time'] * unit)} | (none) | | |")
             continue
         per = "/query" if parts[0] == "q" else ""
-        print(f"| {what} | {mesh} | {order} | {fmt_ns(b['nhmd_ns'])}{per} | {PEER.get(what, '?')} |"
+        peer = VS_READ if parts[0] == "vs_read" else PEER.get(what, "?")
+        print(f"| {what} | {mesh} | {order} | {fmt_ns(b['nhmd_ns'])}{per} | {peer} |"
               f" {fmt_ns(b['peer_ns'])}{per} | {b['ratio']:.2f} ({b['ratio_p10']:.2f}-{b['ratio_p90']:.2f}) |")
     print()
     for name, b in sorted(rows.items()):

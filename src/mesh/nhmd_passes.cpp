@@ -240,6 +240,12 @@ std::vector<NodeId> Nhmd::non_manifold_nodes() const {
     bool operator<(const Key& o) const { return key < o.key; }
     [[nodiscard]] bool same(const Key& o) const { return key == o.key; }
   };
+  struct Slot {
+    Key128 key = 0;
+    int cell = 0;
+    int count = 0;
+  };
+  std::vector<Slot> table;
   std::vector<NodeId> out;
   std::vector<StarCell> star;
   std::vector<int> parent;
@@ -298,22 +304,30 @@ std::vector<NodeId> Nhmd::non_manifold_nodes() const {
       }
       ++top;
     }
-    std::sort(keys.begin(), keys.end());
     parent.resize(static_cast<std::size_t>(top));
     for (int i = 0; i < top; ++i) parent[static_cast<std::size_t>(i)] = i;
     auto find = [&](int i) {
       while (parent[i] != i) i = parent[i] = parent[parent[i]];
       return i;
     };
+    // Equal keys found by a small open-addressing table (a sort of the keys cost twice as
+    // much): each slot keeps a key's first cell and how often the key occurred.
+    std::size_t slots = 16;
+    while (slots < 2 * keys.size()) slots *= 2;
+    table.assign(slots, Slot{});
     bool bad = false;
-    for (std::size_t g = 0; g < keys.size();) {
-      std::size_t h = g + 1;
-      while (h < keys.size() && keys[h].same(keys[g])) {
-        parent[find(keys[h].cell)] = find(keys[g].cell);
-        ++h;
+    for (const Key& k : keys) {
+      const auto h = static_cast<std::uint64_t>(k.key) ^ static_cast<std::uint64_t>(k.key >> 64);
+      std::size_t i = (h * 0x9E3779B97F4A7C15ULL) >> 40 & (slots - 1);
+      while (table[i].count != 0 && table[i].key != k.key) i = (i + 1) & (slots - 1);
+      Slot& slot = table[i];
+      if (slot.count++ == 0) {
+        slot.key = k.key;
+        slot.cell = k.cell;
+      } else {
+        parent[find(k.cell)] = find(slot.cell);
+        bad |= slot.count >= 3;
       }
-      if (h - g >= 3) bad = true;
-      g = h;
     }
     int roots = 0;
     for (int i = 0; i < top; ++i) roots += find(i) == i;
