@@ -29,13 +29,6 @@ namespace {
 using Key = std::array<WorkNode, 4>;
 constexpr std::size_t kCandidates = 16;  // front nodes tried as the apex of one face, best first
 
-Key key_of(const FrontFace& f) {
-  Key k = f.nodes;
-  if (f.size == 3) k[3] = WorkNode{};
-  std::sort(k.begin(), k.end());
-  return k;
-}
-
 bool has_node(const FrontFace& f, WorkNode v) {
   return std::find(f.nodes.begin(), f.nodes.begin() + f.size, v) != f.nodes.begin() + f.size;
 }
@@ -56,12 +49,12 @@ bool same_cycle(const FrontFace& a, const FrontFace& b) {
 std::vector<FrontFace> other_faces(const FillerCell& c, const FrontFace& base) {
   std::vector<FrontFace> out;
   const CellDescriptor& d = descriptor(c.type);
-  const Key kb = key_of(base);
+  const Key kb = face_key(base);
   for (int f = 0; f < d.num_faces; ++f) {
     FrontFace g;
     g.size = d.faces[f].size;
     for (int i = 0; i < g.size; ++i) g.nodes[i] = c.nodes[d.faces[f].nodes[i]];
-    if (key_of(g) != kb) out.push_back(g);
+    if (face_key(g) != kb) out.push_back(g);
   }
   return out;
 }
@@ -72,7 +65,7 @@ bool FrontBuilder::fill_by_front(const std::vector<FrontFace>& pocket) {
   std::vector<FrontFace> front = pocket;
   std::vector<char> alive(front.size(), 1);
   std::map<Key, std::size_t> at;  // node set -> alive front face
-  for (std::size_t i = 0; i < front.size(); ++i) at[key_of(front[i])] = i;
+  for (std::size_t i = 0; i < front.size(); ++i) at[face_key(front[i])] = i;
   std::size_t open = front.size();
   std::map<std::pair<WorkNode, WorkNode>, std::vector<std::size_t>> edge_faces;  // edge -> front faces (alive or not)
   const auto add_edges = [&](std::size_t i) {
@@ -97,7 +90,7 @@ bool FrontBuilder::fill_by_front(const std::vector<FrontFace>& pocket) {
   const auto closes = [&](const FillerCell& c, const FrontFace& base) {
     int n = 0;
     for (const FrontFace& g : other_faces(c, base)) {
-      if (auto it = at.find(key_of(g)); it != at.end()) {
+      if (auto it = at.find(face_key(g)); it != at.end()) {
         // The cell lies in the void: its face and the void's (both outward) agree.
         if (!same_cycle(front[it->second], g)) return -1;
         ++n;
@@ -132,10 +125,10 @@ bool FrontBuilder::fill_by_front(const std::vector<FrontFace>& pocket) {
   const auto place = [&](const FillerCell& c, std::size_t base) {
     made.push_back(guard_.accept(c.type, std::span<const WorkNode>(c.nodes.data(), num_nodes(c.type))));
     alive[base] = 0;
-    at.erase(key_of(front[base]));
+    at.erase(face_key(front[base]));
     --open;
     for (const FrontFace& g : other_faces(c, front[base])) {
-      if (auto it = at.find(key_of(g)); it != at.end()) {
+      if (auto it = at.find(face_key(g)); it != at.end()) {
         alive[it->second] = 0;
         at.erase(it);
         --open;
@@ -143,7 +136,7 @@ bool FrontBuilder::fill_by_front(const std::vector<FrontFace>& pocket) {
       }
       front.push_back(reversed(g));  // outward from the void: into the new cell
       alive.push_back(1);
-      at[key_of(front.back())] = front.size() - 1;
+      at[face_key(front.back())] = front.size() - 1;
       add_edges(front.size() - 1);
       ++open;
     }

@@ -22,17 +22,6 @@ namespace nhmd::insert {
 
 namespace detail {
 
-namespace {
-
-std::array<WorkNode, 4> key_of(const FrontFace& f) {
-  std::array<WorkNode, 4> k = f.nodes;
-  if (f.size == 3) k[3] = WorkNode{};
-  std::sort(k.begin(), k.end());
-  return k;
-}
-
-}  // namespace
-
 std::string FrontBuilder::describe(const FrontFace& f) const {
   std::string s;
   for (int i = 0; i < f.size; ++i) s += (i ? ", " : "") + ctx_.name(f.nodes[i]);
@@ -261,10 +250,10 @@ void FrontBuilder::fill_s3_pockets() {
   std::map<std::array<WorkNode, 4>, std::vector<FrontFace>> by_key;
   std::set<std::array<WorkNode, 4>> s2_keys;
   for (const FrontFace& f : s2_) {
-    by_key[key_of(f)].push_back(f);
-    s2_keys.insert(key_of(f));
+    by_key[face_key(f)].push_back(f);
+    s2_keys.insert(face_key(f));
   }
-  for (const FrontFace& f : s3_) by_key[key_of(f)].push_back(f);
+  for (const FrontFace& f : s3_) by_key[face_key(f)].push_back(f);
   for (FillerGuard::Handle h : cells_) {
     if (!guard_.active(h)) continue;
     const CellDescriptor& d = descriptor(guard_.type(h));
@@ -273,7 +262,7 @@ void FrontBuilder::fill_s3_pockets() {
       FrontFace ff;
       ff.size = d.faces[f].size;
       for (int i = 0; i < ff.size; ++i) ff.nodes[i] = n[d.faces[f].nodes[i]];
-      by_key[key_of(ff)].push_back(ff);
+      by_key[face_key(ff)].push_back(ff);
     }
   }
   std::vector<FrontFace> open;
@@ -286,7 +275,7 @@ void FrontBuilder::fill_s3_pockets() {
       at_edge[std::minmax(open[k].nodes[i], open[k].nodes[(i + 1) % open[k].size])].push_back(k);
   std::vector<char> seen(open.size(), 0);
   std::set<std::array<WorkNode, 4>> s3_keys;
-  for (const FrontFace& f : s3_) s3_keys.insert(key_of(f));
+  for (const FrontFace& f : s3_) s3_keys.insert(face_key(f));
   for (std::size_t start = 0; start < open.size(); ++start) {
     if (seen[start]) continue;
     std::vector<FrontFace> pocket;
@@ -306,11 +295,11 @@ void FrontBuilder::fill_s3_pockets() {
     }
     FrontFace where = pocket.front();
     for (const FrontFace& f : pocket)
-      if (s3_keys.count(key_of(f))) where = f;
+      if (s3_keys.count(face_key(f))) where = f;
     // A void next to a pocket of step 2 that failed is that pocket's (reported there).
     for (const FailedPocket& fp : out_.failed_pockets)
       for (const FrontFace& f : fp.faces)
-        for (const FrontFace& g : pocket) touches_failed = touches_failed || key_of(f) == key_of(g);
+        for (const FrontFace& g : pocket) touches_failed = touches_failed || face_key(f) == face_key(g);
     if (touches_failed) continue;
     cancel_opposite(pocket);
     std::string why = closed_manifold(pocket);

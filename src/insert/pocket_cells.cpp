@@ -72,14 +72,18 @@ void cancel_opposite(std::vector<FrontFace>& faces) {
   faces.resize(k);
 }
 
+std::array<WorkNode, 4> face_key(const FrontFace& f) {
+  std::array<WorkNode, 4> k = f.nodes;
+  if (f.size == 3) k[3] = WorkNode{};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
 std::string closed_manifold(std::span<const FrontFace> faces) {
   std::map<std::pair<WorkNode, WorkNode>, int> directed;
   std::set<std::array<WorkNode, 4>> seen;
   for (const FrontFace& f : faces) {
-    std::array<WorkNode, 4> key = f.nodes;
-    if (f.size == 3) key[3] = WorkNode{};
-    std::sort(key.begin(), key.end());
-    if (!seen.insert(key).second) return "a face appears twice";
+    if (!seen.insert(face_key(f)).second) return "a face appears twice";
     for (int i = 0; i < f.size; ++i) ++directed[{f.nodes[i], f.nodes[(i + 1) % f.size]}];
   }
   for (const auto& [e, n] : directed) {

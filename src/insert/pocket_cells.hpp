@@ -4,6 +4,7 @@
 // pyramid on each quad and a tet on each triangle (the star). Faces are given outward from the
 // pocket (right-hand rule). Pure combinatorics: validity is the filler guard's job.
 #pragma once
+#include <array>
 #include <optional>
 #include <span>
 #include <string>
@@ -12,6 +13,10 @@
 #include "insert/front.hpp"
 
 namespace nhmd::insert {
+
+/// The face's node set as a key: its nodes sorted, a triangle's fourth WorkNode{} (equal for a
+/// face and its reverse).
+[[nodiscard]] std::array<WorkNode, 4> face_key(const FrontFace& f);
 
 /// The face with its orientation reversed (first node kept).
 [[nodiscard]] FrontFace reversed(const FrontFace& f);
