@@ -17,6 +17,7 @@
 #include <fstream>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -46,10 +47,53 @@ MeshArrays sorted_by_type(const MeshArrays& in) {
   return out;
 }
 
+// The surface kinds (2D cells only) exercise the passes over 2D cells: boundary_edges,
+// non_manifold_edges and non_manifold_nodes' D = 2 rule; the queries run on the volume kinds.
+bool surface_kind(const std::string& kind) { return kind == "sheet" || kind == "faces"; }
+
+// sheet: a 700 x 700 grid of the plane, each square a quad or (one in three, by a fixed hash)
+// two triangles: a manifold surface with a boundary, 0.65M cells.
+MeshArrays sheet_mesh() {
+  constexpr index_t n = 700;
+  MeshArrays m;
+  for (index_t j = 0; j <= n; ++j)
+    for (index_t i = 0; i <= n; ++i) m.points.push_back({double(i), double(j), 0.0});
+  auto at = [](index_t i, index_t j) { return j * (n + 1) + i; };
+  for (index_t j = 0; j < n; ++j)
+    for (index_t i = 0; i < n; ++i) {
+      const index_t a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+      if ((i * 7 + j * 13) % 3 == 0) {
+        m.add_cell(CellType::triangle, {a, b, c});
+        m.add_cell(CellType::triangle, {a, c, d});
+      } else {
+        m.add_cell(CellType::quadrilateral, {a, b, c, d});
+      }
+    }
+  return sorted_by_type(m);
+}
+
+// faces: every distinct face of a hybrid_box 30^3 as a 2D cell (triangles and quads): a
+// non-manifold surface where an interior edge has 3 or more faces, 0.5M cells.
+MeshArrays faces_mesh() {
+  const MeshArrays vol = gen::hybrid_box({.cells = {30, 30, 30}, .seed = 21});
+  const Nhmd v(vol);
+  MeshArrays m;
+  m.points = vol.points;
+  for (FaceId f : v.unique_faces()) {
+    const LocalNodes fn = v.face_nodes(f);
+    std::vector<index_t> ids;
+    for (NodeId x : fn.view()) ids.push_back(x.value);
+    m.add_cell(ids.size() == 3 ? CellType::triangle : CellType::quadrilateral, ids);
+  }
+  return sorted_by_type(m);
+}
+
 MeshArrays make_mesh(const std::string& kind) {
   if (kind == "hex") return gen::hex_box({.cells = {100, 100, 100}});            // 1.00M hexes
   if (kind == "tet") return gen::tet_box({.cells = {55, 55, 55}}, 6);            // 0.998M tets
-  return sorted_by_type(gen::hybrid_box({.cells = {57, 57, 57}, .seed = 21}));   // ~1M cells, 4 types
+  if (kind == "sheet") return sheet_mesh();
+  if (kind == "faces") return faces_mesh();
+  return sorted_by_type(gen::hybrid_box({.cells = {67, 67, 67}, .seed = 21}));   // 1.03M cells, 4 types
 }
 
 void shuffle_nodes(MeshArrays& m) {
@@ -96,7 +140,7 @@ Case& get_case(const std::string& kind, bool shuffled) {
   c->nh = std::make_unique<Nhmd>(c->mesh);
   const Nhmd& m = *c->nh;
   std::mt19937_64 rng(kQuerySeed);
-  for (std::size_t i = 0; i < kQueries; ++i) {
+  for (std::size_t i = 0; i < (surface_kind(kind) ? 0 : kQueries); ++i) {
     c->nodes.push_back(static_cast<index_t>(rng() % m.num_nodes()));
     const CellId cell(static_cast<index_t>(rng() % m.num_cells()));
     const auto& d = descriptor(m.type(cell));
@@ -106,6 +150,10 @@ Case& get_case(const std::string& kind, bool shuffled) {
     c->faces.push_back({fcell, static_cast<std::uint8_t>(rng() % descriptor(m.type(fcell)).num_faces)});
   }
 #if defined(NHMD_BENCH_HAVE_VTK)
+  if (surface_kind(kind)) {
+    g_case = std::move(c);
+    return *g_case;
+  }
   VtkLinks::Ids offsets{0}, conn;
   std::vector<std::uint8_t> types;
   for (std::size_t k = 0; k < c->mesh.num_cells(); ++k) {
@@ -330,6 +378,123 @@ std::vector<EdgeId> baseline_unique_edges(const Nhmd& m) {
   return out;
 }
 
+// Edges of the 2D cells, sorted; a run of one occurrence is a boundary edge, of three or more
+// a non-manifold one (the first occurrence of each is chosen, as NHMD's passes do).
+template <class Keep>
+std::vector<EdgeId> baseline_surface_edges(const Nhmd& m, Keep keep) {
+  std::vector<EdgeRec> recs;
+  for (index_t c = 0; c < m.num_cells(); ++c) {
+    const auto& d = descriptor(m.type(CellId(c)));
+    if (d.dimension != 2) continue;
+    for (int le = 0; le < d.num_edges; ++le) {
+      const EdgeId e{CellId(c), static_cast<std::uint8_t>(le)};
+      const auto [a, b] = m.edge_nodes(e);
+      recs.push_back({{std::min(a.value, b.value), std::max(a.value, b.value)}, e});
+    }
+  }
+  std::sort(recs.begin(), recs.end());
+  std::vector<EdgeId> out;
+  for (std::size_t g = 0; g < recs.size();) {
+    std::size_t h = g + 1;
+    while (h < recs.size() && recs[h].key == recs[g].key) ++h;
+    if (keep(h - g)) out.push_back(recs[g].id);
+    g = h;
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// non_manifold_nodes by sorting, for a mesh whose cells all have one dimension D (2 or 3):
+// every (D-1)-entity of every cell (edges of 2D cells, faces of 3D cells) with its sorted node
+// ids, one std::sort; a run of two joins the two cells' occurrences of each of the entity's
+// nodes (union-find over the connectivity positions), a run of three or more marks its nodes;
+// a node whose occurrences end in more than one set is not one fan either.
+std::vector<NodeId> baseline_non_manifold_nodes(const Nhmd& m) {
+  struct Rec {
+    std::array<index_t, 4> key;
+    index_t cell;
+    std::uint8_t local;
+    bool operator<(const Rec& o) const { return std::tie(key, cell, local) < std::tie(o.key, o.cell, o.local); }
+  };
+  const index_t nc = m.num_cells();
+  std::vector<index_t> first(nc + 1, 0);
+  int dim = -1;
+  for (index_t c = 0; c < nc; ++c) {
+    const auto& d = descriptor(m.type(CellId(c)));
+    if (dim < 0) dim = d.dimension;
+    if (d.dimension != dim || dim < 2) throw std::runtime_error("baseline_non_manifold_nodes: one dimension >= 2 only");
+    first[c + 1] = first[c] + static_cast<index_t>(d.num_nodes);
+  }
+  // The local nodes of entity `local` of cell c: an edge (D = 2) or a face (D = 3).
+  auto entity = [&](index_t c, int local, std::array<int, 4>& ln) {
+    const auto& d = descriptor(m.type(CellId(c)));
+    if (dim == 2) {
+      ln = {d.edges[local][0], d.edges[local][1], -1, -1};
+      return 2;
+    }
+    const LocalFace& f = d.faces[local];
+    for (int i = 0; i < f.size; ++i) ln[i] = f.nodes[i];
+    return int(f.size);
+  };
+  std::vector<Rec> recs;
+  for (index_t c = 0; c < nc; ++c) {
+    const auto& d = descriptor(m.type(CellId(c)));
+    for (int le = 0; le < (dim == 2 ? d.num_edges : d.num_faces); ++le) {
+      std::array<int, 4> ln{};
+      const int k = entity(c, le, ln);
+      Rec r{{invalid_index, invalid_index, invalid_index, invalid_index}, c, static_cast<std::uint8_t>(le)};
+      for (int i = 0; i < k; ++i) r.key[i] = m.node(CellId(c), ln[i]).value;
+      std::sort(r.key.begin(), r.key.end());
+      recs.push_back(r);
+    }
+  }
+  std::sort(recs.begin(), recs.end());
+  std::vector<index_t> parent(first[nc]);
+  for (index_t i = 0; i < first[nc]; ++i) parent[i] = i;
+  auto find = [&](index_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::vector<char> bad(m.num_nodes(), 0);
+  for (std::size_t g = 0; g < recs.size();) {
+    std::size_t h = g + 1;
+    while (h < recs.size() && recs[h].key == recs[g].key) ++h;
+    std::array<int, 4> la{}, lb{};
+    const int k = entity(recs[g].cell, recs[g].local, la);
+    if (h - g >= 3) {
+      for (int i = 0; i < k; ++i) bad[m.node(CellId(recs[g].cell), la[i]).value] = 1;
+    } else if (h - g == 2) {
+      entity(recs[g + 1].cell, recs[g + 1].local, lb);
+      for (int i = 0; i < k; ++i) {
+        const index_t x = m.node(CellId(recs[g].cell), la[i]).value;
+        for (int j = 0; j < k; ++j)
+          if (m.node(CellId(recs[g + 1].cell), lb[j]).value == x)
+            parent[find(first[recs[g].cell] + la[i])] = find(first[recs[g + 1].cell] + lb[j]);
+      }
+    }
+    g = h;
+  }
+  std::vector<index_t> root(m.num_nodes(), invalid_index);
+  for (index_t c = 0; c < nc; ++c)
+    for (index_t p = first[c]; p < first[c + 1]; ++p) {
+      const index_t x = m.node(CellId(c), static_cast<int>(p - first[c])).value;
+      const index_t r = find(p);
+      if (root[x] == invalid_index)
+        root[x] = r;
+      else if (root[x] != r)
+        bad[x] = 1;
+    }
+  std::vector<NodeId> out;
+  for (index_t x = 0; x < m.num_nodes(); ++x)
+    if (bad[x]) out.push_back(NodeId(x));
+  return out;
+}
+
+std::uint64_t digest(const std::vector<NodeId>& v) {
+  std::uint64_t h = v.size();
+  for (NodeId x : v) h = h * 1000003 + x.value;
+  return h;
+}
 template <class T>
 std::uint64_t digest(const std::vector<T>& v) {
   std::uint64_t h = v.size();
@@ -352,6 +517,16 @@ void pass_pair(benchmark::State& state, std::string kind, bool shuffled, std::st
            [&] { return digest(baseline_faces(m, 2, [](std::size_t) { return true; })); }, true);
   else if (pass == "unique_edges")
     paired(state, per, [&] { return digest(m.unique_edges()); }, [&] { return digest(baseline_unique_edges(m)); }, true);
+  else if (pass == "boundary_edges")
+    paired(state, per, [&] { return digest(m.boundary_edges()); },
+           [&] { return digest(baseline_surface_edges(m, [](std::size_t n) { return n == 1; })); }, true);
+  else if (pass == "non_manifold_edges")
+    paired(state, per, [&] { return digest(m.non_manifold_edges()); },
+           [&] { return digest(baseline_surface_edges(m, [](std::size_t n) { return n >= 3; })); }, true);
+  else if (pass == "non_manifold_nodes")
+    paired(state, per, [&] { return digest(m.non_manifold_nodes()); },
+           [&] { return digest(baseline_non_manifold_nodes(m)); }, true);
+  state.counters["cells"] = static_cast<double>(m.num_cells());
 }
 
 // A pass against reading the same mesh (io::read_mesh of a binary legacy VTK file, nhmd's
@@ -378,14 +553,6 @@ void pass_vs_read(benchmark::State& state, std::string kind, bool shuffled, std:
   std::remove(path.c_str());
 }
 
-// non_manifold_nodes has no baseline here (a per-node star walk either way): its time alone.
-void pass_alone(benchmark::State& state, std::string kind, bool shuffled) {
-  const Case& c = get_case(kind, shuffled);
-  std::size_t n = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(n = c.nh->non_manifold_nodes().size());
-  state.counters["found"] = static_cast<double>(n);
-}
-
 // Reading the mesh with nhmd (io::read_mesh: the file's bytes and their parse) and building
 // the NHMD structure, the yardstick of the passes: the file is written once, untimed.
 void read_mesh_bench(benchmark::State& state, std::string kind, std::string ext, bool binary) {
@@ -410,6 +577,13 @@ void build_bench(benchmark::State& state, std::string kind) {
 }
 
 void register_all() {
+  for (const std::string kind : {"sheet", "faces"})
+    for (bool shuffled : {false, true}) {
+      const std::string base = fmt::format("{}/{}", kind, shuffled ? "shuffled" : "ordered");
+      for (const std::string p : {"boundary_edges", "non_manifold_edges", "non_manifold_nodes", "unique_edges"})
+        benchmark::RegisterBenchmark(fmt::format("pass/{}/{}", p, base).c_str(), pass_pair, kind, shuffled, p)
+            ->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(4);
+    }
   for (const std::string kind : {"hex", "tet", "mixed"}) {
     for (bool shuffled : {false, true}) {
       const std::string base = fmt::format("{}/{}", kind, shuffled ? "shuffled" : "ordered");
@@ -418,11 +592,10 @@ void register_all() {
         benchmark::RegisterBenchmark(fmt::format("q/{}/{}", q, base).c_str(), query_pair, kind, shuffled, q)
             ->Unit(benchmark::kMicrosecond)->UseManualTime()->Iterations(40);
 #endif
-      for (const std::string p : {"boundary_faces", "non_manifold_faces", "unique_faces", "unique_edges"})
+      for (const std::string p : {"boundary_faces", "non_manifold_faces", "unique_faces", "unique_edges",
+                                  "non_manifold_nodes"})
         benchmark::RegisterBenchmark(fmt::format("pass/{}/{}", p, base).c_str(), pass_pair, kind, shuffled, p)
             ->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(4);
-      benchmark::RegisterBenchmark(fmt::format("pass/non_manifold_nodes/{}", base).c_str(), pass_alone, kind, shuffled)
-          ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
       if (kind == "tet")
         for (const std::string p : {"boundary_faces", "non_manifold_faces", "unique_faces", "unique_edges",
                                     "non_manifold_edges", "non_manifold_nodes"})

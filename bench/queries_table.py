@@ -18,6 +18,9 @@ PEER = {
     "non_manifold_faces": "sort of all faces",
     "unique_faces": "sort of all faces",
     "unique_edges": "sort of all edges",
+    "boundary_edges": "sort of the 2D cells' edges",
+    "non_manifold_edges": "sort of the 2D cells' edges",
+    "non_manifold_nodes": "sort of all (D-1)-entities + union-find",
 }
 VS_READ = "io::read_mesh, binary .vtk"
 SCALE = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
