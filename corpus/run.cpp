@@ -26,7 +26,10 @@ InsertRun run_insert(const std::string& nhmd_bin, const std::string& target, con
   fs::create_directories(dir);
   InsertRun r;
   r.dir = dir;
-  r.out = dir / "out.vtk";
+  // An Exodus target gets an Exodus output (its blocks and side sets written back); every other
+  // row writes legacy VTK.
+  const std::string out_name = io::extension_of(target) == "exo" ? "out.exo" : "out.vtk";
+  r.out = dir / out_name;
   r.report = dir / "report.json";
   const std::string cmd =
       fmt::format("'{}' insert '{}' '{}' -o '{}' --report '{}' --quiet{} > '{}' 2> '{}'", nhmd_bin, target, tool,
@@ -36,7 +39,7 @@ InsertRun run_insert(const std::string& nhmd_bin, const std::string& target, con
   r.stderr_text = io::read_file_bytes((dir / "stderr").string());
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string n = e.path().filename().string();
-    if (n != "out.vtk" && n != "report.json" && n != "stdout" && n != "stderr") r.stray.push_back(n);
+    if (n != out_name && n != "report.json" && n != "stdout" && n != "stderr") r.stray.push_back(n);
   }
   return r;
 }

@@ -9,6 +9,7 @@ packages=(
   librapidcheck-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   libfmt-dev zlib1g-dev libtbb-dev
   gmsh libgmsh-dev python3-meshio python3-numpy zip
+  libexodusii-dev libnetcdf-dev netcdf-bin python3-netcdf4 libcgns-dev cgns-convert
 )
 if [ "${NHMD_WITH_VTK:-0}" = 1 ]; then packages+=(libvtk9-dev); fi
 missing=()

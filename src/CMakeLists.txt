@@ -23,6 +23,17 @@ target_link_libraries(nhmd_core PUBLIC fmt::fmt PRIVATE ZLIB::ZLIB)
 find_library(NHMD_GMP_LIB gmp REQUIRED)
 find_library(NHMD_GMPXX_LIB gmpxx REQUIRED)
 target_link_libraries(nhmd_core PRIVATE ${NHMD_GMPXX_LIB} ${NHMD_GMP_LIB})
+# Exodus II (src/io/exodus.cpp): Debian's libexodusii-dev 6.02 (it brings netCDF).
+find_path(NHMD_EXODUS_INCLUDE exodusII.h REQUIRED)
+find_library(NHMD_EXODUS_LIB exoIIv2c REQUIRED)
+find_library(NHMD_NETCDF_LIB netcdf REQUIRED)
+target_include_directories(nhmd_core SYSTEM PRIVATE ${NHMD_EXODUS_INCLUDE})
+target_link_libraries(nhmd_core PRIVATE ${NHMD_EXODUS_LIB} ${NHMD_NETCDF_LIB})
+# CGNS (src/io/cgns.cpp): Debian's libcgns-dev 3.4 (HDF5).
+find_path(NHMD_CGNS_INCLUDE cgnslib.h REQUIRED)
+find_library(NHMD_CGNS_LIB cgns REQUIRED)
+target_include_directories(nhmd_core SYSTEM PRIVATE ${NHMD_CGNS_INCLUDE})
+target_link_libraries(nhmd_core PRIVATE ${NHMD_CGNS_LIB})
 
 # The rule that keeps the oracles independent: fail the configure if core links them.
 get_target_property(_nhmd_core_libs nhmd_core LINK_LIBRARIES)

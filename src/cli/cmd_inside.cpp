@@ -74,7 +74,7 @@ Command add_inside(CLI::App& root) {
   };
   auto a = std::make_shared<Args>();
   app->add_option("SURFACE", a->surface,
-                  "Tool mesh (.vtk .vtu .msh .mesh .off .obj .stl .ply): a closed, consistently oriented surface, "
+                  "Tool mesh (.vtk .vtu .msh .mesh .e .exo .cgns .off .obj .stl .ply): a closed, consistently oriented surface, "
                   "or a volume mesh whose boundary is used")
       ->required();
   app->add_option("POINTS", a->points,

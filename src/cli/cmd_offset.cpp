@@ -32,7 +32,7 @@ Command add_offset(CLI::App& root) {
   };
   auto a = std::make_shared<Args>();
   app->add_option("TOOL", a->tool,
-                  "Tool mesh (.vtk .vtu .msh .mesh .off .obj .stl .ply): a volume mesh or a closed surface")
+                  "Tool mesh (.vtk .vtu .msh .mesh .e .exo .cgns .off .obj .stl .ply): a volume mesh or a closed surface")
       ->required();
   app->add_option("-o,--output", a->output, "Write S' here (its faces over the moved points, triangles and quads)");
   app->add_option("--fraction", a->options.fraction, "Move fraction * d_m (the paper: 0.5)")

@@ -23,7 +23,7 @@ Command add_section(CLI::App& root) {
   auto axis = std::make_shared<std::string>("z");
   auto at = std::make_shared<double>(0.0);
   auto field = std::make_shared<std::string>();
-  app->add_option("MESH", *file, "Mesh file (.vtk .vtu .msh .mesh)")->required();
+  app->add_option("MESH", *file, "Mesh file (.vtk .vtu .msh .mesh .e .exo .cgns)")->required();
   app->add_option("-o,--output", *out, "The picture (.png), 800 x 800 pixels")->required();
   app->add_option("--axis", *axis, "Normal of the plane")->check(CLI::IsMember({"x", "y", "z"}))->default_val("z");
   auto* at_opt = app->add_option("--at", *at, "Offset of the plane along the axis (default: the middle of the mesh)");

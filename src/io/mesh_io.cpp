@@ -8,7 +8,7 @@ namespace nhmd::io {
 
 bool is_supported_extension(const std::string& ext) {
   return ext == "vtk" || ext == "vtu" || ext == "msh" || ext == "mesh" || ext == "off" || ext == "obj" ||
-         ext == "stl" || ext == "ply";
+         ext == "stl" || ext == "ply" || ext == "e" || ext == "exo" || ext == "cgns";
 }
 
 MeshArrays read_mesh(const std::string& path) {
@@ -16,6 +16,10 @@ MeshArrays read_mesh(const std::string& path) {
   MeshArrays m;
   if (ext == "off" || ext == "obj" || ext == "stl" || ext == "ply") {
     m = read_surface(path);
+  } else if (ext == "e" || ext == "exo") {
+    m = read_exodus(path);
+  } else if (ext == "cgns") {
+    m = read_cgns(path);
   } else if (ext == "vtk" || ext == "vtu" || ext == "msh" || ext == "mesh") {
     const std::string data = read_file_bytes(path);
     if (ext == "vtk") m = parse_vtk(data, path);
@@ -23,7 +27,7 @@ MeshArrays read_mesh(const std::string& path) {
     else if (ext == "msh") m = parse_msh(data, path);
     else m = parse_medit(data, path);
   } else {
-    throw InputError(fmt::format("{}: unknown mesh format '.{}' (known: .vtk .vtu .msh .mesh .off .obj .stl .ply)",
+    throw InputError(fmt::format("{}: unknown mesh format '.{}' (known: .vtk .vtu .msh .mesh .e .exo .cgns .off .obj .stl .ply)",
                                  path, ext));
   }
   validate_arrays(m, path);
@@ -37,8 +41,16 @@ void write_mesh(const std::string& path, const MeshArrays& mesh, const WriteOpti
     write_surface(path, mesh, options.binary);
     return;
   }
+  if (ext == "e" || ext == "exo") {
+    write_exodus(path, mesh);
+    return;
+  }
+  if (ext == "cgns") {
+    write_cgns(path, mesh);
+    return;
+  }
   if (ext != "vtk" && ext != "vtu" && ext != "msh" && ext != "mesh")
-    throw UsageError(fmt::format("{}: unknown output format '.{}' (known: .vtk .vtu .msh .mesh .off .obj .stl .ply)",
+    throw UsageError(fmt::format("{}: unknown output format '.{}' (known: .vtk .vtu .msh .mesh .e .exo .cgns .off .obj .stl .ply)",
                                  path, ext));
   write_file_atomically(path, [&](std::ostream& out) {
     if (ext == "vtk") format_vtk(out, mesh, options.binary);

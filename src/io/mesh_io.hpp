@@ -1,6 +1,6 @@
 // Reading and writing meshes, format chosen by file extension:
 //   .vtk (legacy 4.2 written; 4.2 and 5.1 read), .vtu, .msh (2.2 and 4.1; 4.1 written),
-//   .mesh (MEDIT; versions 1-4 read, 2 written), .off .obj .stl .ply (surfaces; see read_surface below).
+//   .mesh (MEDIT; versions 1-4 read, 2 written), .e .exo (Exodus II, exodus.cpp), .cgns (cgns.cpp), .off .obj .stl .ply (surfaces; see read_surface below).
 // Readers return cells in file order with the internal node order (mesh/cell_type.hpp) and
 // keep physical/elementary tags and MEDIT references as cell data. Bad input throws
 // InputError naming the file and the line or byte offset. Writers write atomically.
@@ -41,6 +41,14 @@ void format_medit(std::ostream& out, const MeshArrays& mesh);
 /// Writing: bit-exact coordinates except binary STL (float by definition); STL splits quads
 /// into (0 1 2), (0 2 3); 3D cells are refused (UsageError), lines only go to OBJ.
 [[nodiscard]] MeshArrays read_surface(const std::string& path);
+/// Exodus II through libexodusii (netCDF): blocks, side and node sets, the last time step's
+/// variables; what is kept and how is in exodus.cpp's header and the README's format table.
+[[nodiscard]] MeshArrays read_exodus(const std::string& path);
+void write_exodus(const std::string& path, const MeshArrays& mesh);
+/// CGNS through libcgns 3.4 (HDF5/ADF): unstructured and structured zones, boundary conditions,
+/// Vertex and CellCenter solutions; what is kept and how is in cgns.cpp's header and the README.
+[[nodiscard]] MeshArrays read_cgns(const std::string& path);
+void write_cgns(const std::string& path, const MeshArrays& mesh);
 void write_surface(const std::string& path, const MeshArrays& mesh, bool binary);
 
 }  // namespace nhmd::io

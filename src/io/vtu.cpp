@@ -46,7 +46,15 @@ struct PieceRef {
   std::uint64_t num_points = 0, num_cells = 0;
   std::size_t tag_offset = 0;
   std::optional<ArrayRef> points, connectivity, offsets, types;
-  std::vector<ArrayRef> cell_data;
+  std::vector<ArrayRef> cell_data, point_data;
+};
+
+// A Piece's real-valued arrays (every PointData array; CellData arrays that are floating point
+// or have several components), concatenated over the pieces; an array missing from a Piece is
+// dropped at the end, as integer cell data is.
+struct RealArrays {
+  std::map<std::string, DataArray> arrays;
+  std::map<std::string, std::size_t> pieces;  // in how many pieces each name was found
 };
 
 std::uint64_t parse_count(const XmlScanner& sc, const XmlTag& tag, std::string_view key, bool required,
@@ -83,7 +91,8 @@ class VtuReader {
   std::vector<T> values(const ArrayRef& a, std::uint64_t count, Ascii ascii, Conv conv);
   /// The number of values of an array whose length only its own data tells (connectivity).
   void read_piece(const PieceRef& p, MeshArrays& m, std::map<std::string, std::vector<std::int64_t>>& data,
-                  std::vector<bool>& kept);
+                  std::vector<bool>& kept, RealArrays& point_arrays, RealArrays& cell_arrays);
+  void add_reals(const ArrayRef& a, std::uint64_t tuples, std::size_t before, RealArrays& into);
 
   std::string_view data_;
   std::string name_;
@@ -203,6 +212,7 @@ void VtuReader::scan() {
         else if (parent == "Cells" && a.name == "offsets") set(p.offsets, "offsets");
         else if (parent == "Cells" && a.name == "types") set(p.types, "types");
         else if (parent == "CellData") p.cell_data.push_back(std::move(a));
+        else if (parent == "PointData") p.point_data.push_back(std::move(a));
       }
       continue;  // array_ref consumed the element
     } else if (t.name == "AppendedData" && parent == "VTKFile") {
@@ -350,10 +360,25 @@ std::vector<double> VtuReader::reals(const ArrayRef& a, std::uint64_t count) {
       });
 }
 
+void VtuReader::add_reals(const ArrayRef& a, std::uint64_t tuples, std::size_t before, RealArrays& into) {
+  if (a.components < 1 || a.components > 64)
+    throw InputError(where(a) + fmt::format("{} components (1 to 64 are read)", a.components));
+  const std::vector<double> v = reals(a, tuples * static_cast<std::uint64_t>(a.components));
+  const int comps = static_cast<int>(a.components);
+  DataArray& d = into.arrays.try_emplace(a.name, DataArray{comps, {}}).first->second;
+  if (d.components != comps)
+    throw InputError(where(a) + fmt::format("{} components here, {} in an earlier Piece", a.components, d.components));
+  if (++into.pieces[a.name] == 1 && before > 0) return;  // missing from an earlier Piece: dropped
+  d.values.insert(d.values.end(), v.begin(), v.end());
+}
+
 void VtuReader::read_piece(const PieceRef& p, MeshArrays& m, std::map<std::string, std::vector<std::int64_t>>& data,
-                           std::vector<bool>& kept) {
+                           std::vector<bool>& kept, RealArrays& point_arrays, RealArrays& cell_arrays) {
   const std::string at_piece = at_line(name_, sc_.line_of(p.tag_offset));
   const std::size_t base = m.points.size();
+  for (const ArrayRef& a : p.point_data) add_reals(a, p.num_points, base, point_arrays);
+  for (const ArrayRef& a : p.cell_data)
+    if (a.components != 1 || vtk_scalar_is_float(a.type)) add_reals(a, p.num_cells, kept.size(), cell_arrays);
   if (p.num_points + base >= invalid_index) throw InputError(at_piece + "too many points for this build's indices");
   if (p.num_points > 0) {
     if (!p.points) throw InputError(at_piece + "Piece has points but no <Points> DataArray");
@@ -398,7 +423,7 @@ void VtuReader::read_piece(const PieceRef& p, MeshArrays& m, std::map<std::strin
     begin = offsets[c];
   }
   for (const ArrayRef& a : p.cell_data) {
-    if (a.components != 1 || vtk_scalar_is_float(a.type)) continue;  // nhmd keeps integer scalars only
+    if (a.components != 1 || vtk_scalar_is_float(a.type)) continue;  // real arrays: cell_fields (above)
     if (data.count(a.name)) throw InputError(where(a) + "second cell data array of that name in this Piece");
     data[a.name] = ints(a, p.num_cells);
   }
@@ -408,12 +433,13 @@ MeshArrays VtuReader::run() {
   scan();
   MeshArrays m;
   std::vector<bool> kept;
+  RealArrays point_arrays, cell_arrays;
   std::map<std::string, std::vector<std::int64_t>> all_data;
   std::set<std::string> names_in_every_piece;
   for (std::size_t i = 0; i < pieces_.size(); ++i) {
     std::map<std::string, std::vector<std::int64_t>> data;
     const std::size_t first_cell = kept.size();
-    read_piece(pieces_[i], m, data, kept);
+    read_piece(pieces_[i], m, data, kept, point_arrays, cell_arrays);
     std::set<std::string> names;
     for (auto& [k, v] : data) {
       names.insert(k);
@@ -433,6 +459,17 @@ MeshArrays VtuReader::run() {
     for (std::size_t c = 0; c < kept.size(); ++c)
       if (kept[c]) out.push_back(v[c]);
     m.cell_data[k] = std::move(out);
+  }
+  for (auto& [k, a] : point_arrays.arrays)
+    if (a.values.size() == m.num_points() * static_cast<std::size_t>(a.components)) m.point_data[k] = std::move(a);
+  for (auto& [k, a] : cell_arrays.arrays) {
+    const auto comps = static_cast<std::size_t>(a.components);
+    if (a.values.size() != kept.size() * comps) continue;
+    DataArray out{a.components, {}};
+    out.values.reserve(m.num_cells() * comps);
+    for (std::size_t c = 0; c < kept.size(); ++c)
+      if (kept[c]) out.values.insert(out.values.end(), a.values.begin() + c * comps, a.values.begin() + (c + 1) * comps);
+    m.cell_fields[k] = std::move(out);
   }
   return m;
 }
@@ -477,6 +514,24 @@ class VtuWriter {
 
 }  // namespace
 
+// A real array (point data, cell fields) as Float64, bit for bit in binary, shortest round-trip
+// decimal in ASCII.
+static void real_array(VtuWriter& w, const std::string& name, const DataArray& a) {
+  w.array(
+      "Float64", name, a.components,
+      [&](std::string& b) {
+        for (double x : a.values) append_raw(b, x);
+      },
+      [&](std::ostream& o) {
+        const auto k = static_cast<std::size_t>(a.components);
+        for (std::size_t i = 0; i < a.values.size(); i += k) {
+          o << "         ";
+          for (std::size_t j = 0; j < k; ++j) o << ' ' << format_double(a.values[i + j]);
+          o << '\n';
+        }
+      });
+}
+
 MeshArrays parse_vtu(std::string_view data, const std::string& name) { return VtuReader(data, name).run(); }
 
 void format_vtu(std::ostream& out, const MeshArrays& m, bool binary) {
@@ -485,7 +540,7 @@ void format_vtu(std::ostream& out, const MeshArrays& m, bool binary) {
       << (host_is_little ? "LittleEndian" : "BigEndian") << "\" header_type=\"UInt64\">\n"
       << "  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << nc << "\">\n";
   VtuWriter w(out, binary);
-  if (!m.cell_data.empty()) {
+  if (!m.cell_data.empty() || !m.cell_fields.empty()) {
     out << "      <CellData>\n";
     for (const auto& entry : m.cell_data) {
       // Not a structured binding: clang before 16 cannot capture one in the lambdas below.
@@ -506,7 +561,13 @@ void format_vtu(std::ostream& out, const MeshArrays& m, bool binary) {
             for (std::int64_t v : values) o << "          " << v << '\n';
           });
     }
+    for (const auto& entry : m.cell_fields) real_array(w, entry.first, entry.second);
     out << "      </CellData>\n";
+  }
+  if (!m.point_data.empty()) {
+    out << "      <PointData>\n";
+    for (const auto& entry : m.point_data) real_array(w, entry.first, entry.second);
+    out << "      </PointData>\n";
   }
   out << "      <Points>\n";
   w.array(
