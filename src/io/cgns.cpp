@@ -14,8 +14,9 @@
 // point arrays, CellCenter fields as cell arrays of the zone's cells of its cell dimension (NaN
 // on the others). Not kept: other bases, families, zone connectivity, BC data sets, reference
 // states, other grid locations.
-// Write: one base, one unstructured zone; sections per type, the cells of the mesh's top
-// dimension first (their element ids 1..n, which CellCenter fields need); the BCs back from
+// Write: one base, one unstructured zone; the cells of the mesh's top dimension first, in their
+// order (their element ids 1..n, which CellCenter fields need; one section, MIXED where they have
+// several types), then one section per lower-dimension type; the BCs back from
 // "cgns:bc:<name>" arrays (faces as PointList at FaceCenter, or EdgeCenter for a 2D mesh;
 // vertices as PointList at Vertex); point arrays (a k-component one as name_0..) as a Vertex
 // solution; cell arrays and other integer cell data, on the top-dimension cells, as a
@@ -121,7 +122,13 @@ void read_unstructured(int fn, int B, int Z, int cell_dim, const std::string& pa
     if (size < 0 || size > kMaxCount || (!mixed && size != count * num_nodes(ct)))
       throw InputError(at + fmt::format("{} connectivity entries for {} elements", size, count));
     std::vector<cgsize_t> conn(static_cast<std::size_t>(size));
-    if (size > 0) check(cg_elements_read(fn, B, Z, S, conn.data(), nullptr), path, at + "connectivity");
+    if (size > 0 && mixed) {
+      // CGNS 3.4 stores MIXED with an ElementStartOffset array (each element: its type, its nodes).
+      std::vector<cgsize_t> offsets(static_cast<std::size_t>(count) + 1);
+      check(cg_poly_elements_read(fn, B, Z, S, conn.data(), offsets.data(), nullptr), path, at + "connectivity");
+    } else if (size > 0) {
+      check(cg_elements_read(fn, B, Z, S, conn.data(), nullptr), path, at + "connectivity");
+    }
     std::size_t k = 0;
     for (cgsize_t e = start; e <= end; ++e) {
       CellType t = ct;
@@ -375,27 +382,34 @@ namespace {
 
 void write_cgns_to(const std::string& tmp, const std::string& path, const MeshArrays& m) {
   const int dim = std::max(1, m.dimension());
-  // Sections: the top-dimension types first, then the others; one section per type.
-  std::vector<CellType> order;
-  for (CellType t : all_cell_types)
-    if (descriptor(t).dimension == dim) order.push_back(t);
-  for (CellType t : all_cell_types)
-    if (descriptor(t).dimension != dim) order.push_back(t);
+  // Sections: the cells of the top dimension first, in their order (one section of their type,
+  // or one MIXED section where they have several types), so that an insertion's output keeps its
+  // tool cells first; then one section per lower-dimension type, each in its order.
   std::vector<std::size_t> element_of(m.num_cells());  // 1-based
   std::vector<std::size_t> top;                         // cells of dimension dim, element order
-  std::vector<std::pair<CellType, std::vector<std::size_t>>> sections;
+  struct Section {
+    bool mixed;
+    CellType type;
+    std::vector<std::size_t> cells;
+  };
+  std::vector<Section> sections;
   std::size_t next = 1;
-  for (CellType t : order) {
+  for (std::size_t c = 0; c < m.num_cells(); ++c)
+    if (descriptor(m.cell_types[c]).dimension == dim) top.push_back(c);
+  if (!top.empty()) {
+    bool one_type = true;
+    for (std::size_t c : top) one_type = one_type && m.cell_types[c] == m.cell_types[top.front()];
+    sections.push_back({!one_type, m.cell_types[top.front()], top});
+  }
+  for (CellType t : all_cell_types) {
+    if (descriptor(t).dimension == dim) continue;
     std::vector<std::size_t> cells;
     for (std::size_t c = 0; c < m.num_cells(); ++c)
       if (m.cell_types[c] == t) cells.push_back(c);
-    if (cells.empty()) continue;
-    for (std::size_t c : cells) {
-      element_of[c] = next++;
-      if (descriptor(t).dimension == dim) top.push_back(c);
-    }
-    sections.push_back({t, std::move(cells)});
+    if (!cells.empty()) sections.push_back({false, t, std::move(cells)});
   }
+  for (const Section& sec : sections)
+    for (std::size_t c : sec.cells) element_of[c] = next++;
   if (m.num_points() >= static_cast<std::size_t>(kMaxCount) || m.num_cells() >= static_cast<std::size_t>(kMaxCount))
     throw UsageError(fmt::format("{}: too large for CGNS's 32-bit sizes in this build", path));
   auto check_name = [&](const std::string& name) {
@@ -419,15 +433,24 @@ void write_cgns_to(const std::string& tmp, const std::string& path, const MeshAr
     int C = 0;
     put(cg_coord_write(f.fn, B, Z, CGNS_ENUMV(RealDouble), names[d], v.data(), &C), path, names[d]);
   }
-  for (const auto& [t, cells] : sections) {
-    std::vector<cgsize_t> conn;
-    for (std::size_t c : cells)
+  for (const Section& sec : sections) {
+    std::vector<cgsize_t> conn, offsets{0};
+    for (std::size_t c : sec.cells) {
+      if (sec.mixed) conn.push_back(static_cast<cgsize_t>(cgns_type(m.cell_types[c])));
       for (index_t v : m.cell(c)) conn.push_back(static_cast<cgsize_t>(v) + 1);
+      offsets.push_back(static_cast<cgsize_t>(conn.size()));
+    }
     int S = 0;
-    const auto first = static_cast<cgsize_t>(element_of[cells.front()]);
-    const auto last = static_cast<cgsize_t>(element_of[cells.back()]);
-    put(cg_section_write(f.fn, B, Z, std::string(name(t)).c_str(), cgns_type(t), first, last, 0, conn.data(), &S),
-        path, fmt::format("the {} section", name(t)));
+    const auto first = static_cast<cgsize_t>(element_of[sec.cells.front()]);
+    const auto last = static_cast<cgsize_t>(element_of[sec.cells.back()]);
+    const std::string sname = sec.mixed ? std::string("Cells") : std::string(name(sec.type));
+    if (sec.mixed)  // CGNS 3.4: MIXED with its ElementStartOffset array
+      put(cg_poly_section_write(f.fn, B, Z, sname.c_str(), CGNS_ENUMV(MIXED), first, last, 0, conn.data(),
+                                offsets.data(), &S),
+          path, fmt::format("the {} section", sname));
+    else
+      put(cg_section_write(f.fn, B, Z, sname.c_str(), cgns_type(sec.type), first, last, 0, conn.data(), &S), path,
+          fmt::format("the {} section", sname));
   }
   for (const auto& [key, v] : m.cell_data) {
     if (key.rfind(kBc, 0) != 0) continue;

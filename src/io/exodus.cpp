@@ -15,9 +15,10 @@
 //   NaN. Global variables, attributes, names, id maps, QA and info records are not kept.
 // Writing: one block per (block id, type, origin class); the block id is "exodus:block", else
 // "gmsh:physical", else 1, and a group that finds its id taken gets a new one above the
-// largest (write_exodus_to says how). The element order is the block order (the cells of one block in their
-// order); integer cell data other than the block and side sets, and every cell and point
-// field, become variables of one time step at time 0 (a k-component field: name_0..name_k-1).
+// largest (write_exodus_to says how). The element order is the block order, blocks in the order
+// of their first cell (so an insertion's output keeps the tool's cells first); integer cell
+// data other than the block and side sets, and every cell and point field, become variables of
+// one time step at time 0 (a k-component field: name_0..name_k-1).
 // num_dim is 2 when every node has z == 0 and no cell is 3D, else 3. The file is written to a
 // temporary name beside `path` and renamed, so a failed write leaves nothing.
 #include <exodusII.h>
@@ -389,8 +390,7 @@ void put(int rc, const std::string& path, const std::string& what) {
 }
 
 void write_exodus_to(const std::string& tmp, const std::string& path, const MeshArrays& m) {
-  // Blocks: the cells grouped by (block id, type, source), in ascending order, the cells of one
-  // block in their order. The block id is "exodus:block" where that array exists, else
+  // Blocks: the cells grouped by (block id, type, source), the cells of one block in their order. The block id is "exodus:block" where that array exists, else
   // "gmsh:physical", else 1; the source is the insertion's origin (target, tool or filler; one
   // class where there is no "origin"). The first group under an id keeps it; every other group
   // (another type, or tool and filler cells that inherited the target's array with 0) gets a new
@@ -415,14 +415,19 @@ void write_exodus_to(const std::string& tmp, const std::string& path, const Mesh
   }
   std::int64_t max_id = 0;
   for (const auto& [key, cells] : groups) max_id = std::max(max_id, key.id);
-  std::map<std::pair<std::int64_t, int>, std::vector<std::size_t>> blocks;  // (id, type) -> cells
+  // Ids are given in (id, type, source) order, so the target's own block keeps its id; the
+  // blocks are written in the order of their first cell, so a mesh whose groups are contiguous
+  // (an insertion's output: the tool's cells first) keeps its cell order in the file.
+  std::vector<std::pair<std::pair<std::int64_t, int>, std::vector<std::size_t>>> blocks;  // ((id, type), cells)
   std::map<std::int64_t, bool> taken;
   for (auto& [key, cells] : groups) {
     std::int64_t id = key.id;
     if (taken[id]) id = ++max_id;
     taken[id] = true;
-    blocks[{id, key.type}] = std::move(cells);
+    blocks.push_back({{id, key.type}, std::move(cells)});
   }
+  std::sort(blocks.begin(), blocks.end(),
+            [](const auto& a, const auto& b) { return a.second.front() < b.second.front(); });
   bool flat = true;
   for (const auto& pt : m.points) flat = flat && pt[2] == 0.0;
   const int num_dim = (flat && m.dimension() <= 2) ? 2 : 3;

@@ -65,7 +65,8 @@ TEST(Cgns, RoundTripKeepsCellsCoordinatesBoundaryConditionsAndArrays) {
   const MeshArrays m = decorated();
   io::write_mesh(d / "a.cgns", m);
   const MeshArrays r = io::read_mesh(d / "a.cgns");
-  // The 3D cells come first (they are the zone's cells), then the others, each type in order.
+  // The 3D cells come first (the zone's cells, one MIXED section in their order), then the
+  // others, each type in order.
   ASSERT_EQ(r.num_cells(), m.num_cells());
   EXPECT_EQ(r.points, m.points);
   EXPECT_EQ(r.cell_types, m.cell_types);  // one_cell_of_each_type lists the 3D cells first
