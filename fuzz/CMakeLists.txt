@@ -4,7 +4,7 @@
 #   linked is -fsanitize=fuzzer, or $LIB_FUZZING_ENGINE when that is set (OSS-Fuzz/ClusterFuzzLite).
 # Otherwise (with the tests): each target links standalone_main.cpp and CTest runs it over
 #   fuzz/seeds/<name>/ and fuzz/regressions/<name>/ (label "fuzz").
-set(NHMD_FUZZ_TARGETS vtk vtu msh medit surface)
+set(NHMD_FUZZ_TARGETS vtk vtu msh medit surface exodus cgns)
 foreach(name IN LISTS NHMD_FUZZ_TARGETS)
   set(target ${name}_fuzzer)
   if(NHMD_BUILD_FUZZERS)
