@@ -564,13 +564,14 @@ void MshReader::read_data(std::string_view section) {
                        on_nodes ? "node" : "element", tag), binary_ ? at : at_cursor);
     }
     if (!uniform) continue;
-    if (values.empty()) values.assign(count * n, 0.0);
+    if (values.empty()) values.assign(count * n, std::numeric_limits<double>::quiet_NaN());
     std::copy(entry.begin(), entry.end(), values.begin() + static_cast<std::ptrdiff_t>(i * n));
   }
   if (binary_) tc_.seek(bc.offset());
   if (!uniform) return;  // $ElementNodeData over cells of different node counts: dropped (above)
   const int comps = static_cast<int>(nc * static_cast<std::size_t>(width < 1 ? 1 : width));
-  if (values.empty()) values.assign(count * static_cast<std::size_t>(comps), 0.0);
+  // Entities without an entry have no value: NaN (a view may cover only some of them).
+  if (values.empty()) values.assign(count * static_cast<std::size_t>(comps), std::numeric_limits<double>::quiet_NaN());
   // One integral component per element (what nhmd writes for "origin" and other integer cell
   // data): back into cell_data, so an integer array survives a round trip as one.
   const auto integral = [](double v) { return v == std::floor(v) && std::fabs(v) < 9.0e15; };

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <climits>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <ostream>
@@ -144,8 +145,18 @@ void write_physical_names(Out& o, const MeshArrays& m) {
 template <class Value>
 void write_data(Out& o, const char* section, const std::string& name, std::size_t n, int components, bool binary,
                 Value value) {
-  o.text("${}\n1\n{}\n1\n0\n3\n0\n{}\n{}\n", section, quoted(name), components, n);
+  // An entry with a NaN (no value: e.g. a CGNS cell-centred field on a boundary face) is left
+  // out, as Gmsh views leave out elements without data; the reader gives absent entries NaN.
+  auto has_nan = [&](std::size_t i) {
+    for (int k = 0; k < components; ++k)
+      if (std::isnan(static_cast<double>(value(i, k)))) return true;
+    return false;
+  };
+  std::size_t entries = 0;
+  for (std::size_t i = 0; i < n; ++i) entries += has_nan(i) ? 0 : 1;
+  o.text("${}\n1\n{}\n1\n0\n3\n0\n{}\n{}\n", section, quoted(name), components, entries);
   for (std::size_t i = 0; i < n; ++i) {
+    if (has_nan(i)) continue;
     if (binary) {
       o.raw(static_cast<std::int32_t>(i + 1));
       for (int k = 0; k < components; ++k) o.raw(value(i, k));

@@ -86,7 +86,7 @@ class VtuReader {
   std::string binary_bytes(const ArrayRef& a, std::uint64_t count);
   /// `count` values as int64 (integer arrays only) or double.
   std::vector<std::int64_t> ints(const ArrayRef& a, std::uint64_t count);
-  std::vector<double> reals(const ArrayRef& a, std::uint64_t count);
+  std::vector<double> reals(const ArrayRef& a, std::uint64_t count, bool data = false);
   template <class T, class Ascii, class Conv>
   std::vector<T> values(const ArrayRef& a, std::uint64_t count, Ascii ascii, Conv conv);
   /// The number of values of an array whose length only its own data tells (connectivity).
@@ -350,12 +350,25 @@ std::vector<std::int64_t> VtuReader::ints(const ArrayRef& a, std::uint64_t count
       });
 }
 
-std::vector<double> VtuReader::reals(const ArrayRef& a, std::uint64_t count) {
+std::vector<double> VtuReader::reals(const ArrayRef& a, std::uint64_t count, bool data) {
+  // Points must be finite; a data array may hold NaN and infinities (no value, as VTK writes
+  // them: "nan", "inf", "-inf" in ASCII).
   return values<double>(
-      a, count, [](TextCursor& c) { return c.real(); },
+      a, count,
+      [&](TextCursor& c) {
+        if (!data) return c.real();
+        const std::string_view t = c.token();
+        if (t == "nan" || t == "-nan" || t == "NaN") return std::numeric_limits<double>::quiet_NaN();
+        if (t == "inf" || t == "Infinity") return std::numeric_limits<double>::infinity();
+        if (t == "-inf" || t == "-Infinity") return -std::numeric_limits<double>::infinity();
+        double v = 0;
+        std::string error;
+        if (!parse_real(t, v, error)) c.fail(error);
+        return v;
+      },
       [&](const VtkValue& v, std::size_t i) {
         if (v.overflow) throw InputError(where(a) + fmt::format("value {} too large", i));
-        if (!std::isfinite(v.d)) throw InputError(where(a) + fmt::format("value {} is not finite ({})", i, v.d));
+        if (!data && !std::isfinite(v.d)) throw InputError(where(a) + fmt::format("value {} is not finite ({})", i, v.d));
         return v.d;
       });
 }
@@ -363,7 +376,7 @@ std::vector<double> VtuReader::reals(const ArrayRef& a, std::uint64_t count) {
 void VtuReader::add_reals(const ArrayRef& a, std::uint64_t tuples, std::size_t before, RealArrays& into) {
   if (a.components < 1 || a.components > 64)
     throw InputError(where(a) + fmt::format("{} components (1 to 64 are read)", a.components));
-  const std::vector<double> v = reals(a, tuples * static_cast<std::uint64_t>(a.components));
+  const std::vector<double> v = reals(a, tuples * static_cast<std::uint64_t>(a.components), true);
   const int comps = static_cast<int>(a.components);
   DataArray& d = into.arrays.try_emplace(a.name, DataArray{comps, {}}).first->second;
   if (d.components != comps)

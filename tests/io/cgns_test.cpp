@@ -165,6 +165,32 @@ TEST(Cgns, RoundTripsThroughMshAndVtuKeepTheMesh) {
   }
 }
 
+TEST(Cgns, BoundaryConditionsAndArraysSurviveMshAndVtu) {
+  // CGNS -> MSH/VTU -> CGNS: the BCs (cell data and a point array) and the arrays come back.
+  TempDir d;
+  io::write_mesh(d / "a.cgns", decorated());
+  const MeshArrays a = io::read_mesh(d / "a.cgns");
+  for (const std::string ext : {"msh", "vtu"}) {
+    io::write_mesh(d / ("b." + ext), a);
+    io::write_mesh(d / ("c" + ext + ".cgns"), io::read_mesh(d / ("b." + ext)));
+    const MeshArrays back = io::read_mesh(d / ("c" + ext + ".cgns"));
+    EXPECT_EQ(back.points, a.points) << ext;
+    EXPECT_EQ(back.connectivity, a.connectivity) << ext;
+    for (const auto& [k, v] : a.cell_data) {
+      ASSERT_TRUE(back.cell_data.count(k)) << ext << " lost " << k;
+      EXPECT_EQ(back.cell_data.at(k), v) << ext << " " << k;
+    }
+    for (const auto& [k, f] : a.point_data) {
+      ASSERT_TRUE(back.point_data.count(k)) << ext << " lost " << k;
+      EXPECT_EQ(back.point_data.at(k).values, f.values) << ext << " " << k;
+    }
+    for (const auto& [k, f] : a.cell_fields) {
+      ASSERT_TRUE(back.cell_fields.count(k)) << ext << " lost " << k;
+      for (std::size_t c = 0; c < 4; ++c) EXPECT_EQ(back.cell_fields.at(k).values[c], f.values[c]) << ext << " " << k;
+    }
+  }
+}
+
 TEST(Cgns, StructuredZoneIsReadAsHexes) {
   // Written with the CGNS library's own Python-free path: cgnsconvert is not a writer, so the
   // test writes a structured zone through a tiny C program compiled here against libcgns.
