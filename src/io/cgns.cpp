@@ -95,7 +95,7 @@ struct ZoneCells {
 };
 
 void read_unstructured(int fn, int B, int Z, int cell_dim, const std::string& path, const std::string& where,
-                       std::size_t base, cgsize_t nverts, MeshArrays& m, ZoneCells& zc) {
+                       std::size_t base, cgsize_t nverts, cgsize_t file_size, MeshArrays& m, ZoneCells& zc) {
   int nsec = 0;
   check(cg_nsections(fn, B, Z, &nsec), path, where + "sections");
   std::vector<std::pair<cgsize_t, std::vector<index_t>>> cells_by_id;  // element id -> nodes
@@ -121,6 +121,9 @@ void read_unstructured(int fn, int B, int Z, int cell_dim, const std::string& pa
     const cgsize_t count = end - start + 1;
     if (size < 0 || size > kMaxCount || (!mixed && size != count * num_nodes(ct)))
       throw InputError(at + fmt::format("{} connectivity entries for {} elements", size, count));
+    if (size > file_size || count > file_size)
+      throw InputError(at + fmt::format("{} connectivity entries, more than the file's {} bytes can hold", size,
+                                        file_size));
     std::vector<cgsize_t> conn(static_cast<std::size_t>(size));
     if (size > 0 && mixed) {
       // CGNS 3.4 stores MIXED with an ElementStartOffset array (each element: its type, its nodes).
@@ -196,6 +199,16 @@ void read_structured(int cell_dim, const cgsize_t* size, std::size_t base, MeshA
 
 MeshArrays read_cgns(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(fmt::format("{}: cannot open (no such file)", path));
+  std::error_code ec;
+  const auto file_size = static_cast<cgsize_t>(std::min<std::uintmax_t>(std::filesystem::file_size(path, ec),
+                                                                          static_cast<std::uintmax_t>(kMaxCount)));
+  // A declared count (vertices, connectivity entries, BC points) must fit in the file at one
+  // byte per entry (HDF5 may compress) before anything is allocated for it.
+  auto fits = [&](cgsize_t n, const std::string& what) {
+    if (n > file_size)
+      throw InputError(fmt::format("{}: {} declares {} entries, more than the file's {} bytes can hold", path, what, n,
+                                   file_size));
+  };
   int file_type = 0;
   if (cg_is_cgns(path.c_str(), &file_type) != CG_OK)
     throw InputError(fmt::format("{}: not a CGNS file (neither HDF5 nor ADF)", path));
@@ -241,6 +254,7 @@ MeshArrays read_cgns(const std::string& path) {
     } else if (nverts < 0 || nverts > kMaxCount) {
       throw InputError(fmt::format("{}: {}vertex count {}", path, where, nverts));
     }
+    fits(nverts, where + "the vertex count");
     const std::size_t base = m.num_points();
     if (base + static_cast<std::size_t>(nverts) >= invalid_index)
       throw InputError(fmt::format("{}: {}too many nodes for this build's indices", path, where));
@@ -267,7 +281,7 @@ MeshArrays read_cgns(const std::string& path) {
     if (structured)
       read_structured(cell_dim, size, base, m, zc);
     else
-      read_unstructured(f.fn, 1, Z, cell_dim, path, where, base, nverts, m, zc);
+      read_unstructured(f.fn, 1, Z, cell_dim, path, where, base, nverts, file_size, m, zc);
     zone_of.resize(m.num_cells(), Z);
     for (auto& [k, v] : bc_cells) v.resize(m.num_cells(), 0);
     for (auto& [k, a] : bc_points) a.values.resize(m.num_points(), 0.0);
@@ -288,6 +302,7 @@ MeshArrays read_cgns(const std::string& path) {
             path, fmt::format("{}boundary condition {}", where, BC));
       const std::string at = fmt::format("{}: {}boundary condition '{}': ", path, where, name);
       if (npnts < 0 || npnts > kMaxCount) throw InputError(at + fmt::format("{} points", npnts));
+      fits(npnts, at + "its point count");
       CGNS_ENUMT(GridLocation_t) loc = CGNS_ENUMV(Vertex);
       check(cg_boco_gridlocation_read(f.fn, 1, Z, BC, &loc), path, at + "grid location");
       std::vector<cgsize_t> pts(static_cast<std::size_t>(npnts));

@@ -113,13 +113,17 @@ void check(int rc, const std::string& path, const std::string& what) {
   if (rc < 0) throw InputError(fmt::format("{}: cannot read {} (Exodus error {})", path, what, rc));
 }
 
-// On a classic netCDF file (not HDF5-based netCDF-4, which may be compressed) a declared count
-// whose data cannot fit in the file is refused before anything is allocated.
+// A declared count whose data cannot fit in the file is refused before anything is allocated:
+// on a classic netCDF file at the entries' size, on a netCDF-4 (HDF5, maybe compressed) file at
+// one byte per entry.
 void check_count(const std::string& path, std::int64_t count, std::int64_t bytes_each, std::uintmax_t file_size,
                  bool classic, const std::string& what) {
   if (count < 0 || count > kMaxCount)
     throw InputError(fmt::format("{}: {} declares {} entries (out of range)", path, what, count));
-  if (classic && static_cast<std::uintmax_t>(count) * static_cast<std::uintmax_t>(bytes_each) > file_size)
+  // netCDF-4 (HDF5) may compress: there a declared entry must still take at least one byte.
+  const std::uintmax_t need =
+      static_cast<std::uintmax_t>(count) * static_cast<std::uintmax_t>(classic ? bytes_each : 1);
+  if (need > file_size)
     throw InputError(
         fmt::format("{}: {} declares {} entries, more than the file's {} bytes can hold (file truncated?)", path,
                     what, count, file_size));
