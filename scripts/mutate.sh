@@ -191,7 +191,7 @@ in_csv() {  # $1 item, $2 comma list
 
 run_tests() {  # $1 regex, $2 log; returns 0 pass, 1 fail, 124 timeout
   timeout -k 10 "$timeout_s" nice ctest --test-dir "$build" -R "$1" -j "$jobs" --stop-on-failure \
-    --timeout "$timeout_s" --output-on-failure >"$2" 2>&1
+    --timeout "$timeout_s" --output-on-failure >"$2" 2>&1 </dev/null
   local rc=$?
   [ $rc -eq 0 ] && return 0
   [ $rc -eq 124 ] || [ $rc -eq 137 ] && return 124
@@ -209,7 +209,7 @@ killed=0 survived=0 stillborn=0 other=0
 total=$(grep -c . <<<"$records")
 n=0
 echo "mutate.sh: $total mutants in $list; build $build; tests limited to ${timeout_s}s each mutant, builds to ${build_timeout}s"
-while IFS=$'\x1f' read -r id file tests slowf lstate why; do
+while IFS=$'\x1f' read -r -u 3 id file tests slowf lstate why; do
   n=$((n + 1))
   if [ -n "$only" ] && ! in_csv "$id" "$only"; then continue; fi
   if in_csv "$id" "$skip"; then continue; fi
@@ -228,7 +228,7 @@ while IFS=$'\x1f' read -r id file tests slowf lstate why; do
   fi
   printf '[%d/%d] %-30s %s (%s tests) ... ' "$n" "$total" "$id" "$file" "$ntests"
   if [ "$baseline" = 1 ]; then
-    timeout "$build_timeout" nice ninja -C "$build" -j "$jobs" $tg >"$log.build" 2>&1
+    timeout "$build_timeout" nice ninja -C "$build" -j "$jobs" $tg >"$log.build" 2>&1 </dev/null
     if ! run_tests "$tests" "$log.baseline"; then
       echo "baseline-fails ($(first_failed "$log.baseline"))"
       rows+=("$id"$'\t'"baseline-fails"$'\t'"$(( $(date +%s) - t0 ))"$'\t'"$(first_failed "$log.baseline")"); other=$((other + 1)); continue
@@ -241,7 +241,7 @@ while IFS=$'\x1f' read -r id file tests slowf lstate why; do
   fi
   for x in $tg; do touched_targets+=("$x"); done
   status="" detail=""
-  if ! timeout -k 10 "$build_timeout" nice ninja -C "$build" -j "$jobs" $tg >"$log.build" 2>&1; then
+  if ! timeout -k 10 "$build_timeout" nice ninja -C "$build" -j "$jobs" $tg >"$log.build" 2>&1 </dev/null; then
     status=stillborn detail="build failed or took over ${build_timeout}s (see $log.build)"
     stillborn=$((stillborn + 1))
   else
@@ -256,7 +256,7 @@ while IFS=$'\x1f' read -r id file tests slowf lstate why; do
   secs=$(( $(date +%s) - t0 ))
   echo "$status (${secs}s) $detail"
   rows+=("$id"$'\t'"$status"$'\t'"$secs"$'\t'"$detail")
-done <<<"$records"
+done 3<<<"$records"
 
 wall=$(( $(date +%s) - start_all ))
 echo
