@@ -176,8 +176,37 @@ bool StripBuilder::fan_at(index_t v) {
     // closest node).
     const auto hub = hub_.find(v);
     const index_t c = hub != hub_.end() ? groups_[hub->second].apex : graph_.closest_node(ctx_.target.points[v]);
-    for (index_t t : distinct)
-      if (t != c) one(t, c);
+    // Orientation: a fan from `from` to `to` traverses (v, from) away from v and (v, to)
+    // towards v; a strip triangle whose kept cell enters v (runs a -> v) traverses (v, apex)
+    // towards v, one that leaves v away from it. An edge (v, apex) used by two triangles only is
+    // manifold, and there the two must go opposite ways (the rule of issue 17); with more
+    // triangles on it either way is right. So a fan starts at an apex whose strip triangles
+    // enter v rather than leave it (as at a manifold node: the entering edge's apex first), and
+    // where that does not decide (as many of each), it goes the way that balances the
+    // traversals of (v, c) counted so far.
+    auto strips = [&](index_t apex, bool entering) {
+      std::size_t n = 0;
+      for (std::size_t i : list) n += apex_of(i) == apex && (edges_[i].b == v) == entering;
+      return n;
+    };
+    std::size_t c_to_v = strips(c, true), v_to_c = strips(c, false);
+    std::vector<std::pair<index_t, bool>> fans;  // (apex t, the fan runs from t to c)
+    for (int pass = 0; pass < 2; ++pass)
+      for (index_t t : distinct) {
+        if (t == c) continue;
+        const std::size_t t_in = strips(t, true), t_out = strips(t, false);
+        if ((pass == 0) != (t_in != t_out)) continue;
+        const bool from_t = pass == 0 ? t_in > t_out : c_to_v <= v_to_c;
+        ++(from_t ? c_to_v : v_to_c);
+        fans.push_back({t, from_t});
+      }
+    std::sort(fans.begin(), fans.end());  // made in apex order, as before
+    for (const auto& [t, from_t] : fans) {
+      if (from_t)
+        one(t, c);
+      else
+        one(c, t);
+    }
   }
   return ok;
 }
