@@ -100,7 +100,8 @@ std::string property_of_reference(const std::string& oracle, const std::string& 
   if (oracle == "overlap") return "outside";
   if (kind == "tool_cell_missing") return "tool-kept";
   if (kind == "node_inside_tool" || kind == "overlaps_tool") return "outside";
-  if (kind == "open_surface_edge" || kind == "loose_line_end") return "conforming";
+  if (kind == "open_surface_edge" || kind == "loose_line_end" || kind == "surface_orientation_inconsistent")
+    return "conforming";
   if (kind == "volume_mismatch") return "volume";
   if (kind == "unexpected_boundary_face" || kind == "missing_boundary_face" || kind.rfind("gap_", 0) == 0)
     return "conforming";

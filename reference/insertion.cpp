@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <fmt/format.h>
+#include <iterator>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -192,6 +193,117 @@ void check_surface_edges(const MeshArrays& out, const MeshArrays& target, const 
   v.measures["surface_open_edges_on_target_boundary"] = static_cast<double>(on_target);
   v.measures["surface_open_edges_on_tool"] = static_cast<double>(on_tool);
   v.measures["surface_open_edges_bridging"] = static_cast<double>(bridging);
+}
+
+/// The orientation rule (issue 17; README "Orientation of an insertion's output"): two 2D
+/// cells sharing a manifold edge (used by exactly two 2D cells) traverse it in opposite
+/// directions; an edge of three or more 2D cells (paper Fig. 7's crossing line) is exempt.
+/// Judged where the target's own 2D cells keep the rule (else a note), and between two cells
+/// of one sheet: the target's sheets are its 2D cells connected across its manifold edges; an
+/// output cell is on the sheets that all its target nodes are on (a node of a non-manifold
+/// line is on several), a tool cell on the tool's, and the edge is judged where both cells are
+/// on the same one sheet. Cells on several sheets (a fan at a node of a crossing line) or on
+/// different ones (fillers of two half-planes that meet on a tool edge) join sheets that the
+/// target does not orient alike, so no orientation of them is right on both sides (edges
+/// compared by coordinates, bit for bit). The strip and fans at every other node are judged.
+struct DirectedUse {
+  index_t cell;
+  bool forward;  // the cell runs from the edge's smaller to its larger end
+};
+template <class Key, class KeyOf>
+std::map<Key, std::vector<DirectedUse>> directed_edges(const MeshArrays& m, KeyOf&& key_of) {
+  std::map<Key, std::vector<DirectedUse>> use;
+  for (std::size_t c = 0; c < m.num_cells(); ++c) {
+    const RefCell rc = ref_cell(m.cell_types[c]);
+    if (rc.dim != 2) continue;
+    const auto n = m.cell(c);
+    for (const auto& e : rc.edges) {
+      const index_t a = n[e[0]], b = n[e[1]];
+      if (a == b) continue;
+      const auto [k, forward] = key_of(a, b);
+      use[k].push_back({static_cast<index_t>(c), forward});
+    }
+  }
+  return use;
+}
+
+void check_orientation(const MeshArrays& out, const MeshArrays& target, Verdict& v) {
+  const auto in_target = directed_edges<Edge>(target, [&](index_t a, index_t b) {
+    return std::pair{edge_key(target, a, b), target.points[a] < target.points[b]};
+  });
+  if (in_target.empty()) return;
+  std::size_t target_bad = 0;
+  std::vector<index_t> sheet(target.num_cells());  // union-find over the target's 2D cells
+  for (std::size_t c = 0; c < sheet.size(); ++c) sheet[c] = static_cast<index_t>(c);
+  auto root = [&](index_t c) {
+    while (sheet[c] != c) c = sheet[c] = sheet[sheet[c]];
+    return c;
+  };
+  for (const auto& [e, uses] : in_target) {
+    if (uses.size() != 2) continue;
+    target_bad += uses[0].forward == uses[1].forward;
+    sheet[root(uses[0].cell)] = root(uses[1].cell);
+  }
+  if (target_bad > 0) {
+    v.notes.push_back(fmt::format("the target's 2D cells break the orientation rule on {} manifold edge(s): the "
+                                  "output's orientation is not judged",
+                                  target_bad));
+    return;
+  }
+  std::map<P, std::set<index_t>> node_sheets;
+  for (std::size_t c = 0; c < target.num_cells(); ++c)
+    if (ref_cell(target.cell_types[c]).dim == 2)
+      for (index_t n : target.cell(c)) node_sheets[target.points[n]].insert(root(static_cast<index_t>(c)));
+  const auto oit = out.cell_data.find(origin::cell_data_name);
+  const std::vector<std::int64_t>* org = oit == out.cell_data.end() ? nullptr : &oit->second;
+  constexpr index_t tool_sheet = invalid_index;
+  auto sheets_of = [&](index_t c) {
+    std::set<index_t> s;
+    if (org && (*org)[c] == origin::tool) return std::set<index_t>{tool_sheet};
+    bool first = true;
+    for (index_t n : out.cell(c)) {
+      const auto it = node_sheets.find(out.points[n]);
+      if (it == node_sheets.end()) continue;  // a tool node, or a moved one
+      if (first) {
+        s.insert(it->second.begin(), it->second.end());
+      } else {
+        std::set<index_t> both;
+        std::set_intersection(s.begin(), s.end(), it->second.begin(), it->second.end(),
+                              std::inserter(both, both.begin()));
+        s = std::move(both);
+      }
+      first = false;
+    }
+    return s;
+  };
+  std::size_t manifold = 0, bad = 0, across = 0;
+  for (const auto& [e, uses] : directed_edges<std::pair<index_t, index_t>>(out, [](index_t a, index_t b) {
+         return std::pair{std::pair<index_t, index_t>{std::min(a, b), std::max(a, b)}, a < b};
+       })) {
+    if (uses.size() != 2) continue;
+    ++manifold;
+    if (uses[0].forward != uses[1].forward) continue;
+    const std::set<index_t> s0 = sheets_of(uses[0].cell), s1 = sheets_of(uses[1].cell);
+    if (s0.size() != 1 || s0 != s1) {
+      ++across;
+      continue;
+    }
+    ++bad;
+    Offender o;
+    o.kind = "surface_orientation_inconsistent";
+    o.cells = {uses[0].cell, uses[1].cell};
+    o.face = {e.first, e.second};
+    o.nodes = {e.first, e.second};
+    o.points = {out.points[e.first], out.points[e.second]};
+    o.detail = fmt::format("{} {} and {} {} share edge {}-{} and traverse it in the same direction (two 2D cells on "
+                           "a manifold edge must traverse it in opposite directions; the target's cells do)",
+                           name(out.cell_types[uses[0].cell]), uses[0].cell, name(out.cell_types[uses[1].cell]),
+                           uses[1].cell, e.first, e.second);
+    v.add(std::move(o));
+  }
+  v.measures["surface_orientation_manifold_edges"] = static_cast<double>(manifold);
+  v.measures["surface_orientation_inconsistent_edges"] = static_cast<double>(bad);
+  v.measures["surface_orientation_inconsistent_edges_exempt"] = static_cast<double>(across);
 }
 
 /// Guarantee 3, line form: every loose end of the output's line cells (a node used by one line
@@ -493,6 +605,7 @@ Verdict check_insertion(const MeshArrays& out, const MeshArrays& target, const M
   } else if (target.dimension() == 1) {
     check_line_ends(out, target, tool, v);
   }
+  check_orientation(out, target, v);
   check_gap(out, v);
   return v;
 }

@@ -21,7 +21,10 @@ namespace nhmd::ref {
 /// cell joining a node of T's boundary edges to a tool node, as where the tool crosses T's
 /// boundary; without "origin" data any cell's edge may be such a bridge), loose_line_end
 /// (line targets: a node used by one line cell of O that is neither a loose end of T's lines
-/// nor a tool node), unexpected_boundary_face
+/// nor a tool node), surface_orientation_inconsistent (two 2D cells of O that share a manifold
+/// edge, one used by exactly two 2D cells, traverse it in the same direction; edges of three or
+/// more 2D cells are exempt; judged where T's own 2D cells keep that rule, else a note says the
+/// target breaks it: the orientation rule of issue 17), unexpected_boundary_face
 /// and missing_boundary_face (boundary of O's 3D cells vs boundary of T's, plus the tool's 2D
 /// cells when the tool is a surface; faces compared by coordinates), volume_mismatch (relative
 /// 1e-9), gap_boundary_open, gap_boundary_self_intersecting (TetGen -d), gap_volume_mismatch

@@ -128,6 +128,60 @@ TEST(InsertionLower, FillerBridgingTheTargetBoundaryToTheToolIsAllowed) {
   EXPECT_EQ(v.offenders.at(0).points.at(1)[0], 2);
 }
 
+// The orientation rule (issues 17 and 19): two 2D cells on a manifold edge traverse it in
+// opposite directions. The two fillers of the hole [1,2]x[0,1] continue the kept quads'
+// orientation (counter-clockwise seen from +z) and pass; the second one turned clockwise
+// traverses (2,0)-(2,1) as its kept neighbour does and (2,0)-(1,1) as the first filler does:
+// two violations, named as such, and nothing else broken.
+TEST(InsertionLower, FillerAgainstTheKeptCellsOrientationIsAViolation) {
+  Case k = surface_case([](int i, int j) { return outside_tool(i, j) && !(i == 1 && j == 0); });
+  Out o;
+  o.b.m = k.output;
+  for (std::size_t i = 0; i < o.b.m.num_points(); ++i) o.b.ids.emplace(o.b.m.points[i], static_cast<index_t>(i));
+  o.cell(CellType::triangle, {{1, 0, 2}, {2, 0, 2}, {1, 1, 2}}, origin::filler);
+  Case flipped = k;
+  Out f = o;
+  o.cell(CellType::triangle, {{2, 0, 2}, {2, 1, 2}, {1, 1, 2}}, origin::filler);
+  f.cell(CellType::triangle, {{2, 0, 2}, {1, 1, 2}, {2, 1, 2}}, origin::filler);
+  k.output = o.b.m;
+  flipped.output = f.b.m;
+  auto r = ref::check_insertion_output(k.output, k.target, k.tool);
+  EXPECT_TRUE(r.passed()) << why(r);
+  EXPECT_EQ(verdict(r, "insertion").measures.at("surface_orientation_inconsistent_edges"), 0);
+  r = ref::check_insertion_output(flipped.output, flipped.target, flipped.tool);
+  for (const char* oracle : {"validity", "conformity", "overlap"}) EXPECT_TRUE(verdict(r, oracle).passed()) << why(r);
+  const auto& v = verdict(r, "insertion");
+  EXPECT_EQ(count(v, "surface_orientation_inconsistent"), 2u) << why(r);
+  EXPECT_EQ(v.violations, 2u) << why(r);
+  EXPECT_EQ(v.measures.at("surface_orientation_inconsistent_edges"), 2);
+  std::set<std::pair<double, double>> ends;  // x of the two ends of each offending edge
+  for (const auto& off : v.offenders) ends.insert(std::minmax(off.points.at(0)[0], off.points.at(1)[0]));
+  EXPECT_EQ(ends, (std::set<std::pair<double, double>>{{2, 2}, {1, 2}}));
+}
+
+// A target that breaks the rule itself (one quad turned clockwise): the output keeps that quad
+// as it is, so its edges are the target's business. The oracle notes it and does not judge.
+TEST(InsertionLower, TargetThatBreaksTheOrientationRuleIsNotedNotJudged) {
+  Case k = surface_case(outside_tool);
+  auto flip = [](MeshArrays& m, std::size_t c) {
+    std::swap(m.connectivity[m.offsets[c] + 1], m.connectivity[m.offsets[c] + 3]);
+  };
+  flip(k.target, 0);
+  const auto& origin_of = k.output.cell_data.at(origin::cell_data_name);
+  for (std::size_t c = 0; c < k.output.num_cells(); ++c)
+    if (origin_of[c] == origin::target_kept) {  // the first kept quad is the target's quad 0
+      flip(k.output, c);
+      break;
+    }
+  const auto r = ref::check_insertion_output(k.output, k.target, k.tool);
+  const auto& v = verdict(r, "insertion");
+  EXPECT_EQ(count(v, "surface_orientation_inconsistent"), 0u) << why(r);
+  bool noted = false;
+  for (const auto& n : v.notes) noted = noted || n.find("orientation") != std::string::npos;
+  EXPECT_TRUE(noted) << why(r);
+  EXPECT_TRUE(r.passed()) << why(r);
+}
+
 TEST(InsertionLower, FillerTrianglesThroughAToolHexOverlapIt) {
   // Two triangles on tool nodes (1,1,1), (2,2,1), (2,2,2), in the diagonal plane of the tool
   // hex [1,2]^3 (through its interior), sharing all their edges: no open edge, no node inside.

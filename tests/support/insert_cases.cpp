@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <fmt/format.h>
+#include <functional>
 #include <map>
 #include <numbers>
 #include <set>
@@ -308,6 +309,69 @@ std::vector<Violation> insertion_violations(const MeshArrays& target, const Mesh
     bad.push_back({"conforming", fmt::format("loose line end {} {} is neither an end of the target nor a tool node", v,
                                              pstr(out.points[v]))});
   }
+
+  // 4. Orientation (issue 19; the rule of issue 17): where the target's 2D cells are
+  // consistently oriented, two 2D cells of O sharing an edge that exactly two 2D cells use
+  // traverse it in opposite directions (the fillers continue the kept cells' orientation); an
+  // edge of three or more 2D cells (a non-manifold line, paper Fig. 7) is exempt. Judged where
+  // both cells are on the same one sheet of the target (its 2D cells connected across its
+  // manifold edges; a cell is on the sheets all its target nodes are on, a tool cell on the
+  // tool's): the half-planes around a crossing line are not oriented alike in pairs, so a fan
+  // at a node of that line, or two fillers of different half-planes, have no right orientation.
+  auto directed = [](const MeshArrays& m) {
+    std::map<std::pair<index_t, index_t>, std::vector<std::pair<index_t, bool>>> use;  // edge -> (cell, a < b)
+    for (index_t c = 0; c < m.num_cells(); ++c) {
+      if (dimension(m.cell_types[c]) != 2) continue;
+      const auto n = m.cell(c);
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        const index_t a = n[i], b = n[(i + 1) % n.size()];
+        if (a != b) use[std::minmax(a, b)].push_back({c, a < b});
+      }
+    }
+    return use;
+  };
+  std::size_t target_flipped = 0;
+  std::vector<index_t> parent(target.num_cells());
+  for (index_t c = 0; c < parent.size(); ++c) parent[c] = c;
+  std::function<index_t(index_t)> find = [&](index_t c) { return parent[c] == c ? c : parent[c] = find(parent[c]); };
+  for (const auto& [e, u] : directed(target))
+    if (u.size() == 2) {
+      target_flipped += u[0].second == u[1].second;
+      parent[find(u[0].first)] = find(u[1].first);
+    }
+  std::map<P, std::set<index_t>> on_sheets;  // target node (by coordinates) -> its sheets
+  for (index_t c = 0; c < target.num_cells(); ++c)
+    if (dimension(target.cell_types[c]) == 2)
+      for (index_t v : target.cell(c)) on_sheets[target.points[v]].insert(find(c));
+  auto sheets = [&](index_t c) {
+    if (origin[c] == 2) return std::set<index_t>{invalid_index};  // the tool's
+    std::set<index_t> s;
+    bool any = false;
+    for (index_t v : out.cell(c)) {
+      const auto it = on_sheets.find(out.points[v]);
+      if (it == on_sheets.end()) continue;
+      if (!any) {
+        s.insert(it->second.begin(), it->second.end());
+      } else {
+        std::set<index_t> keep;
+        for (index_t x : s)
+          if (it->second.count(x)) keep.insert(x);
+        s = keep;
+      }
+      any = true;
+    }
+    return s;
+  };
+  if (target_flipped == 0)
+    for (const auto& [e, u] : directed(out)) {
+      if (u.size() != 2 || u[0].second != u[1].second) continue;
+      const auto s0 = sheets(u[0].first), s1 = sheets(u[1].first);
+      if (s0.size() != 1 || s0 != s1) continue;
+      bad.push_back({"conforming", fmt::format("cells {} and {} (origin {} and {}) traverse edge {} {} - {} {} in the "
+                                               "same direction: inconsistent orientation",
+                                               u[0].first, u[1].first, origin[u[0].first], origin[u[1].first], e.first,
+                                               pstr(out.points[e.first]), e.second, pstr(out.points[e.second]))});
+    }
   return bad;
 }
 

@@ -24,7 +24,9 @@ MeshArrays uv_sphere(const std::array<double, 3>& c, double r, int stacks, int s
 MeshArrays hex_tool(const std::array<double, 3>& lo, const std::array<double, 3>& hi,
                     const std::array<int, 3>& cells);
 
-/// Checks guarantees 1-3 of the architecture guide (plus no degenerate filler triangle) on
+/// Checks guarantees 1-3 of the architecture guide (plus no degenerate filler triangle, and the
+/// orientation rule: where the target's 2D cells are consistently oriented, two 2D cells of the
+/// output on an edge that only they use traverse it in opposite directions) on
 /// output `out` of inserting `tool` into `target`, with nothing of src/insert: the tool's
 /// surface and the inside test are the tests' own (own_inside.hpp), the faces and the quad
 /// split the oracles' tables (reference/cell_tables.hpp). Returns one line per violation. The
