@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <map>
 
+#include "generators/shells.hpp"
+#include "generators/surfaces.hpp"
 #include "insert/insert.hpp"
 #include "support/insert_cases.hpp"
 #include "io/mesh_io.hpp"
@@ -115,6 +117,30 @@ TEST(InsertSurface, ToolSmallerThanACellRemovesThatCell) {
   EXPECT_EQ(r.report.target_nodes_inside, 0u);
   EXPECT_EQ(r.report.removed_touching, 1u);
   EXPECT_EQ(r.report.terminal_edges, 4u);
+  const auto bad = check_insertion(target, tool, r.mesh);
+  EXPECT_TRUE(bad.empty()) << joined(bad);
+}
+
+// Target nodes exactly on the tool's faces (issue 19): the plane z = 0.5 with 16 x 16 quads
+// through the hex box [0.25, 0.75]^3, whose side faces x, y = 0.25, 0.75 hold a ring of target
+// nodes. 100 quads meet the box's footprint, 64 of them have a node strictly inside, and the
+// other 36 (the ring) only touch the tool, by their nodes and edges on its faces: they are
+// removed at once as touching. The report's counts are the only witness: keeping them by
+// mistake gives the same output, since the room rounds remove those 36 later (room 36, one
+// round, touching 0).
+TEST(InsertSurface, NodesExactlyOnToolFacesAreRemovedAsTouchingNotForRoom) {
+  const MeshArrays target = plane_grid(16, 0, 1, 0.5);
+  const MeshArrays tool = hex_tool({0.25, 0.25, 0.25}, {0.75, 0.75, 0.75}, {4, 4, 3});
+  const auto r = insert_mesh(target, tool, {});
+  ASSERT_TRUE(r.report.ok()) << joined(r.report.failures);
+  ASSERT_EQ(quads_touching(16, {0.25, 0.25}, {0.75, 0.75}, 0), 100u);
+  EXPECT_EQ(r.report.removed[4], 100u);
+  EXPECT_EQ(r.report.target_nodes_inside, 49u);    // x, y in {5..11} / 16: 7 x 7 nodes
+  EXPECT_EQ(r.report.target_nodes_boundary, 32u);  // the ring on the side faces: 4 x 8
+  EXPECT_EQ(r.report.removed_node_inside, 64u);
+  EXPECT_EQ(r.report.removed_touching, 36u);
+  EXPECT_EQ(r.report.removed_room, 0u);
+  EXPECT_EQ(r.report.room_rounds, 0u);
   const auto bad = check_insertion(target, tool, r.mesh);
   EXPECT_TRUE(bad.empty()) << joined(bad);
 }
@@ -314,6 +340,28 @@ TEST(InsertSurface, CrossingPlanesFailingFanGetsRoom) {
   EXPECT_TRUE(bad.empty()) << joined(bad);
   const auto oracles = reference_check(target, tool, r.mesh);
   EXPECT_TRUE(oracles.empty()) << joined(oracles);
+}
+
+// Pinned with one room round (issue 19): two crossing quad planes (24^3 box, gen::quad_cross)
+// and a triangle torus around the crossing line (gen::tri_torus, nhmd generate's defaults).
+// The right code makes room once, around the 12 cells where the connection is stuck,
+// and succeeds. A filler guard that misses earlier fillers (recent ones, or all) accepts
+// fillers that cross each other; the final self-check then blames their nodes, the room grows
+// beyond what one round gives, and with --room-rounds 1 the insertion fails (it succeeded
+// with 2 rounds and 26 cells of room when the guard skipped its recent fillers).
+TEST(InsertSurface, QuadCrossWithTorusInOneRoomRound) {
+  gen::BoxSpec box;
+  box.cells = {24, 24, 24};
+  const MeshArrays target = gen::quad_cross(box);
+  const MeshArrays tool = gen::tri_torus({0.5, 0.5, 0.5}, 0.3, 0.09, 24, 12);
+  InsertOptions one;
+  one.room_rounds = 1;
+  const auto r = insert_mesh(target, tool, one);
+  ASSERT_TRUE(r.report.ok()) << joined(r.report.failures);
+  EXPECT_EQ(r.report.room_rounds, 1u);
+  EXPECT_EQ(r.report.removed_room, 12u);
+  const auto bad = check_insertion(target, tool, r.mesh);
+  EXPECT_TRUE(bad.empty()) << joined(bad);
 }
 
 // --paper-only runs the paper's recipe alone: no apex other than the closest, no split group,

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "generators/box.hpp"
+#include "geometry/cell_validity.hpp"
 #include "mesh_cases.hpp"
 #include "reference/check.hpp"
 #include "reference/conformity.hpp"
@@ -41,6 +42,32 @@ TEST(Oracles, InvertedHexIsInvalidOnly) {
   EXPECT_EQ(count(o.validity, "negative_corner"), 8u);
   EXPECT_TRUE(o.conformity.passed()) << why(o.conformity);
   EXPECT_TRUE(o.overlap.passed()) << why(o.overlap);
+}
+
+// Flat cells (issue 19): a tet with its four nodes in one plane and a pyramid with its apex in
+// its base plane have zero corner Jacobians. They are invalid, each corner named
+// `degenerate_corner` (not `negative_corner`), by the whole-cell rule and the corner rule alike;
+// src's own check agrees.
+TEST(Oracles, FlatTetAndPyramidWithItsApexInItsBaseAreDegenerate) {
+  Builder tet;
+  tet.cell(CellType::tetrahedron, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, 0}});
+  Builder pyramid;
+  pyramid.cell(CellType::pyramid, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 0}});
+  for (const MeshArrays* m : {&tet.m, &pyramid.m})
+    for (const ref::ValidityRule rule : {ref::ValidityRule::whole_cell, ref::ValidityRule::corners}) {
+      const Verdict v = ref::check_validity(*m, rule);
+      EXPECT_FALSE(v.passed()) << name(m->cell_types[0]) << "\n" << why(v);
+      EXPECT_GE(count(v, "degenerate_corner"), 1u) << name(m->cell_types[0]) << "\n" << why(v);
+      EXPECT_EQ(count(v, "negative_corner"), 0u) << why(v);
+      EXPECT_EQ(v.violations, count(v, "degenerate_corner")) << why(v);
+      std::vector<geo::Vec3> p(m->points.begin(), m->points.end());
+      EXPECT_EQ(geo::whole_cell_validity(m->cell_types[0], p), geo::CellValidity::invalid);
+      EXPECT_EQ(geo::corner_validity(m->cell_types[0], p), geo::CellValidity::invalid);
+    }
+  // A pyramid whose apex is only just above the base is valid: the rule is the sign, exactly.
+  Builder low;
+  low.cell(CellType::pyramid, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 0x1p-40}});
+  EXPECT_TRUE(ref::check_validity(low.m).passed()) << why(ref::check_validity(low.m));
 }
 
 TEST(Oracles, SingleFoldedCornerIsInvalidOnly) {

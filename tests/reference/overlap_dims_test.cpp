@@ -69,6 +69,16 @@ TEST(OverlapDims, QuadInTheDiagonalPlaneOfAHex) {
   expect_overlap_only(b.m, "cell_crosses_volume", 1);
 }
 
+// The same plane away from the cone's open segments (centroid, node): the quad at x = y,
+// z in [0.05, 0.2], x = y in [0.3, 0.7] meets only the open triangles (centroid, u, v) between
+// two cone tets, which an oracle without them misses (issue 19).
+TEST(OverlapDims, QuadInTheDiagonalPlaneOfAHexAwayFromTheConesSegments) {
+  Builder b;
+  b.hex({0, 0, 0}, {1, 1, 1});
+  b.cell(CellType::quadrilateral, {{0.3, 0.3, 0.05}, {0.7, 0.7, 0.05}, {0.7, 0.7, 0.2}, {0.3, 0.3, 0.2}});
+  expect_overlap_only(b.m, "cell_crosses_volume", 1);
+}
+
 TEST(OverlapDims, LineThroughATet) {
   Builder b;
   b.cell(CellType::tetrahedron, {t0, t1, t2, t3});
