@@ -1,5 +1,6 @@
 # nhmd::reference: independent oracles. CGAL, TetGen and OpenMesh are used here and only here.
-# The oracles read plain arrays (MeshArrays) and never call src/insert or the src/mesh queries.
+# The oracles read plain arrays (MeshArrays) and never call src/insert or the src/mesh queries; the
+# file ids beside the arrays (mesh/file_ids.hpp) are plain data they print in messages, nothing more.
 find_package(CGAL REQUIRED)
 find_library(TETGEN_LIB tet REQUIRED)
 file(GLOB NHMD_REF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

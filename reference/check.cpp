@@ -17,6 +17,30 @@ void timed(CheckReport& r, F&& f) {
   r.verdicts.push_back(f());
   r.seconds[r.verdicts.back().oracle] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+
+// The file's numbers of each offender's cells and nodes, from the checked mesh's file ids
+// (plain data: the oracles decide nothing by them).
+void name_offenders(CheckReport& r, const MeshArrays& m) {
+  r.numbering = m.numbering_line();
+  r.id_format = m.file_ids.format;
+  for (Verdict& v : r.verdicts)
+    for (Offender& o : v.offenders) {
+      if (o.cell_names.size() == o.cells.size() && !o.cells.empty()) continue;  // named already
+      o.cell_ids.clear();
+      o.cell_names.clear();
+      o.node_ids.clear();
+      o.face_ids.clear();
+      for (index_t c : o.cells) {
+        if (c >= m.num_cells()) continue;
+        o.cell_ids.push_back(m.cell_file_id(c));
+        o.cell_names.push_back(m.cell_name(c));
+      }
+      for (index_t n : o.nodes)
+        if (n < m.num_points()) o.node_ids.push_back(m.node_file_id(n));
+      for (index_t n : o.face)
+        if (n < m.num_points()) o.face_ids.push_back(m.node_file_id(n));
+    }
+}
 }  // namespace
 
 CheckReport check_mesh(const MeshArrays& m, ValidityRule rule) {
@@ -25,6 +49,7 @@ CheckReport check_mesh(const MeshArrays& m, ValidityRule rule) {
   timed(r, [&] { return check_validity(m, rule); });
   timed(r, [&] { return check_conformity(m); });
   timed(r, [&] { return check_overlap(m); });
+  name_offenders(r, m);
   return r;
 }
 
@@ -34,11 +59,13 @@ CheckReport check_insertion_output(const MeshArrays& out, const MeshArrays& targ
   validate_arrays(tool, "tool");
   CheckReport r = check_mesh(out, rule);
   timed(r, [&] { return check_insertion(out, target, tool); });
+  name_offenders(r, out);
   return r;
 }
 
 std::string summary_text(const CheckReport& r) {
   std::string s;
+  if (!r.passed() && !r.numbering.empty()) s += r.numbering + "\n";
   for (const Verdict& v : r.verdicts) {
     s += fmt::format("{:<11} {}  {} violation(s)", v.oracle + ":", v.passed() ? "PASS" : "FAIL", v.violations);
     for (const auto& [k, n] : v.counts) s += fmt::format(", {} {}", k, n);
@@ -72,9 +99,11 @@ nlohmann::json to_json(const CheckReport& r) {
     o["offenders"] = nlohmann::json::array();
     for (const Offender& f : v.offenders)
       o["offenders"].push_back({{"kind", f.kind}, {"cells", f.cells}, {"nodes", f.nodes}, {"face", f.face},
-                                {"points", f.points}, {"detail", f.detail}});
+                                {"points", f.points}, {"detail", f.detail}, {"cell_ids", f.cell_ids},
+                                {"cell_names", f.cell_names}, {"node_ids", f.node_ids}, {"face_ids", f.face_ids}});
     j["oracles"].push_back(o);
   }
+  j["ids"] = {{"format", r.id_format}, {"numbering", r.numbering}};
   return j;
 }
 

@@ -18,6 +18,8 @@ inline constexpr int check_schema_version = 1;
 struct CheckReport {
   std::vector<Verdict> verdicts;   // validity, conformity, overlap[, insertion]
   std::map<std::string, double> seconds;  // time per oracle
+  std::string numbering;  // which numbering the names and *_ids use (MeshArrays::numbering_line)
+  std::string id_format;  // the checked file's format ("Gmsh MSH", "VTK", ...; empty: not read from a file)
   [[nodiscard]] bool passed() const {
     for (const Verdict& v : verdicts)
       if (!v.passed()) return false;
@@ -36,7 +38,10 @@ struct CheckReport {
 [[nodiscard]] std::string summary_text(const CheckReport& r);
 /// {"schema": "nhmd-check", "schema_version": 1, "passed", "oracles": [{"oracle", "passed",
 ///  "violations", "counts", "measures", "notes", "seconds", "offenders": [{"kind", "cells",
-///  "nodes", "face", "points", "detail"}]}]}; offenders are the first ones of each oracle.
+///  "nodes", "face", "points", "detail", "cell_ids", "cell_names", "node_ids", "face_ids"}]}],
+///  "ids": {"format", "numbering"}}; offenders are the first ones of each oracle. cells, nodes
+///  and face are 0-based positions; the *_ids are the file's numbers of the same entities (Gmsh
+///  tags, MEDIT's 1-based indices, VTK's ids; the positions for a mesh not read from a file).
 [[nodiscard]] nlohmann::json to_json(const CheckReport& r);
 /// The offenders as a mesh for ParaView: the offending cells (copied), faces (as 2D cells or
 /// lines) and nodes (as zero-length lines), with cell data "oracle" (index in r.verdicts),

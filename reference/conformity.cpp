@@ -59,7 +59,7 @@ void check_faces(const MeshArrays& m, const FaceGroups& g, Verdict& v) {
     const auto n0 = face_nodes(m, f0);
     if (e - b > 2) {
       Offender o = with_nodes(m, "face_shared_by_more_than_two", cells, face_vec(n0),
-                              fmt::format("face {} is shared by {} cells", fmt::join(face_vec(n0), " "), e - b));
+                              fmt::format("face (nodes {}) is shared by {} cells", m.node_list(face_vec(n0)), e - b));
       o.face = face_vec(n0);
       v.add(std::move(o));
       continue;
@@ -67,8 +67,9 @@ void check_faces(const MeshArrays& m, const FaceGroups& g, Verdict& v) {
     const auto n1 = face_nodes(m, g.faces[b + 1]);
     if (!opposite_orientation(n0, n1, f0.size)) {
       Offender o = with_nodes(m, "face_same_orientation", cells, face_vec(n0),
-                              fmt::format("cells {} and {} share face {} with the same orientation", cells[0],
-                                          cells[1], fmt::join(face_vec(n0), " ")));
+                              fmt::format("{} and {} share face (nodes {}) with the same orientation",
+                                          m.typed_cell_name(cells[0]), m.typed_cell_name(cells[1]),
+                                          m.node_list(face_vec(n0))));
       o.face = face_vec(n0);
       v.add(std::move(o));
     }
@@ -92,8 +93,8 @@ void check_faces(const MeshArrays& m, const FaceGroups& g, Verdict& v) {
     }
     if (cells.size() > 1) {
       Offender o = with_nodes(m, "quad_met_by_triangles", cells, face_vec(qn),
-                              fmt::format("quad face {} of cell {} is met by {} triangle face(s)",
-                                          fmt::join(face_vec(qn), " "), q.cell, cells.size() - 1));
+                              fmt::format("quad face (nodes {}) of {} is met by {} triangle face(s)",
+                                          m.node_list(face_vec(qn)), m.typed_cell_name(q.cell), cells.size() - 1));
       o.face = face_vec(qn);
       v.add(std::move(o));
     }
@@ -150,7 +151,8 @@ void check_coincident(const MeshArrays& m, const std::vector<index_t>& used, Ver
   for (std::size_t i = 1; i < s.size(); ++i)
     if (m.points[s[i]] == m.points[s[i - 1]])
       v.add(with_nodes(m, "coincident_nodes", {}, {s[i - 1], s[i]},
-                       fmt::format("nodes {} and {} have the same coordinates but different ids", s[i - 1], s[i])));
+                       fmt::format("{} and {} have the same coordinates but different ids", m.node_name(s[i - 1]),
+                                   m.node_name(s[i]))));
 }
 
 /// Uniform grid over the used nodes (about one node per cell) to find the nodes in a box.
@@ -267,10 +269,11 @@ void check_hanging(const MeshArrays& m, const FaceGroups& g, const std::vector<i
     o.points = {m.points[p]};
     if (w & face_bit) {
       o.face = face_vec(faces[w & ~face_bit]);
-      o.detail = fmt::format("node {} lies on face {} without being one of its nodes", p, fmt::join(o.face, " "));
+      o.detail = fmt::format("{} lies on face (nodes {}) without being one of its nodes", m.node_name(p), m.node_list(o.face));
     } else {
       o.face = {edges[w][0], edges[w][1]};
-      o.detail = fmt::format("node {} lies inside edge {}-{} without being one of its nodes", p, edges[w][0], edges[w][1]);
+      o.detail = fmt::format("{} lies inside edge (nodes {}) without being one of its nodes", m.node_name(p),
+                             m.node_list(o.face));
     }
     for (index_t n : o.face) o.points.push_back(m.points[n]);
     v.add(std::move(o));

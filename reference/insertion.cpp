@@ -106,8 +106,8 @@ void check_tool_kept(const MeshArrays& out, const MeshArrays& tool, Verdict& v,
     Offender o;
     o.kind = "tool_cell_missing";
     for (index_t n : tool.cell(c)) o.points.push_back(tool.points[n]);
-    o.detail = fmt::format("tool {} {} has no output cell with the same node coordinates in the same order{}",
-                           name(tool.cell_types[c]), c, all ? "" : " (a node's coordinates are not in the output)");
+    o.detail = fmt::format("tool {} has no output cell with the same node coordinates in the same order{}",
+                           tool.typed_cell_name(c), all ? "" : " (a node's coordinates are not in the output)");
     v.add(std::move(o));
   }
 }
@@ -183,9 +183,9 @@ void check_surface_edges(const MeshArrays& out, const MeshArrays& target, const 
     o.face = {e.first, e.second};
     o.nodes = {e.first, e.second};
     o.points = {out.points[e.first], out.points[e.second]};
-    o.detail = fmt::format("edge {}-{} of {} {} is used by no other 2D cell and is neither a boundary edge of "
+    o.detail = fmt::format("edge (nodes {}) of {} is used by no other 2D cell and is neither a boundary edge of "
                            "the target nor an edge of the tool nor joins the target's boundary to the tool",
-                           e.first, e.second, name(out.cell_types[u.second]), u.second);
+                           out.node_list({e.first, e.second}), out.typed_cell_name(u.second));
     v.add(std::move(o));
   }
   v.measures["surface_open_edges"] = static_cast<double>(open);
@@ -232,7 +232,8 @@ void check_line_ends(const MeshArrays& out, const MeshArrays& target, const Mesh
     o.cells = {d.second};
     o.nodes = {n};
     o.points = {out.points[n]};
-    o.detail = fmt::format("node {} ends line {} but is neither an end of a target line nor a tool node", n, d.second);
+    o.detail = fmt::format("{} ends {} but is neither an end of a target line nor a tool node", out.node_name(n),
+                           out.typed_cell_name(d.second));
     v.add(std::move(o));
   }
   v.measures["line_loose_ends"] = static_cast<double>(loose);
@@ -294,13 +295,13 @@ void check_tool_overlap(const MeshArrays& out, const std::vector<char>& is_tool,
     for (index_t n : out.cell(o)) off.points.push_back(out.points[n]);
     if (t < out.num_cells()) {
       off.cells.push_back(static_cast<index_t>(t));
-      off.detail = fmt::format("output {} {} (not a tool cell) overlaps tool {} {}", name(out.cell_types[o]), o,
-                               name(out.cell_types[t]), t);
+      off.detail = fmt::format("output {} (not a tool cell) overlaps the tool's {}", out.typed_cell_name(o),
+                               out.typed_cell_name(t));
     } else {
       const Sliver& q = tool_surface.slivers[t - out.num_cells()];
-      off.detail = fmt::format("output {} {} (not a tool cell) reaches between the two triangulations of the warped "
+      off.detail = fmt::format("output {} (not a tool cell) reaches between the two triangulations of the warped "
                                "tool quad ({}, {}, {})-({}, {}, {})-({}, {}, {})-({}, {}, {}) (the warped-quad rule)",
-                               name(out.cell_types[o]), o, q.p[0][0], q.p[0][1], q.p[0][2], q.p[1][0], q.p[1][1],
+                               out.typed_cell_name(o), q.p[0][0], q.p[0][1], q.p[0][2], q.p[1][0], q.p[1][1],
                                q.p[1][2], q.p[2][0], q.p[2][1], q.p[2][2], q.p[3][0], q.p[3][1], q.p[3][2]);
     }
     v.add(std::move(off));
@@ -360,7 +361,8 @@ void check_gap(const MeshArrays& out, Verdict& v) {
     if (n != 0) {
       ++open;
       v.add(face_offender("gap_boundary_open", {out.points[e.first], out.points[e.second]},
-                          fmt::format("edge {}-{} of the filled gap's boundary is not closed", e.first, e.second)));
+                          fmt::format("edge (nodes {}) of the filled gap's boundary is not closed",
+                                      out.node_list({e.first, e.second}))));
     }
   const double filler_volume = volume_of_3d_cells(gap);
   v.measures["filler_volume"] = filler_volume;
@@ -454,7 +456,7 @@ Verdict check_insertion(const MeshArrays& out, const MeshArrays& target, const M
     o.kind = "node_inside_tool";
     o.nodes = {static_cast<index_t>(i)};
     o.points = {out.points[i]};
-    o.detail = fmt::format("output node {} is not a tool node and lies strictly inside the tool", i);
+    o.detail = fmt::format("output {} is not a tool node and lies strictly inside the tool", out.node_name(i));
     v.add(std::move(o));
   }
 

@@ -520,8 +520,7 @@ void report(const MeshArrays& m, Verdict& v, const std::vector<Pair>& bad, const
     o.kind = kind;
     o.cells = {static_cast<index_t>(a), static_cast<index_t>(b)};
     o.points = {centroid(m, a), centroid(m, b)};
-    o.detail = fmt::format("{} {} {} and {} {} {}", what, name(m.cell_types[a]), a, name(m.cell_types[b]), b,
-                           "intersect");
+    o.detail = fmt::format("{} {} and {} intersect", what, m.typed_cell_name(a), m.typed_cell_name(b));
     v.add(std::move(o));
   }
 }

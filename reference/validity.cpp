@@ -87,7 +87,7 @@ Verdict check_validity(const MeshArrays& m, ValidityRule rule) {
             o.nodes.push_back(nodes[ct[k]]);
             o.points.push_back(P(ct[k]));
           }
-          o.detail = fmt::format("{} {}: corner tet at local node {} is {}", name(t), c, ct[0],
+          o.detail = fmt::format("{}: corner tet at local node {} is {}", m.typed_cell_name(c), ct[0],
                                  s == 0 ? "flat" : "inverted");
           v.add(std::move(o));
         }
@@ -110,14 +110,14 @@ Verdict check_validity(const MeshArrays& m, ValidityRule rule) {
           }
           if (corners_positive && w == WholeCell::invalid) {
             v.add(cell_offender("negative_jacobian", c, nodes, m,
-                                fmt::format("{} {}: corners positive, but the Jacobian is negative inside "
+                                fmt::format("{}: corners positive, but the Jacobian is negative inside "
                                             "(min/max {:.4g})",
-                                            name(t), c, ratio)));
+                                            m.typed_cell_name(c), ratio)));
           } else if (w == WholeCell::undecided) {
             if (undecided++ < 5)
-              v.notes.push_back(fmt::format("warning: {} {}: whole-cell validity undecided at depth {} (the "
+              v.notes.push_back(fmt::format("warning: {}: whole-cell validity undecided at depth {} (the "
                                             "Jacobian comes within rounding of 0 inside; min/max {:.3g})",
-                                            name(t), c, whole_cell_max_depth, ratio));
+                                            m.typed_cell_name(c), whole_cell_max_depth, ratio));
           }
         }
         min_ratio[static_cast<int>(t)] = std::min(min_ratio[static_cast<int>(t)], ratio);
@@ -134,7 +134,7 @@ Verdict check_validity(const MeshArrays& m, ValidityRule rule) {
       }
       if (degenerate) {
         v.add(cell_offender("degenerate_cell", c, nodes, m,
-                            fmt::format("{} {} has collinear or coincident corners", name(t), c)));
+                            fmt::format("{} has collinear or coincident corners", m.typed_cell_name(c))));
       }
     }
   }

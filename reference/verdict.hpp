@@ -17,7 +17,12 @@ struct Offender {
   std::vector<index_t> nodes;                // node ids
   std::vector<index_t> face;                 // nodes of an offending face, if any
   std::vector<std::array<double, 3>> points; // coordinates: of the nodes, or witness points
-  std::string detail;
+  std::string detail;                        // names cells and nodes by the file's numbers (mesh/file_ids.hpp)
+  // The file's numbers of cells, nodes and face (the positions where the mesh was not read
+  // from a file), and the cells' names as the text prints them ("element 502 (position 1)");
+  // filled by check.cpp from the checked mesh's file ids: plain data, no check.
+  std::vector<std::int64_t> cell_ids, node_ids, face_ids;
+  std::vector<std::string> cell_names;
 };
 
 struct Verdict {

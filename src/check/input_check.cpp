@@ -38,13 +38,13 @@ void InputCheck::add(InputProblem p) {
   if (problems.size() < kMaxStored) problems.push_back(std::move(p));
 }
 
-std::string describe(const InputCheck& c, std::size_t max_lines) {
+std::string describe(const InputCheck& c, const MeshArrays& m, std::size_t max_lines) {
   std::string out;
   for (std::size_t i = 0; i < c.problems.size() && i < max_lines; ++i) {
     const InputProblem& p = c.problems[i];
     std::string cells;
-    for (index_t id : p.cells) cells += fmt::format("{}{}", cells.empty() ? "" : ", ", id);
-    out += fmt::format("  {}: cell{} {}: {}\n", to_string(p.kind), p.cells.size() == 1 ? "" : "s", cells, p.detail);
+    for (index_t id : p.cells) cells += fmt::format("{}{}", cells.empty() ? "" : ", ", m.cell_name(id));
+    out += fmt::format("  {}: {}{}{}\n", to_string(p.kind), cells, cells.empty() ? "" : ": ", p.detail);
   }
   const std::size_t shown = std::min(max_lines, c.problems.size());
   if (c.total > shown) out += fmt::format("  ... and {} more\n", c.total - shown);
@@ -135,15 +135,15 @@ InputCheck check_tool(const MeshArrays& tool, const std::string& source, unsigne
   for (std::size_t i = 0; i < defects.open_edges.size(); ++i) {
     const insert::EdgeUse& e = defects.open_edges[i];
     out.add({ProblemKind::surface_open, i < kNamed ? cells_of_edge(e.a, e.b) : std::vector<index_t>{},
-             fmt::format("the tool's surface is not closed: edge of nodes {}-{} is used by {} triangle(s)", e.a, e.b,
-                         e.uses)});
+             fmt::format("the tool's surface is not closed: the edge of nodes {} is used by {} triangle(s)",
+                         tool.node_list({e.a, e.b}), e.uses)});
   }
   for (std::size_t i = 0; i < defects.misoriented_edges.size(); ++i) {
     const insert::EdgeUse& e = defects.misoriented_edges[i];
     out.add({ProblemKind::surface_misoriented, i < kNamed ? cells_of_edge(e.a, e.b) : std::vector<index_t>{},
-             fmt::format("the tool's surface is not consistently oriented: edge of nodes {}-{} is used {} times "
-                         "{}->{} and {} times {}->{}",
-                         e.a, e.b, e.forward, e.a, e.b, e.uses - e.forward, e.b, e.a)});
+             fmt::format("the tool's surface is not consistently oriented: the edge of nodes {} is used {} times "
+                         "from the first to the second and {} times back",
+                         tool.node_list({e.a, e.b}), e.forward, e.uses - e.forward)});
   }
   if (!defects.ok()) return out;  // the tests below need a closed surface
 
@@ -163,9 +163,9 @@ InputCheck check_tool(const MeshArrays& tool, const std::string& source, unsigne
     const auto& ta = surface.triangles[a];
     const auto& tb = surface.triangles[b];
     out.add({ProblemKind::surface_self_intersection, ca == cb ? std::vector<index_t>{ca} : std::vector<index_t>{ca, cb},
-             fmt::format("the tool's surface intersects itself: triangles (nodes {} {} {}) and ({} {} {}) meet beyond "
+             fmt::format("the tool's surface intersects itself: triangles (nodes {}) and (nodes {}) meet beyond "
                          "their shared nodes (cells crossing, overlapping, or a hanging node)",
-                         ta[0], ta[1], ta[2], tb[0], tb[1], tb[2])});
+                         tool.node_list(ta), tool.node_list(tb))});
   }
   if (crossings.empty()) check_tool_coverage(tool, surface, out);
   return out;
@@ -177,14 +177,13 @@ void require_valid_inputs(const MeshArrays& target, const MeshArrays& tool, cons
   const InputCheck g = check_target(target, target_name, threads);
   if (t.ok() && g.ok()) return;
   std::string msg;
-  auto part = [&](const InputCheck& c, std::string_view role) {
+  auto part = [&](const InputCheck& c, const MeshArrays& m, std::string_view role) {
     if (c.ok()) return;
-    msg += fmt::format("{}{}: the {} is not a valid input: {} problem{} (cells are 0-based positions in the file's "
-                       "cell order)\n{}",
-                       msg.empty() ? "" : "\n", c.source, role, c.total, c.total == 1 ? "" : "s", describe(c));
+    msg += fmt::format("{}{}: the {} is not a valid input: {} problem{}\n  {}\n{}", msg.empty() ? "" : "\n", c.source,
+                       role, c.total, c.total == 1 ? "" : "s", m.numbering_line(), describe(c, m));
   };
-  part(t, "tool");
-  part(g, "target");
+  part(t, tool, "tool");
+  part(g, target, "target");
   msg += "(nhmd insert checks both inputs before it works; --trust-inputs skips the check)";
   throw InputError(msg);
 }

@@ -9,8 +9,11 @@
 //          (insert/tool_surface.hpp, reused) and does not intersect itself (self_overlap.hpp);
 //          a volume tool covers each point near its boundary once (tool_coverage.hpp)
 //   target its 2D cells and lines do not overlap each other (self_overlap.hpp)
-// Cells are named by their 0-based position in the file's cell order (the readers keep no
-// file ids yet, issue 17); the message says so.
+// Problems hold cells and nodes by their 0-based position in the input's order; the messages
+// name them by the file's own numbers where the input was read from a file (Gmsh element and
+// node tags, MEDIT's 1-based indices, VTK's 0-based ids: MeshArrays::file_ids), with the
+// position beside where they differ ("element 502 (position 1)", "node 1003 (position 2)"),
+// and by position ("cell at position 1") for a mesh made in memory; a line says which.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -57,8 +60,9 @@ struct InputCheck {
   static constexpr std::size_t kMaxStored = 1000;
 };
 
-/// One line per stored problem, at most `max_lines`, then "... and N more".
-[[nodiscard]] std::string describe(const InputCheck& c, std::size_t max_lines = 10);
+/// One line per stored problem, at most `max_lines`, then "... and N more"; cells named by
+/// `m`'s file ids (m: the mesh that was checked).
+[[nodiscard]] std::string describe(const InputCheck& c, const MeshArrays& m, std::size_t max_lines = 10);
 
 /// The checks of one input in its role (the header's list). `threads` (0: the hardware's)
 /// only splits the overlap tests: the result does not depend on it.

@@ -99,8 +99,7 @@ void check_volume_conformity(const MeshArrays& m, InputCheck& out) {
     std::size_t j = i + 1;
     while (j < faces.size() && faces[j].key == faces[i].key) ++j;
     const FaceUse& a = faces[i];
-    const std::string nodes = a.size == 3 ? fmt::format("{} {} {}", a.nodes[0], a.nodes[1], a.nodes[2])
-                                          : fmt::format("{} {} {} {}", a.nodes[0], a.nodes[1], a.nodes[2], a.nodes[3]);
+    const std::string nodes = m.node_list(std::span<const index_t>(a.nodes.data(), a.size));
     if (j - i > 2) {
       InputProblem p{ProblemKind::face_shared_by_more_than_two, {}, fmt::format("face (nodes {}) is a face of {} cells", nodes, j - i)};
       for (std::size_t k = i; k < j; ++k) p.cells.push_back(faces[k].cell);
@@ -126,8 +125,8 @@ void check_volume_conformity(const MeshArrays& m, InputCheck& out) {
         const auto it = is_triangle_face(t);
         if (it == faces.end()) continue;
         out.add({ProblemKind::quad_met_by_triangles, {a.cell, it->cell},
-                 fmt::format("quad face (nodes {}) of the first cell is met by a triangle face (nodes {} {} {}) of the second",
-                             nodes, t[0], t[1], t[2])});
+                 fmt::format("quad face (nodes {}) of the first cell is met by a triangle face (nodes {}) of the second",
+                             nodes, m.node_list(std::span<const index_t>(t.data(), 3)))});
         break;
       }
     }

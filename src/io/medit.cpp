@@ -6,8 +6,9 @@
 // truncated). Keywords are matched without regard to case; a '#' starts a comment that runs to
 // the end of the line. Element indices are 1-based with a reference after each element, kept as
 // cell data "medit:ref". Cells come in section order (types grouped as the file has them), in
-// MEDIT's node order, which is the internal one (medit_common.hpp). Other keywords
-// (Corners, Ridges, RequiredVertices, Normals, ...) are skipped with their items.
+// MEDIT's node order, which is the internal one (medit_common.hpp). Other keywords (Corners,
+// Ridges, RequiredVertices, Normals, ...) are skipped with their items. The file's numbering is
+// kept (MeshArrays::file_ids): vertices 1-based, elements 1-based within their keyword section.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -73,6 +74,7 @@ class MeditReader {
   std::vector<std::int64_t> refs_;
   std::uint64_t max_index_ = 0;       // largest vertex index used by an element...
   std::uint64_t max_index_line_ = 0;  // ...and the line where it first appears
+  std::array<std::int64_t, num_cell_types> section_count_{};  // elements read per keyword so far
 };
 
 // A count followed by items of `tokens_per_item` tokens; each token takes at least 2 bytes.
@@ -106,6 +108,14 @@ void MeditReader::read_elements(CellType type, std::string_view kw) {
   const int nn = num_nodes(type);
   const std::uint64_t n = count(static_cast<std::uint64_t>(nn) + 1, "elements");
   std::array<index_t, 8> nodes{};
+  // The file numbers elements 1, 2, ... within each keyword (a second section of one keyword
+  // goes on counting): one run of the cells' file ids per section.
+  std::string keyword(kw);
+  for (const auto& k : medit::element_keywords)
+    if (k.type == type) keyword = k.keyword;
+  auto& done = section_count_[static_cast<int>(type)];
+  mesh_.file_ids.cells.runs.push_back({mesh_.num_cells(), done + 1, keyword});
+  done += static_cast<std::int64_t>(n);
   for (std::uint64_t e = 0; e < n; ++e) {
     for (int j = 0; j < nn; ++j) {
       const std::int64_t v = tc_.integer();
@@ -168,6 +178,12 @@ MeshArrays MeditReader::read() {
                                  mesh_.points.size()));
   if (version_ == 0) tc_.fail("no MeshVersionFormatted keyword");
   mesh_.cell_data["medit:ref"] = std::move(refs_);
+  mesh_.file_ids.format = "MEDIT";
+  mesh_.file_ids.cells_are = "MEDIT's 1-based index within each keyword section (Tetrahedra 3: the third tetrahedron)";
+  mesh_.file_ids.nodes_are = "MEDIT's 1-based vertex indices";
+  mesh_.file_ids.nodes = Numbering::offset("vertex", 1, mesh_.points.size());
+  if (mesh_.file_ids.cells.runs.empty()) mesh_.file_ids.cells.runs.push_back({0, 1, "element"});
+  mesh_.file_ids.cells.count = mesh_.num_cells();
   return std::move(mesh_);
 }
 

@@ -2,7 +2,9 @@
 //   .vtk (legacy 4.2 written; 4.2 and 5.1 read), .vtu, .msh (2.2 and 4.1; 4.1 written),
 //   .mesh (MEDIT; versions 1-4 read, 2 written), .off .obj .stl .ply (surfaces; see read_surface below).
 // Readers return cells in file order with the internal node order (mesh/cell_type.hpp) and
-// keep physical/elementary tags and MEDIT references as cell data. Bad input throws
+// keep physical/elementary tags and MEDIT references as cell data, and the file's own node and
+// cell numbering as MeshArrays::file_ids (mesh/file_ids.hpp; README "How messages name cells
+// and nodes"): MSH tags, MEDIT's 1-based per-section indices, VTK ids. Bad input throws
 // InputError naming the file and the line or byte offset. Writers write atomically.
 #pragma once
 #include <string>

@@ -1,6 +1,8 @@
 // Gmsh MSH reader: versions 2.x (2.0-2.2) and 4.1, ASCII and binary (either byte order, size_t
 // of 4 or 8 bytes in 4.1). What is kept and what is not:
 // - $Nodes: node tags may be sparse and in any order; they become dense indices in file order.
+//   The tags are kept as the mesh's file ids (MeshArrays::file_ids, mesh/file_ids.hpp), and so
+//   are the element tags of the kept cells: messages name nodes and elements by them.
 //   Parametric coordinates (4.1) are read and dropped.
 // - $Elements: the seven linear types (Gmsh ids 1-7) become cells in file order; point elements
 //   (type 15) are dropped (their node stays, possibly isolated); any other type (higher order,
@@ -183,6 +185,7 @@ void MshReader::read_format() {
 
 void MshReader::finish_nodes(const std::vector<std::uint64_t>& tags) {
   if (auto dup = tags_.build(tags)) fail(fmt::format("node tag {} is defined twice in $Nodes", *dup));
+  mesh_.file_ids.nodes = Numbering::from_ids("node", std::vector<std::int64_t>(tags.begin(), tags.end()));
   have_nodes_ = true;
 }
 
@@ -627,6 +630,10 @@ MeshArrays MshReader::read() {
       physical_[c] = it == entity_physical_.end() ? 0 : it->second;
     }
   }
+  mesh_.file_ids.format = "Gmsh MSH";
+  mesh_.file_ids.cells_are = "Gmsh element tags";
+  mesh_.file_ids.nodes_are = "Gmsh node tags";
+  mesh_.file_ids.cells = Numbering::from_ids("element", std::vector<std::int64_t>(element_tags_.begin(), element_tags_.end()));
   mesh_.cell_data["gmsh:geometrical"] = std::move(geometrical_);
   mesh_.cell_data["gmsh:physical"] = std::move(physical_);
   return std::move(mesh_);

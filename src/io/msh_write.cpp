@@ -1,5 +1,9 @@
 // Gmsh MSH writer: 4.1 (default) or 2.2, ASCII or binary (native byte order, 8-byte size_t).
-// Node tags are 1..N in point order, element tags 1..M in cell order. Coordinates are written
+// Node tags are 1..N in point order, element tags 1..M in cell order, except for a mesh read
+// from an MSH file and unchanged in size since: it keeps the file's node and element tags
+// (MeshArrays::file_ids; where they are positive and distinct, and fit 32 bits in 2.2), so that
+// `nhmd convert a.msh b.msh` and messages about b.msh name the same tags as a.msh. The file ids
+// of other formats are their positions, so they give 1..N and 1..M. Coordinates are written
 // bit-exactly: shortest round-trip decimals in ASCII, raw doubles in binary.
 // Tags: the physical tag of a cell comes from cell data "gmsh:physical" (else "medit:ref", else
 // none) and its elementary entity from "gmsh:geometrical". In 4.1 a physical tag belongs to an
@@ -35,6 +39,45 @@ struct Tagging {
   std::vector<int> physical;  // per cell: physical tag, 0 = none
   std::array<std::map<int, int>, 4> entities;  // per dimension: entity tag -> physical tag (0 = none)
 };
+
+// The tags written for nodes and cells (see the header).
+struct FileTags {
+  std::vector<std::uint64_t> node, cell;  // empty: 1..N
+  [[nodiscard]] std::uint64_t node_tag(std::size_t i) const { return node.empty() ? i + 1 : node[i]; }
+  [[nodiscard]] std::uint64_t cell_tag(std::size_t c) const { return cell.empty() ? c + 1 : cell[c]; }
+};
+
+std::vector<std::uint64_t> kept_tags(const Numbering& n, std::size_t count, std::uint64_t max_tag) {
+  if (!n.applies(count)) return {};
+  std::vector<std::uint64_t> tags(count);
+  bool identity = true;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::int64_t id = n.id(i);
+    if (id <= 0 || static_cast<std::uint64_t>(id) > max_tag) return {};
+    tags[i] = static_cast<std::uint64_t>(id);
+    identity = identity && tags[i] == i + 1;
+  }
+  if (identity) return {};
+  std::vector<std::uint64_t> sorted = tags;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return {};
+  return tags;
+}
+
+FileTags file_tags(const MeshArrays& m, std::uint64_t max_tag) {
+  FileTags t;
+  if (m.file_ids.format != "Gmsh MSH") return t;
+  t.node = kept_tags(m.file_ids.nodes, m.num_points(), max_tag);
+  t.cell = kept_tags(m.file_ids.cells, m.num_cells(), max_tag);
+  return t;
+}
+
+std::pair<std::uint64_t, std::uint64_t> tag_range(const std::vector<std::uint64_t>& tags, std::uint64_t n) {
+  if (n == 0) return {0, 0};
+  if (tags.empty()) return {1, n};
+  const auto [lo, hi] = std::minmax_element(tags.begin(), tags.end());
+  return {*lo, *hi};
+}
 
 int checked_tag(std::int64_t v, const std::string& key, std::size_t cell) {
   if (v < INT_MIN || v > INT_MAX)
@@ -140,17 +183,17 @@ void write_physical_names(Out& o, const MeshArrays& m) {
   o.text("$EndPhysicalNames\n");
 }
 
-// One data section: `n` entries (tags 1..n), `components` values each from value(i, k).
-template <class Value>
+// One data section: `n` entries (tags from tag(i)), `components` values each from value(i, k).
+template <class Tag, class Value>
 void write_data(Out& o, const char* section, const std::string& name, std::size_t n, int components, bool binary,
-                Value value) {
+                Tag tag, Value value) {
   o.text("${}\n1\n{}\n1\n0\n3\n0\n{}\n{}\n", section, quoted(name), components, n);
   for (std::size_t i = 0; i < n; ++i) {
     if (binary) {
-      o.raw(static_cast<std::int32_t>(i + 1));
+      o.raw(static_cast<std::int32_t>(tag(i)));
       for (int k = 0; k < components; ++k) o.raw(value(i, k));
     } else {
-      o.text("{}", i + 1);
+      o.text("{}", tag(i));
       for (int k = 0; k < components; ++k) o.text(" {}", value(i, k));
       o.text("\n");
     }
@@ -159,24 +202,32 @@ void write_data(Out& o, const char* section, const std::string& name, std::size_
   o.text("$End{}\n", section);
 }
 
-void write_all_data(Out& o, const MeshArrays& m, bool binary) {
-  if (binary && (m.num_points() > static_cast<std::size_t>(INT_MAX) || m.num_cells() > static_cast<std::size_t>(INT_MAX)))
+void write_all_data(Out& o, const MeshArrays& m, bool binary, const FileTags& ft) {
+  const bool any = !m.point_data.empty() || !m.cell_fields.empty() ||
+                   std::any_of(m.cell_data.begin(), m.cell_data.end(), [](const auto& kv) {
+                     return kv.first != "gmsh:physical" && kv.first != "gmsh:geometrical";
+                   });
+  if (any && binary && (tag_range(ft.node, m.num_points()).second > static_cast<std::uint64_t>(INT_MAX) ||
+                        tag_range(ft.cell, m.num_cells()).second > static_cast<std::uint64_t>(INT_MAX)))
     throw InputError("MSH data sections store tags as 32-bit ints: mesh too large for its point or cell data");
+  const auto node_tag = [&ft](std::size_t i) { return ft.node_tag(i); };
+  const auto cell_tag = [&ft](std::size_t c) { return ft.cell_tag(c); };
   for (const auto& [name, a] : m.point_data)
-    write_data(o, "NodeData", name, m.num_points(), a.components, binary,
+    write_data(o, "NodeData", name, m.num_points(), a.components, binary, node_tag,
                [&a = a](std::size_t i, int k) { return a.values[i * static_cast<std::size_t>(a.components) + k]; });
   for (const auto& [name, a] : m.cell_fields)
-    write_data(o, "ElementData", name, m.num_cells(), a.components, binary,
+    write_data(o, "ElementData", name, m.num_cells(), a.components, binary, cell_tag,
                [&a = a](std::size_t i, int k) { return a.values[i * static_cast<std::size_t>(a.components) + k]; });
   for (const auto& [name, v] : m.cell_data) {
     if (name == "gmsh:physical" || name == "gmsh:geometrical") continue;
-    write_data(o, "ElementData", name, m.num_cells(), 1, binary,
+    write_data(o, "ElementData", name, m.num_cells(), 1, binary, cell_tag,
                [&v = v](std::size_t i, int) { return static_cast<double>(v[i]); });
   }
 }
 
 void write_v41(Out& o, const MeshArrays& m, bool binary) {
   const Tagging t = assign_tags(m);
+  const FileTags ft = file_tags(m, static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()));
   write_format(o, "4.1", binary);
   write_physical_names(o, m);
 
@@ -232,24 +283,25 @@ void write_v41(Out& o, const MeshArrays& m, bool binary) {
       break;
     }
   o.text("$Nodes\n");
-  const std::uint64_t blocks = n > 0 ? 1 : 0, lo = n > 0 ? 1 : 0;
+  const std::uint64_t blocks = n > 0 ? 1 : 0;
+  const auto [lo, hi] = tag_range(ft.node, n);
   if (binary) {
-    for (std::uint64_t v : {blocks, n, lo, n}) o.raw(v);
+    for (std::uint64_t v : {blocks, n, lo, hi}) o.raw(v);
     if (n > 0) {
       o.raw(std::int32_t{node_dim});
       o.raw(std::int32_t{node_entity});
       o.raw(std::int32_t{0});
       o.raw(n);
-      for (std::uint64_t i = 1; i <= n; ++i) o.raw(i);
+      for (std::uint64_t i = 0; i < n; ++i) o.raw(ft.node_tag(i));
       for (const auto& p : m.points)
         for (double x : p) o.raw(x);
     }
     o.text("\n");
   } else {
-    o.text("{} {} {} {}\n", blocks, n, lo, n);
+    o.text("{} {} {} {}\n", blocks, n, lo, hi);
     if (n > 0) {
       o.text("{} {} 0 {}\n", node_dim, node_entity, n);
-      for (std::uint64_t i = 1; i <= n; ++i) o.text("{}\n", i);
+      for (std::uint64_t i = 0; i < n; ++i) o.text("{}\n", ft.node_tag(i));
       for (const auto& p : m.points) o.text("{} {} {}\n", p[0], p[1], p[2]);
     }
   }
@@ -263,11 +315,11 @@ void write_v41(Out& o, const MeshArrays& m, bool binary) {
     else runs.emplace_back(c, c + 1);
   }
   o.text("$Elements\n");
-  const std::uint64_t elo = ncells > 0 ? 1 : 0;
+  const auto [elo, ehi] = tag_range(ft.cell, ncells);
   if (binary) {
-    for (std::uint64_t v : {static_cast<std::uint64_t>(runs.size()), ncells, elo, ncells}) o.raw(v);
+    for (std::uint64_t v : {static_cast<std::uint64_t>(runs.size()), ncells, elo, ehi}) o.raw(v);
   } else {
-    o.text("{} {} {} {}\n", runs.size(), ncells, elo, ncells);
+    o.text("{} {} {} {}\n", runs.size(), ncells, elo, ehi);
   }
   for (const auto& [b, e] : runs) {
     const CellType type = m.cell_types[b];
@@ -277,27 +329,28 @@ void write_v41(Out& o, const MeshArrays& m, bool binary) {
       o.raw(std::int32_t{gmsh_type_id(type)});
       o.raw(static_cast<std::uint64_t>(e - b));
       for (std::size_t c = b; c < e; ++c) {
-        o.raw(static_cast<std::uint64_t>(c + 1));
-        for (index_t v : m.cell(c)) o.raw(static_cast<std::uint64_t>(v) + 1);
+        o.raw(ft.cell_tag(c));
+        for (index_t v : m.cell(c)) o.raw(ft.node_tag(v));
       }
     } else {
       o.text("{} {} {} {}\n", dimension(type), t.entity[b], gmsh_type_id(type), e - b);
       for (std::size_t c = b; c < e; ++c) {
-        o.text("{}", c + 1);
-        for (index_t v : m.cell(c)) o.text(" {}", static_cast<std::uint64_t>(v) + 1);
+        o.text("{}", ft.cell_tag(c));
+        for (index_t v : m.cell(c)) o.text(" {}", ft.node_tag(v));
         o.text("\n");
       }
     }
   }
   if (binary) o.text("\n");
   o.text("$EndElements\n");
-  write_all_data(o, m, binary);
+  write_all_data(o, m, binary, ft);
 }
 
 void write_v22(Out& o, const MeshArrays& m, bool binary) {
   if (m.num_points() > static_cast<std::size_t>(INT_MAX) || m.num_cells() > static_cast<std::size_t>(INT_MAX))
     throw InputError("MSH 2.2 stores node and element tags as 32-bit ints: mesh too large (write 4.1)");
   const Tagging t = assign_tags(m);
+  const FileTags ft = file_tags(m, static_cast<std::uint64_t>(INT_MAX));
   // 2.2 keeps a tag pair per element: the elementary tag is "gmsh:geometrical" as it is.
   std::vector<int> elementary = t.entity;
   if (const auto* geo = find_data(m, "gmsh:geometrical"))
@@ -308,10 +361,10 @@ void write_v22(Out& o, const MeshArrays& m, bool binary) {
   for (std::size_t i = 0; i < m.num_points(); ++i) {
     const auto& p = m.points[i];
     if (binary) {
-      o.raw(static_cast<std::int32_t>(i + 1));
+      o.raw(static_cast<std::int32_t>(ft.node_tag(i)));
       for (double x : p) o.raw(x);
     } else {
-      o.text("{} {} {} {}\n", i + 1, p[0], p[1], p[2]);
+      o.text("{} {} {} {}\n", ft.node_tag(i), p[0], p[1], p[2]);
     }
   }
   if (binary) o.text("\n");
@@ -327,13 +380,13 @@ void write_v22(Out& o, const MeshArrays& m, bool binary) {
     }
     for (std::size_t c = b; c < e; ++c) {
       if (binary) {
-        o.raw(static_cast<std::int32_t>(c + 1));
+        o.raw(static_cast<std::int32_t>(ft.cell_tag(c)));
         o.raw(std::int32_t{t.physical[c]});
         o.raw(std::int32_t{elementary[c]});
-        for (index_t v : m.cell(c)) o.raw(static_cast<std::int32_t>(v + 1));
+        for (index_t v : m.cell(c)) o.raw(static_cast<std::int32_t>(ft.node_tag(v)));
       } else {
-        o.text("{} {} 2 {} {}", c + 1, gmsh_type_id(type), t.physical[c], elementary[c]);
-        for (index_t v : m.cell(c)) o.text(" {}", static_cast<std::uint64_t>(v) + 1);
+        o.text("{} {} 2 {} {}", ft.cell_tag(c), gmsh_type_id(type), t.physical[c], elementary[c]);
+        for (index_t v : m.cell(c)) o.text(" {}", ft.node_tag(v));
         o.text("\n");
       }
     }
@@ -341,7 +394,7 @@ void write_v22(Out& o, const MeshArrays& m, bool binary) {
   }
   if (binary) o.text("\n");
   o.text("$EndElements\n");
-  write_all_data(o, m, binary);
+  write_all_data(o, m, binary, ft);
 }
 
 }  // namespace

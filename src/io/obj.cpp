@@ -40,7 +40,10 @@ MeshArrays parse_obj(std::string_view data, const std::string& file) {
       in.fail(fmt::format("unsupported OBJ statement '{}'", key));
     }
   }
-  return b.finish();
+  MeshArrays m = b.finish("statement at line", true);
+  set_surface_ids(m, "OBJ", "the text line of their f or l statement (OBJ does not number faces)", "vertex", 1,
+                  "OBJ's 1-based vertex numbers");
+  return m;
 }
 
 void format_obj(std::ostream& out, const MeshArrays& m) {

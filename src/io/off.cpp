@@ -52,7 +52,9 @@ MeshArrays parse_off(std::string_view data, const std::string& file) {
     }
     b.polygon(poly, in.line());
   }
-  return b.finish();
+  MeshArrays m = b.finish("face", false);
+  set_surface_ids(m, "OFF", "OFF's 0-based face numbers", "vertex", 0, "OFF's 0-based vertex numbers");
+  return m;
 }
 
 void format_off(std::ostream& out, const MeshArrays& m) {

@@ -183,7 +183,9 @@ MeshArrays parse_ply(std::string_view data, const std::string& file) {
       if (is_face) b.polygon(poly, 0);
     }
   }
-  return b.finish();
+  MeshArrays m = b.finish("face", false);
+  set_surface_ids(m, "PLY", "PLY's 0-based face numbers", "vertex", 0, "PLY's 0-based vertex numbers");
+  return m;
 }
 
 void format_ply(std::ostream& out, const MeshArrays& m, bool binary) {

@@ -26,6 +26,14 @@ struct VertexMerger {
   }
 };
 
+// Facets are numbered 0-based in file order; STL has no vertex numbers (nodes are positions).
+static void set_stl_ids(MeshArrays& m) {
+  m.file_ids.cells = Numbering::offset("facet", 0, m.num_cells());
+  set_surface_ids(m, "STL", "STL's 0-based facet numbers", "", 0,
+                  "0-based positions (STL has no vertex numbers; equal coordinates are one node, in order of first "
+                  "appearance)");
+}
+
 MeshArrays parse_stl_binary(std::string_view data, const std::string& file) {
   ByteCursor in(data, file, 80);
   const auto n = in.read<std::uint32_t>();
@@ -48,6 +56,7 @@ MeshArrays parse_stl_binary(std::string_view data, const std::string& file) {
     }
     m.add_cell(CellType::triangle, tri);
   }
+  set_stl_ids(m);
   return m;
 }
 
@@ -83,6 +92,7 @@ MeshArrays parse_stl_ascii(std::string_view data, const std::string& file) {
     }
   }
   if (!any_solid) throw InputError(file + ": empty STL file");
+  set_stl_ids(m);
   return m;
 }
 

@@ -12,8 +12,10 @@ void SurfaceBuilder::polygon(std::vector<index_t> nodes, std::uint64_t line) {
   items.push_back({std::move(nodes), line, faces++});
 }
 
-MeshArrays SurfaceBuilder::finish() {
+MeshArrays SurfaceBuilder::finish(const char* word, bool by_line) {
   std::vector<std::array<index_t, 3>> tris;
+  std::vector<std::int64_t> ids;
+  ids.reserve(items.size());
   for (const Item& it : items) {
     auto where = [&] { return it.line ? at_line(file, it.line) : fmt::format("{}: face {}: ", file, it.number); };
     for (index_t v : it.nodes)
@@ -34,8 +36,18 @@ MeshArrays SurfaceBuilder::finish() {
                                        where(), it.nodes.size()));
         for (const auto& t : tris) mesh.add_cell(CellType::triangle, t);
     }
+    ids.resize(mesh.num_cells(), by_line ? static_cast<std::int64_t>(it.line) : static_cast<std::int64_t>(it.number));
   }
+  mesh.file_ids.cells = Numbering::from_ids(word, std::move(ids));
   return std::move(mesh);
+}
+
+void set_surface_ids(MeshArrays& m, const char* format, const char* cells_are, const char* vertex_word,
+                     std::int64_t first_vertex, const char* nodes_are) {
+  m.file_ids.format = format;
+  m.file_ids.cells_are = cells_are;
+  m.file_ids.nodes_are = nodes_are;
+  if (*vertex_word != 0) m.file_ids.nodes = Numbering::offset(vertex_word, first_vertex, m.points.size());
 }
 
 void require_surface(const MeshArrays& m, const std::string& path, bool lines_ok) {

@@ -39,8 +39,10 @@ struct SurfaceBuilder {
 
   /// The cells in file order (lines, triangles, quads; larger polygons triangulated). Throws
   /// InputError naming the file and line or face for an index out of range or a polygon that
-  /// cannot be triangulated.
-  MeshArrays finish();
+  /// cannot be triangulated. The cells' file ids (MeshArrays::file_ids.cells) are the 0-based
+  /// face numbers (the triangles of a polygon share its number), or with `by_line` the text
+  /// line of each statement (OBJ, whose faces and lines have no numbers); `word` names them.
+  MeshArrays finish(const char* word, bool by_line);
 };
 
 // Lines of a text file with comments ('#' to end of line) removed, split into tokens.
@@ -93,6 +95,11 @@ class LineReader {
   bool strip_comments_ = true;
   std::vector<std::string_view> tokens_;
 };
+
+/// Sets the format and node numbering of a surface's file ids (cells: SurfaceBuilder::finish).
+/// `first_vertex` 0 or 1; `vertex_word` empty: the format has no vertex numbers (STL).
+void set_surface_ids(MeshArrays& m, const char* format, const char* cells_are, const char* vertex_word,
+                     std::int64_t first_vertex, const char* nodes_are);
 
 /// Refuses (UsageError) 3D cells, and lines unless `lines_ok` (OBJ).
 void require_surface(const MeshArrays& m, const std::string& path, bool lines_ok);

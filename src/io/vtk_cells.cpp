@@ -131,4 +131,16 @@ std::string vtk_decode_name(std::string_view t) {
   return s;
 }
 
+void set_vtk_file_ids(MeshArrays& m, const std::vector<bool>& kept, const std::string& format) {
+  std::vector<std::int64_t> ids;
+  ids.reserve(m.num_cells());
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    if (kept[i]) ids.push_back(static_cast<std::int64_t>(i));
+  m.file_ids.format = format;
+  m.file_ids.cells_are = format == "VTU" ? "VTU's 0-based cell ids (over all Pieces)" : "VTK's 0-based cell ids";
+  m.file_ids.nodes_are = format == "VTU" ? "VTU's 0-based point ids (over all Pieces)" : "VTK's 0-based point ids";
+  m.file_ids.cells = Numbering::from_ids("cell", std::move(ids));
+  m.file_ids.nodes = Numbering::offset("point", 0, m.points.size());
+}
+
 }  // namespace nhmd::io

@@ -8,6 +8,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "mesh/mesh_arrays.hpp"
 
@@ -30,6 +31,11 @@ void check_vtk_cell_type(std::int64_t id, const std::string& where);
 /// nothing) for a VTK_VERTEX. Throws InputError prefixed by `where` for an unsupported type or
 /// a wrong node count. Node indices are not checked here.
 bool append_vtk_cell(MeshArrays& m, std::int64_t vtk_type, std::span<const index_t> vtk_nodes, const std::string& where);
+
+/// The file ids of a VTK or VTU mesh (MeshArrays::file_ids): 0-based point ids, 0-based cell
+/// ids of the file (they skip the dropped VTK_VERTEX cells: kept[i] says whether file cell i
+/// became a cell of `m`). `format`: "VTK" or "VTU".
+void set_vtk_file_ids(MeshArrays& m, const std::vector<bool>& kept, const std::string& format);
 
 /// Nodes of cell `c` in VTK order; returns the node count.
 int vtk_cell_nodes(const MeshArrays& m, std::size_t c, std::array<index_t, 8>& out);

@@ -432,6 +432,7 @@ MeshArrays LegacyReader::assemble() {
                          fmt::format("cell {}: node index {} out of range (the file has {} points)", c, v, m.points.size()));
     kept[c] = append_vtk_cell(m, cell_types_[c], nodes, at_line(name_, cells_line_) + fmt::format("cell {}: ", c));
   }
+  set_vtk_file_ids(m, kept, "VTK");
   for (auto& [key, values] : cell_data_) {
     if (values.size() != ncells)
       throw InputError(fmt::format("{}: cell data '{}' has {} values for {} cells", name_, key, values.size(), ncells));

@@ -425,6 +425,7 @@ MeshArrays VtuReader::run() {
     else
       std::erase_if(names_in_every_piece, [&](const std::string& k) { return !names.count(k); });
   }
+  set_vtk_file_ids(m, kept, "VTU");
   // Arrays missing from some Piece cannot be given to every cell: they are dropped.
   for (const std::string& k : names_in_every_piece) {
     const auto& v = all_data[k];

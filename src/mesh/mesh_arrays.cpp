@@ -17,6 +17,12 @@ void MeshArrays::add_cell(CellType type, std::span<const index_t> nodes) {
   offsets.push_back(static_cast<index_t>(connectivity.size()));
 }
 
+std::string MeshArrays::typed_cell_name(std::size_t c) const {
+  const std::string type(name(cell_types[c]));
+  if (!file_ids.cells.applies(num_cells())) return entity_name(file_ids.cells, num_cells(), c, type.c_str());
+  return type + " " + cell_name(c);
+}
+
 int MeshArrays::dimension() const {
   int d = 0;
   for (CellType t : cell_types) d = std::max(d, nhmd::dimension(t));

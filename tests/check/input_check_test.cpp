@@ -74,8 +74,8 @@ TEST(InputCheck, ThePapersCasesPass) {
     const gen::Generated g = gen::generate(*gen::find_kind(kind), p);
     const InputCheck t = check_tool(*g.tool, "tool");
     const InputCheck s = check_target(g.mesh, "target");
-    EXPECT_TRUE(t.ok()) << kind << "\n" << describe(t);
-    EXPECT_TRUE(s.ok()) << kind << "\n" << describe(s);
+    EXPECT_TRUE(t.ok()) << kind << "\n" << describe(t, *g.tool);
+    EXPECT_TRUE(s.ok()) << kind << "\n" << describe(s, g.mesh);
   }
 }
 
@@ -85,7 +85,7 @@ TEST(InputCheck, InvertedHexIsNamed) {
   const index_t b = tool.offsets[5];
   for (int k = 0; k < 4; ++k) std::swap(tool.connectivity[b + k], tool.connectivity[b + 4 + k]);
   const InputCheck c = check_tool(tool, "tool.vtk");
-  EXPECT_TRUE(has(c, ProblemKind::invalid_cell, {5})) << describe(c);
+  EXPECT_TRUE(has(c, ProblemKind::invalid_cell, {5})) << describe(c, tool);
 }
 
 TEST(InputCheck, HexFoldedInsideWithPositiveCornersIsRefused) {
@@ -98,8 +98,8 @@ TEST(InputCheck, HexFoldedInsideWithPositiveCornersIsRefused) {
   tool.points.assign(p.begin(), p.end());
   tool.add_cell(CellType::hexahedron, {0, 1, 2, 3, 4, 5, 6, 7});
   const InputCheck c = check_tool(tool, "tool");
-  EXPECT_TRUE(has(c, ProblemKind::invalid_cell, {0})) << describe(c);
-  EXPECT_NE(describe(c).find("corners are positive"), std::string::npos) << describe(c);
+  EXPECT_TRUE(has(c, ProblemKind::invalid_cell, {0})) << describe(c, tool);
+  EXPECT_NE(describe(c, tool).find("corners are positive"), std::string::npos) << describe(c, tool);
 }
 
 TEST(InputCheck, NodeMovedThroughAFaceFoldsTheTool) {
@@ -108,20 +108,20 @@ TEST(InputCheck, NodeMovedThroughAFaceFoldsTheTool) {
   const index_t v = 1 + 4 * (1 + 4 * 1);
   tool.points[v] = {0.7, 0.7, 0.7};
   const InputCheck c = check_tool(tool, "tool");
-  EXPECT_TRUE(has(c, ProblemKind::invalid_cell)) << describe(c);
+  EXPECT_TRUE(has(c, ProblemKind::invalid_cell)) << describe(c, tool);
 }
 
 TEST(InputCheck, TwoOverlappingBlocksAreRefused) {
   const MeshArrays tool = merged(hex_block({0, 0, 0}, {1, 1, 1}, {2, 2, 2}), hex_block({0.6, 0.6, 0.6}, {1.6, 1.6, 1.6}, {2, 2, 2}));
   const InputCheck c = check_tool(tool, "tool");
-  EXPECT_TRUE(has(c, ProblemKind::surface_self_intersection)) << describe(c);
+  EXPECT_TRUE(has(c, ProblemKind::surface_self_intersection)) << describe(c, tool);
 }
 
 TEST(InputCheck, ABlockInsideAnotherIsCoveredTwice) {
   // No surface crossing: the small block's boundary lies inside the big one (winding 2).
   const MeshArrays tool = merged(hex_block({0, 0, 0}, {1, 1, 1}, {2, 2, 2}), hex_block({0.3, 0.3, 0.3}, {0.45, 0.45, 0.45}, {1, 1, 1}));
   const InputCheck c = check_tool(tool, "tool");
-  EXPECT_TRUE(has(c, ProblemKind::tool_covered_twice, {8})) << describe(c);
+  EXPECT_TRUE(has(c, ProblemKind::tool_covered_twice, {8})) << describe(c, tool);
 }
 
 TEST(InputCheck, DuplicatedCellIsRefused) {
@@ -131,7 +131,7 @@ TEST(InputCheck, DuplicatedCellIsRefused) {
   tool.add_cell(CellType::hexahedron, copy);
   const InputCheck c = check_tool(tool, "tool");
   EXPECT_TRUE(has(c, ProblemKind::face_same_orientation, {3, 8}) || has(c, ProblemKind::face_shared_by_more_than_two, {3, 8}))
-      << describe(c);
+      << describe(c, tool);
 }
 
 TEST(InputCheck, HangingNodeIsRefused) {
@@ -140,7 +140,7 @@ TEST(InputCheck, HangingNodeIsRefused) {
   MeshArrays tool = hex_block({0, 0, 0}, {1, 2, 2}, {1, 1, 1});
   tool = merged(tool, hex_block({1, 0, 0}, {2, 2, 2}, {1, 2, 2}));
   const InputCheck c = check_tool(tool, "tool");
-  EXPECT_TRUE(has(c, ProblemKind::surface_self_intersection)) << describe(c);
+  EXPECT_TRUE(has(c, ProblemKind::surface_self_intersection)) << describe(c, tool);
 }
 
 TEST(InputCheck, QuadMetByTrianglesIsRefused) {
@@ -152,7 +152,7 @@ TEST(InputCheck, QuadMetByTrianglesIsRefused) {
   tool.add_cell(CellType::tetrahedron, {1, 3, 7, 8});
   tool.add_cell(CellType::tetrahedron, {1, 7, 5, 8});
   const InputCheck c = check_tool(tool, "tool");
-  EXPECT_TRUE(has(c, ProblemKind::quad_met_by_triangles, {0})) << describe(c);
+  EXPECT_TRUE(has(c, ProblemKind::quad_met_by_triangles, {0})) << describe(c, tool);
 }
 
 TEST(InputCheck, FacesSeenFromBehindAreNotStarShaped) {
@@ -162,7 +162,7 @@ TEST(InputCheck, FacesSeenFromBehindAreNotStarShaped) {
   tool.points[6] = {0.55, 0.55, 0.6};
   const InputCheck c = check_tool(tool, "tool");
   const bool corners_ok = !has(c, ProblemKind::invalid_cell);
-  if (corners_ok) EXPECT_TRUE(has(c, ProblemKind::cell_not_star_shaped, {0})) << describe(c);
+  if (corners_ok) EXPECT_TRUE(has(c, ProblemKind::cell_not_star_shaped, {0})) << describe(c, tool);
   else EXPECT_TRUE(has(c, ProblemKind::invalid_cell, {0}));
 }
 
@@ -171,7 +171,7 @@ TEST(InputCheck, OverlappingTargetQuadsAreNamed) {
   // Node (2,2) moved over its neighbour (3,2) and beyond: quads fold over each other.
   target.points[2 + 5 * 2] = {0.9, 0.5, 0.5};
   const InputCheck c = check_target(target, "target");
-  EXPECT_TRUE(has(c, ProblemKind::cells_overlap)) << describe(c);
+  EXPECT_TRUE(has(c, ProblemKind::cells_overlap)) << describe(c, target);
   EXPECT_TRUE(check_target(quad_plane(4), "target").ok());
 }
 
@@ -184,7 +184,7 @@ TEST(InputCheck, ThreadsDoNotChangeTheResult) {
   const InputCheck three = check_target(target, "target", 3);
   ASSERT_GT(one.total, 0u);
   ASSERT_EQ(one.total, three.total);
-  EXPECT_EQ(describe(one, 1000), describe(three, 1000));
+  EXPECT_EQ(describe(one, target, 1000), describe(three, target, 1000));
 }
 
 TEST(InputCheck, DegenerateTargetCellsAreNamed) {
@@ -193,7 +193,7 @@ TEST(InputCheck, DegenerateTargetCellsAreNamed) {
   target.add_cell(CellType::line, {9, 9});
   target.add_cell(CellType::triangle, {0, 1, 2});  // collinear nodes (0,0) (0.5,0) (1,0)
   const InputCheck c = check_target(target, "target");
-  EXPECT_TRUE(has(c, ProblemKind::repeated_node, {4})) << describe(c);
+  EXPECT_TRUE(has(c, ProblemKind::repeated_node, {4})) << describe(c, target);
   target.connectivity.pop_back();
   target.connectivity.pop_back();
   target.connectivity.pop_back();
@@ -202,7 +202,7 @@ TEST(InputCheck, DegenerateTargetCellsAreNamed) {
   target.connectivity.back() = 0;  // line 9-0: not degenerate
   target.add_cell(CellType::triangle, {0, 1, 2});
   const InputCheck d = check_target(target, "target");
-  EXPECT_TRUE(has(d, ProblemKind::degenerate_cell, {5})) << describe(d);
+  EXPECT_TRUE(has(d, ProblemKind::degenerate_cell, {5})) << describe(d, target);
 }
 
 // --- the CLI ---------------------------------------------------------------------------------

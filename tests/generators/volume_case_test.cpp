@@ -146,8 +146,8 @@ TEST(VolumeCase, InputsPassTheInputCheckOfInsert) {
     const VolumeCaseSpec s = draw_volume_case(seed);
     const VolumeCase c = build_volume_case(s);
     const check::InputCheck t = check::check_target(c.target, "target"), u = check::check_tool(c.tool, "tool");
-    EXPECT_TRUE(t.ok()) << s.command() << "\n" << check::describe(t);
-    EXPECT_TRUE(u.ok()) << s.command() << "\n" << check::describe(u);
+    EXPECT_TRUE(t.ok()) << s.command() << "\n" << check::describe(t, c.target);
+    EXPECT_TRUE(u.ok()) << s.command() << "\n" << check::describe(u, c.tool);
   }
 }
 

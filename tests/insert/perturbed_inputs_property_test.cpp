@@ -142,7 +142,7 @@ RC_GTEST_PROP(PerturbedInputs, RefusedOrInsertedAndPassingOrFailedCleanly, ()) {
     for (const auto* c : {&tc, &gc})
       for (const auto& p : c->problems)
         if (!confirmed_on_its_own(c == &tc ? tool : target, p))
-          RC_FAIL(what + "\nrefused, but the oracles accept the input and nothing confirms:\n" + check::describe(*c));
+          RC_FAIL(what + "\nrefused, but the oracles accept the input and nothing confirms:\n" + check::describe(*c, c == &tc ? tool : target));
     RC_TAG("refused by a stricter rule, confirmed");
     return;
   }

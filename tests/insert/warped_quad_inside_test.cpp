@@ -51,6 +51,23 @@ TEST(WarpedQuadInside, RaisedCornerBothDiagonals) {
 
 // Every warped quad: the centre of its corners' tet (checked strictly inside, exactly) is
 // inside, its corners are on the boundary.
+// The same rule for a closed shell of quads (a surface tool): its warped top quad's tet is tool.
+TEST(WarpedQuadInside, ClosedQuadShellBothDiagonals) {
+  for (bool lower : {false, true}) {
+    const ToolSurface s = build_tool_surface(test::twisted_quad_shell(lower), "tool");
+    ASSERT_EQ(s.warped_quads.size(), 1u);
+    const InsideTest in(s);
+    const std::string tag = lower ? "shell, split 5-7: " : "shell, split 4-6: ";
+    EXPECT_EQ(in.classify({0.5, 0.5, 1.0625}), Side::inside) << tag << "between the triangulations";
+    EXPECT_EQ(in.classify({0.5, 0.5, 1.125}), Side::boundary) << tag << "on diagonal 4-6";
+    EXPECT_EQ(in.classify({0.5, 0.5, 1.0}), Side::boundary) << tag << "on diagonal 5-7";
+    EXPECT_EQ(in.classify({0.75, 0.25, 1.0625}), Side::boundary) << tag << "on triangle 4 5 6";
+    EXPECT_EQ(in.classify({0.25, 0.25, 1.0}), Side::boundary) << tag << "on triangle 5 7 4";
+    EXPECT_EQ(in.classify({0.5, 0.5, 1.2}), Side::outside) << tag << "above the sliver";
+    EXPECT_EQ(in.classify({0.5, 0.5, 0.9}), Side::inside) << tag << "below the sliver";
+  }
+}
+
 void expect_sliver_centres_inside(const MeshArrays& tool, const std::string& what) {
   const ToolSurface s = build_tool_surface(tool, what);
   ASSERT_GT(s.warped_quads.size(), 4u) << what;

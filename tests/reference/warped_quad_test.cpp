@@ -48,6 +48,22 @@ TEST(WarpedQuadRule, TwistedHexBothDiagonals) {
   }
 }
 
+// The same rule for a closed shell of quads (a surface tool), in both inside oracles.
+TEST(WarpedQuadRule, ClosedQuadShellBothDiagonals) {
+  for (bool lower : {false, true}) {
+    const ref::Surface s = ref::tool_surface(test::twisted_quad_shell(lower));
+    ASSERT_EQ(s.slivers.size(), 1u);
+    const std::string tag = lower ? "shell, split 5-7: " : "shell, split 4-6: ";
+    expect_side(s, {0.5, 0.5, 1.0625}, ref::Side::inside, tag + "between the triangulations");
+    expect_side(s, {0.5, 0.5, 1.125}, ref::Side::boundary, tag + "on diagonal 4-6");
+    expect_side(s, {0.5, 0.5, 1.0}, ref::Side::boundary, tag + "on diagonal 5-7");
+    expect_side(s, {0.25, 0.75, 1.0625}, ref::Side::boundary, tag + "on triangle 4 6 7");
+    expect_side(s, {0.75, 0.75, 1.125}, ref::Side::boundary, tag + "on triangle 5 6 7");
+    expect_side(s, {0.5, 0.5, 1.2}, ref::Side::outside, tag + "above the sliver");
+    expect_side(s, {0.5, 0.5, 0.9}, ref::Side::inside, tag + "below the sliver");
+  }
+}
+
 TEST(WarpedQuadRule, JitteredHexCylinderSliverCentres) {
   gen::Params p;
   p.seed = 1;

@@ -24,4 +24,18 @@ inline MeshArrays twisted_hex(bool lower_split) {
   return m;
 }
 
+/// The same hex's six faces as a closed shell of quads (outward, as the hex lists them): a
+/// closed-shell tool whose top quad is warped.
+inline MeshArrays twisted_quad_shell(bool lower_split) {
+  const MeshArrays hex = twisted_hex(lower_split);
+  MeshArrays m;
+  m.points = hex.points;
+  const auto n = hex.cell(0);
+  const CellDescriptor& d = descriptor(CellType::hexahedron);
+  for (int f = 0; f < d.num_faces; ++f)
+    m.add_cell(CellType::quadrilateral,
+               {n[d.faces[f].nodes[0]], n[d.faces[f].nodes[1]], n[d.faces[f].nodes[2]], n[d.faces[f].nodes[3]]});
+  return m;
+}
+
 }  // namespace nhmd::test
