@@ -59,7 +59,7 @@ TEST(WholeCellOracle, UndecidedIsAWarningNotAViolation) {
   EXPECT_TRUE(v.passed());
   EXPECT_EQ(v.measures.at("undecided_cells"), 1.0);
   ASSERT_EQ(v.notes.size(), 1u);
-  EXPECT_EQ(v.notes[0].rfind("warning: hexahedron 0: whole-cell validity undecided", 0), 0u) << v.notes[0];
+  EXPECT_EQ(v.notes[0].rfind("warning: hexahedron at position 0: whole-cell validity undecided", 0), 0u) << v.notes[0];
 }
 
 TEST(WholeCellOracle, VerdictAgreesWithDenseSampling) {
