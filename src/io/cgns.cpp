@@ -229,7 +229,7 @@ MeshArrays read_cgns(const std::string& path) {
   int nzones = 0;
   check(cg_nzones(f.fn, 1, &nzones), path, "the zones");
   MeshArrays m;
-  std::vector<std::int64_t> zone_of;
+  std::vector<std::int64_t> zone_of, element_ids, vertex_ids;
   std::map<std::string, std::vector<std::int64_t>> bc_cells;
   std::map<std::string, DataArray> bc_points;
   std::map<std::string, DataArray> cell_arrays;  // over all cells so far
@@ -283,6 +283,9 @@ MeshArrays read_cgns(const std::string& path) {
     else
       read_unstructured(f.fn, 1, Z, cell_dim, path, where, base, nverts, file_size, m, zc);
     zone_of.resize(m.num_cells(), Z);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(nverts); ++i) vertex_ids.push_back(static_cast<std::int64_t>(i) + 1);
+    element_ids.resize(m.num_cells(), 0);
+    for (const auto& [e, c] : zc.cell_of_element) element_ids[c] = e;
     for (auto& [k, v] : bc_cells) v.resize(m.num_cells(), 0);
     for (auto& [k, a] : bc_points) a.values.resize(m.num_points(), 0.0);
     for (auto& [k, a] : cell_arrays) a.values.resize(m.num_cells(), std::numeric_limits<double>::quiet_NaN());
@@ -377,6 +380,13 @@ MeshArrays read_cgns(const std::string& path) {
     for (auto& [k, a] : m.point_data) a.values.resize(m.num_points(), std::numeric_limits<double>::quiet_NaN());
     (void)first_cell;
   }
+  // The file's numbering (mesh/file_ids.hpp): each zone's element ids and 1-based vertex ids
+  // (a second zone starts again at 1; the zone is cell data cgns:zone).
+  m.file_ids.format = "CGNS";
+  m.file_ids.cells = Numbering::from_ids("element", std::move(element_ids));
+  m.file_ids.nodes = Numbering::from_ids("vertex", std::move(vertex_ids));
+  m.file_ids.cells_are = "CGNS element ids (per zone)";
+  m.file_ids.nodes_are = "CGNS 1-based vertex indices (per zone)";
   m.cell_data[kZone] = std::move(zone_of);
   for (auto& [k, v] : bc_cells) m.cell_data[k] = std::move(v);
   for (auto& [k, a] : bc_points) m.point_data[k] = std::move(a);

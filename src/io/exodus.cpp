@@ -326,6 +326,20 @@ MeshArrays read_exodus(const std::string& path) {
   read_sets(EX_NODE_SET, p.num_node_sets, "node set");
   read_sets(EX_SIDE_SET, p.num_side_sets, "side set");
 
+  // The file's numbering (messages name entities by it, mesh/file_ids.hpp): the element and node
+  // number maps where the file has them, else Exodus's 1-based numbers (elements in block order).
+  {
+    std::vector<std::int64_t> emap(m.num_cells()), nmap(nn);
+    m.file_ids.format = "Exodus II";
+    const bool have_e = !emap.empty() && ex_get_id_map(exo.id, EX_ELEM_MAP, emap.data()) == 0;
+    const bool have_n = !nmap.empty() && ex_get_id_map(exo.id, EX_NODE_MAP, nmap.data()) == 0;
+    m.file_ids.cells = have_e ? Numbering::from_ids("element", std::move(emap))
+                              : Numbering::offset("element", 1, m.num_cells());
+    m.file_ids.nodes = have_n ? Numbering::from_ids("node", std::move(nmap)) : Numbering::offset("node", 1, nn);
+    m.file_ids.cells_are = "Exodus element numbers (the element number map; 1-based in block order without one)";
+    m.file_ids.nodes_are = "Exodus node numbers (the node number map; 1-based without one)";
+  }
+
   // Variables of the last time step.
   const std::int64_t steps = ex_inquire_int(exo.id, EX_INQ_TIME);
   if (steps > 0) {

@@ -79,6 +79,17 @@ const int kHexSides[6][4] = {{1, 2, 6, 5}, {2, 3, 7, 6}, {3, 4, 8, 7}, {1, 5, 8,
 const std::map<int, std::pair<int, double>> kSidePlane = {{1, {1, 0.0}}, {2, {0, 4.0}}, {3, {1, 4.0}},
                                                           {4, {0, 0.0}}, {5, {2, 0.0}}, {6, {2, 4.0}}};
 
+TEST(Exodus, MessagesUseExodusNumbers) {
+  // No number maps in meshio's file: Exodus's 1-based numbers, elements in block order.
+  const MeshArrays m = io::read_mesh(data("one-of-each.exo"));
+  EXPECT_EQ(m.cell_name(2), "element 3 (position 2)");
+  EXPECT_EQ(m.node_name(0), "node 1 (position 0)");
+  TempDir d;  // CGNS: the file's element ids (tetgen_to_cgns numbers its edges first)
+  const MeshArrays c = io::read_mesh(std::string(NHMD_SOURCE_DIR) + "/data/cgns/tetgen-cube.cgns");
+  EXPECT_EQ(c.cell_name(0), "element 1 (position 0)");
+  EXPECT_EQ(c.cell_file_id(c.num_cells() - 1), static_cast<std::int64_t>(c.num_cells()));
+}
+
 TEST(Exodus, HexBoxSideSetsCoverTheBoundaryFaces) {
   const MeshArrays m = io::read_mesh(data("hex-box.exo"));
   ASSERT_EQ(m.num_cells(), 1728u);
