@@ -334,6 +334,21 @@ struct EdgeRec {
   EdgeId id;
   bool operator<(const EdgeRec& o) const { return std::tie(key, id) < std::tie(o.key, o.id); }
 };
+// The scan both record kinds share: sort, one pass over the runs of equal keys, the first id of
+// each run whose length `keep` accepts, the ids back in id order.
+template <class Rec, class Keep>
+auto kept_runs(std::vector<Rec>& recs, Keep keep) {
+  std::sort(recs.begin(), recs.end());
+  std::vector<decltype(Rec::id)> out;
+  for (std::size_t g = 0; g < recs.size();) {
+    std::size_t h = g + 1;
+    while (h < recs.size() && recs[h].key == recs[g].key) ++h;
+    if (keep(h - g)) out.push_back(recs[g].id);
+    g = h;
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
 template <class Keep>
 std::vector<FaceId> baseline_faces(const Nhmd& m, int min_dim, Keep keep) {
   std::vector<FaceRec> recs;
@@ -349,16 +364,7 @@ std::vector<FaceId> baseline_faces(const Nhmd& m, int min_dim, Keep keep) {
       recs.push_back(r);
     }
   }
-  std::sort(recs.begin(), recs.end());
-  std::vector<FaceId> out;
-  for (std::size_t g = 0; g < recs.size();) {
-    std::size_t h = g + 1;
-    while (h < recs.size() && recs[h].key == recs[g].key) ++h;
-    if (keep(h - g)) out.push_back(recs[g].id);
-    g = h;
-  }
-  std::sort(out.begin(), out.end());
-  return out;
+  return kept_runs(recs, keep);
 }
 std::vector<EdgeId> baseline_unique_edges(const Nhmd& m) {
   std::vector<EdgeRec> recs;
@@ -392,16 +398,7 @@ std::vector<EdgeId> baseline_surface_edges(const Nhmd& m, Keep keep) {
       recs.push_back({{std::min(a.value, b.value), std::max(a.value, b.value)}, e});
     }
   }
-  std::sort(recs.begin(), recs.end());
-  std::vector<EdgeId> out;
-  for (std::size_t g = 0; g < recs.size();) {
-    std::size_t h = g + 1;
-    while (h < recs.size() && recs[h].key == recs[g].key) ++h;
-    if (keep(h - g)) out.push_back(recs[g].id);
-    g = h;
-  }
-  std::sort(out.begin(), out.end());
-  return out;
+  return kept_runs(recs, keep);
 }
 
 // non_manifold_nodes by sorting, for a mesh whose cells all have one dimension D (2 or 3):
