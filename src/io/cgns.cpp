@@ -34,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "io/file_util.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/error.hpp"
 
@@ -557,19 +558,7 @@ void write_cgns_to(const std::string& tmp, const std::string& path, const MeshAr
 }  // namespace
 
 void write_cgns(const std::string& path, const MeshArrays& m) {
-  const std::string tmp = path + ".nhmd-tmp";
-  try {
-    write_cgns_to(tmp, path, m);
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw InputError(fmt::format("{}: cannot move the written file into place ({})", path, ec.message()));
-  }
+  write_path_atomically(path, [&](const std::string& tmp) { write_cgns_to(tmp, path, m); });
 }
 
 }  // namespace nhmd::io

@@ -612,19 +612,7 @@ void write_exodus_to(const std::string& tmp, const std::string& path, const Mesh
 }  // namespace
 
 void write_exodus(const std::string& path, const MeshArrays& m) {
-  const std::string tmp = path + ".nhmd-tmp";
-  try {
-    write_exodus_to(tmp, path, m);
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw InputError(fmt::format("{}: cannot move the written file into place ({})", path, ec.message()));
-  }
+  write_path_atomically(path, [&](const std::string& tmp) { write_exodus_to(tmp, path, m); });
 }
 
 }  // namespace nhmd::io

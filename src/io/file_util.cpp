@@ -23,25 +23,29 @@ std::string read_file_bytes(const std::string& path) {
   return std::move(ss).str();
 }
 
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
+void write_path_atomically(const std::string& path, const std::function<void(const std::string&)>& write) {
   namespace fs = std::filesystem;
   fs::path target(path);
   fs::path tmp = target;
   tmp += fmt::format(".nhmd-tmp-{}", static_cast<long>(::getpid()));
   try {
-    {
-      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-      if (!out) throw InputError(fmt::format("{}: cannot open file for writing", path));
-      write(out);
-      out.flush();
-      if (!out) throw InputError(fmt::format("{}: write error", path));
-    }
+    write(tmp.string());
     fs::rename(tmp, target);
   } catch (...) {
     std::error_code ec;
     fs::remove(tmp, ec);
     throw;
   }
+}
+
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  write_path_atomically(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(fmt::format("{}: cannot open file for writing", path));
+    write(out);
+    out.flush();
+    if (!out) throw InputError(fmt::format("{}: write error", path));
+  });
 }
 
 std::string extension_of(const std::string& path) {

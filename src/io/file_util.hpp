@@ -19,6 +19,10 @@ namespace nhmd::io {
 /// Writes `path` through `write` into a temporary file in the same folder, then renames it.
 /// If `write` throws, the temporary is removed and nothing is left at `path`.
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+/// The same for writers that need a path (libraries that open the file themselves: Exodus,
+/// CGNS): `write` gets a temporary path beside `path`, renamed to `path` once it returns; if it
+/// throws, the temporary file is removed and nothing is left at `path`.
+void write_path_atomically(const std::string& path, const std::function<void(const std::string&)>& write);
 
 /// The whole token `t` as an integer or a finite number (an optional leading '+'), as the text
 /// readers take them; false with the reason in `error` ("expected an integer, found 'x'", ...).

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "io/io_test_util.hpp"
+#include "support/input_error.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/error.hpp"
 
@@ -224,14 +225,10 @@ TEST(Cgns, StructuredZoneIsReadAsHexes) {
 TEST(Cgns, BadFilesAreRefusedNamingFileAndPlace) {
   TempDir d;
   auto refused = [&](const std::string& file, const std::string& part) {
-    try {
-      (void)io::read_mesh(file);
-      ADD_FAILURE() << file << " was read";
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find(file), std::string::npos) << what;
-      EXPECT_NE(what.find(part), std::string::npos) << what;
-    }
+    const std::string what = test::input_error_of([&] { (void)io::read_mesh(file); });
+    EXPECT_NE(what, "") << file << " was read";
+    EXPECT_NE(what.find(file), std::string::npos) << what;
+    EXPECT_NE(what.find(part), std::string::npos) << what;
   };
   test::write_text_file(d / "text.cgns", "not a CGNS file\n");
   refused(d / "text.cgns", "not a CGNS file");
@@ -246,8 +243,8 @@ TEST(Cgns, AFailedWriteLeavesNothing) {
   MeshArrays m = decorated();
   m.point_data["a_name_far_longer_than_cgns_allows_in_a_node"] = m.point_data.at("temperature");
   EXPECT_THROW(io::write_mesh(d / "x.cgns", m), UsageError);
-  EXPECT_FALSE(std::filesystem::exists(d / "x.cgns"));
-  EXPECT_FALSE(std::filesystem::exists(d / "x.cgns.nhmd-tmp"));
+  // Nothing at all is left in the folder: neither the file nor its temporary.
+  EXPECT_TRUE(std::filesystem::is_empty(d.path())) << "a failed write left " << d.path();
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "io/io_test_util.hpp"
+#include "support/input_error.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/error.hpp"
 
@@ -240,14 +241,10 @@ TEST(Exodus, InsertionIntoAnExodusTargetKeepsItsBlocksAndSideSets) {
 TEST(Exodus, BadFilesAreRefusedNamingFileAndPlace) {
   TempDir d;
   auto refused = [&](const std::string& file, const std::string& part) {
-    try {
-      (void)io::read_mesh(file);
-      ADD_FAILURE() << file << " was read";
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find(file), std::string::npos) << what;
-      EXPECT_NE(what.find(part), std::string::npos) << what;
-    }
+    const std::string what = test::input_error_of([&] { (void)io::read_mesh(file); });
+    EXPECT_NE(what, "") << file << " was read";
+    EXPECT_NE(what.find(file), std::string::npos) << what;
+    EXPECT_NE(what.find(part), std::string::npos) << what;
   };
   test::write_text_file(d / "text.exo", "not a netCDF file\n");
   refused(d / "text.exo", "not an Exodus II file");
@@ -286,8 +283,8 @@ TEST(Exodus, AFailedWriteLeavesNothing) {
   MeshArrays m = decorated();
   m.point_data["a_name_far_longer_than_exodus_allows_in_a_file"] = m.point_data.at("temperature");
   EXPECT_THROW(io::write_mesh(d / "x.exo", m), UsageError);
-  EXPECT_FALSE(std::filesystem::exists(d / "x.exo"));
-  EXPECT_FALSE(std::filesystem::exists(d / "x.exo.nhmd-tmp"));
+  // Nothing at all is left in the folder: neither the file nor its temporary.
+  EXPECT_TRUE(std::filesystem::is_empty(d.path())) << "a failed write left " << d.path();
 }
 
 }  // namespace
