@@ -27,7 +27,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -277,7 +276,6 @@ MeshArrays read_cgns(const std::string& path) {
         m.points.push_back({xyz[0][i], xyz[1][i], xyz[2][i]});
       }
     }
-    const std::size_t first_cell = m.num_cells();
     ZoneCells zc;
     if (structured)
       read_structured(cell_dim, size, base, m, zc);
@@ -379,7 +377,6 @@ MeshArrays read_cgns(const std::string& path) {
       }
     }
     for (auto& [k, a] : m.point_data) a.values.resize(m.num_points(), std::numeric_limits<double>::quiet_NaN());
-    (void)first_cell;
   }
   // The file's numbering (mesh/file_ids.hpp): each zone's element ids and 1-based vertex ids
   // (a second zone starts again at 1; the zone is cell data cgns:zone).
