@@ -64,6 +64,9 @@ struct VolumeConnection {
   /// by cell by the local front (front_fill.cpp; only with split_pockets), side faces that
   /// were not the plain ones (another mapped node, fan split or path; a quad as two triangles).
   std::size_t remedy_point = 0, remedy_split = 0, remedy_side = 0;
+  /// Remedy (beyond the paper): pockets made of several S'' faces (remedy_merge): faces whose
+  /// shared edge has no valid side face, or a face no cell fills, joined with their neighbours.
+  std::size_t remedy_merge = 0;
   std::vector<std::string> failures;   // one line per failure, naming the place
   std::vector<FailedPocket> failed_pockets;
   std::vector<index_t> stuck_nodes;    // target node ids near the failures (for make_room)
@@ -72,9 +75,10 @@ struct VolumeConnection {
 
 /// Fills the gap between s2 (S'') and s3 (S''') with cells; writes ctx.added_points (cleared
 /// first). Positions through ctx.point. Deterministic. split_pockets lets a pocket no star
-/// fills be split by the local front (a remedy, off with paper_only whatever it says).
+/// fills be split by the local front, merge_pockets lets failed pockets be filled together
+/// with their neighbours (remedy_merge); both remedies, off with paper_only whatever they say.
 [[nodiscard]] VolumeConnection connect_volume(InsertionContext& ctx, const std::vector<FrontFace>& s2,
                                               const std::vector<FrontFace>& s3, bool paper_only,
-                                              bool split_pockets = true);
+                                              bool split_pockets = true, bool merge_pockets = true);
 
 }  // namespace nhmd::insert

@@ -39,7 +39,7 @@ struct SideFaces {
 class FrontBuilder {
  public:
   FrontBuilder(InsertionContext& ctx, const std::vector<FrontFace>& s2, const std::vector<FrontFace>& s3,
-               bool paper_only, bool split_pockets, VolumeConnection& out);
+               bool paper_only, bool split_pockets, bool merge_pockets, VolumeConnection& out);
   void run();
 
  private:
@@ -65,9 +65,18 @@ class FrontBuilder {
     std::vector<FillerGuard::Handle> cells;  // its cells in the guard
     std::vector<std::size_t> region;         // the S''' faces it encloses
     std::string why;                         // why not, when not
+    /// Beyond the paper (remedy_merge): the S'' faces filled as one pocket with this one (its
+    /// lead, which holds the cells and the region); the others point to the lead.
+    std::vector<std::size_t> group;
+    std::size_t lead = static_cast<std::size_t>(-1);
   };
   void fill_s2_pockets();
-  [[nodiscard]] bool fill_s2_pocket(std::size_t index);
+  /// The pocket over the S'' faces `group` (one face: the paper's; more: remedy_merge, the
+  /// edges two of them share have no side faces), recorded at group[0].
+  [[nodiscard]] bool fill_s2_pocket(const std::vector<std::size_t>& group);
+  /// Beyond the paper (remedy_merge): failed S'' faces joined across their failed edges, then
+  /// with their neighbours, each group filled as one pocket.
+  void merge_failed_pockets(const std::map<std::pair<WorkNode, WorkNode>, std::vector<std::size_t>>& faces_at);
   void withdraw(std::size_t index);
   [[nodiscard]] bool split_side_quad(SideFaces& s);
   void fill_s3_pockets();
@@ -90,6 +99,7 @@ class FrontBuilder {
   const std::vector<FrontFace>& s3_;
   bool paper_only_;
   bool split_;  // the local front for pockets no star fills (front_fill.cpp)
+  bool merge_;  // failed pockets filled with their neighbours (remedy_merge)
   VolumeConnection& out_;
   FillerGuard guard_;
   S3Surface s3s_;

@@ -8,7 +8,9 @@
 // Beyond the paper (off with paper_only): the star from a node of the pocket or from other
 // points than the kernel's (remedy_point); where a pocket fails, its side quads split into
 // triangles and the pockets next to them filled again (remedy_side, a few rounds); a pocket no
-// star fills, cell by cell by a local front (front_fill.cpp, remedy_split).
+// star fills, cell by cell by a local front (front_fill.cpp, remedy_split); failed pockets
+// filled as one with the faces across their failed edges, or with all their neighbours
+// (remedy_merge).
 #include <algorithm>
 #include <deque>
 
@@ -125,25 +127,34 @@ bool FrontBuilder::split_side_quad(SideFaces& s) {
   return false;
 }
 
-bool FrontBuilder::fill_s2_pocket(std::size_t index) {
-  const FrontFace& F = s2_[index];
-  Pocket& st = pockets_[index];
+bool FrontBuilder::fill_s2_pocket(const std::vector<std::size_t>& group) {
+  Pocket& st = pockets_[group.front()];
   st = Pocket{};
   std::vector<FrontFace>& pocket = st.faces;
-  pocket = {reversed(F)};
+  // An edge two faces of the group share is inside the pocket: no side faces, no walk.
+  std::map<std::pair<WorkNode, WorkNode>, int> uses;
+  for (const std::size_t index : group) {
+    const FrontFace& F = s2_[index];
+    pocket.push_back(reversed(F));
+    for (int i = 0; i < F.size; ++i) ++uses[std::minmax(F.nodes[i], F.nodes[(i + 1) % F.size])];
+  }
   std::map<std::pair<index_t, index_t>, int> walk;  // directed S''' edges, opposite pairs cancelled
   bool sides_ok = true;
-  for (int i = 0; i < F.size; ++i) {
-    const WorkNode p = F.nodes[i], q = F.nodes[(i + 1) % F.size];
-    sides_ok = sides_ok && sides_.at(std::minmax(p, q)).ok;
-    auto [faces, path] = side(p, q);
-    pocket.insert(pocket.end(), faces.begin(), faces.end());
-    for (std::size_t j = 0; j + 1 < path.size(); ++j) {
-      auto back = walk.find({path[j + 1], path[j]});
-      if (back != walk.end() && back->second > 0) {
-        if (--back->second == 0) walk.erase(back);
-      } else {
-        ++walk[{path[j], path[j + 1]}];
+  for (const std::size_t index : group) {
+    const FrontFace& F = s2_[index];
+    for (int i = 0; i < F.size; ++i) {
+      const WorkNode p = F.nodes[i], q = F.nodes[(i + 1) % F.size];
+      if (uses.at(std::minmax(p, q)) == 2) continue;
+      sides_ok = sides_ok && sides_.at(std::minmax(p, q)).ok;
+      auto [faces, path] = side(p, q);
+      pocket.insert(pocket.end(), faces.begin(), faces.end());
+      for (std::size_t j = 0; j + 1 < path.size(); ++j) {
+        auto back = walk.find({path[j + 1], path[j]});
+        if (back != walk.end() && back->second > 0) {
+          if (--back->second == 0) walk.erase(back);
+        } else {
+          ++walk[{path[j], path[j + 1]}];
+        }
       }
     }
   }
@@ -196,6 +207,14 @@ bool FrontBuilder::fill_s2_pocket(std::size_t index) {
   st.cells.assign(cells_.begin() + static_cast<std::ptrdiff_t>(before), cells_.end());
   st.region = region;
   for (std::size_t k : region) s3_claimed_[k] = 1;
+  if (group.size() > 1) {
+    st.group = group;
+    for (std::size_t j = 1; j < group.size(); ++j) {
+      pockets_[group[j]] = Pocket{};
+      pockets_[group[j]].how = how;
+      pockets_[group[j]].lead = group.front();
+    }
+  }
   return true;
 }
 
@@ -206,13 +225,88 @@ void FrontBuilder::withdraw(std::size_t index) {
   st = Pocket{};
 }
 
+// Beyond the paper (remedy_merge). A pocket fails where a side face of one of its edges crosses
+// something (a kept cell, the tool, another side face: the S'' edge is too far from, or
+// sideways to, its S''' path) or where no cell fills it. The faces on both sides of a failed
+// edge are then one pocket without that edge's side faces: the union's walk on S''' is the walk
+// of its outer edges, and the union is filled as any pocket (one cell, a star, the local
+// front). Where that fails too, the group takes its neighbours across every edge (their pockets
+// withdrawn; put back where the larger one fails as well), once.
+void FrontBuilder::merge_failed_pockets(
+    const std::map<std::pair<WorkNode, WorkNode>, std::vector<std::size_t>>& faces_at) {
+  const std::size_t n = s2_.size();
+  std::vector<std::size_t> parent(n);
+  for (std::size_t i = 0; i < n; ++i) parent[i] = i;
+  const auto find = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (const auto& [key, faces] : faces_at) {
+    if (faces.size() != 2 || sides_.at(key).ok) continue;
+    const std::size_t a = find(faces[0]), b = find(faces[1]);
+    if (pockets_[faces[0]].how == Filled::no && pockets_[faces[1]].how == Filled::no && a != b)
+      parent[std::max(a, b)] = std::min(a, b);
+  }
+  std::map<std::size_t, std::vector<std::size_t>> groups;  // by smallest face: deterministic
+  for (std::size_t i = 0; i < n; ++i)
+    if (pockets_[i].how == Filled::no) groups[find(i)].push_back(i);
+  const auto attempt = [&](const std::vector<std::size_t>& group) {
+    std::vector<Pocket> saved;
+    for (std::size_t j : group) saved.push_back(pockets_[j]);
+    if (fill_s2_pocket(group)) {
+      ++out_.remedy_merge;
+      return true;
+    }
+    for (std::size_t k = 0; k < group.size(); ++k) pockets_[group[k]] = saved[k];
+    return false;
+  };
+  for (auto& [root, whole] : groups) {
+    std::vector<std::size_t> group;  // less the faces a larger group took
+    for (std::size_t j : whole)
+      if (pockets_[j].how == Filled::no) group.push_back(j);
+    if (group.empty()) continue;
+    if (group.size() > 1 && attempt(group)) continue;
+    // The group and its neighbours across every edge (filled ones withdrawn first).
+    std::set<std::size_t> grown(group.begin(), group.end());
+    for (std::size_t i : group)
+      for (int k = 0; k < s2_[i].size; ++k)
+        for (std::size_t j : faces_at.at(std::minmax(s2_[i].nodes[k], s2_[i].nodes[(k + 1) % s2_[i].size])))
+          grown.insert(j);
+    if (grown.size() == group.size()) continue;
+    std::vector<std::size_t> leads;  // the filled pockets in the way, by their leads
+    bool movable = true;
+    for (std::size_t j : grown) {
+      const Pocket& pj = pockets_[j];
+      if (pj.how == Filled::no) continue;
+      const std::size_t lead = pj.lead == static_cast<std::size_t>(-1) ? j : pj.lead;
+      if (!pockets_[lead].group.empty()) movable = false;  // a merged pocket stays as it is
+      leads.push_back(lead);
+    }
+    if (!movable) continue;
+    std::sort(leads.begin(), leads.end());
+    leads.erase(std::unique(leads.begin(), leads.end()), leads.end());
+    std::vector<Pocket> kept;
+    for (std::size_t j : leads) {
+      kept.push_back(pockets_[j]);
+      withdraw(j);
+    }
+    const std::vector<std::size_t> all(grown.begin(), grown.end());
+    if (attempt(all)) continue;
+    for (std::size_t k = 0; k < leads.size(); ++k) {  // put the neighbours back
+      pockets_[leads[k]] = kept[k];
+      for (FillerGuard::Handle h : kept[k].cells) guard_.set_active(h, true);
+      for (std::size_t r : kept[k].region) s3_claimed_[r] = 1;
+    }
+  }
+}
+
 void FrontBuilder::fill_s2_pockets() {
   pockets_.assign(s2_.size(), Pocket{});
   std::map<std::pair<WorkNode, WorkNode>, std::vector<std::size_t>> faces_at;  // S'' edge -> its faces
   for (std::size_t i = 0; i < s2_.size(); ++i)
     for (int k = 0; k < s2_[i].size; ++k)
       faces_at[std::minmax(s2_[i].nodes[k], s2_[i].nodes[(k + 1) % s2_[i].size])].push_back(i);
-  for (std::size_t i = 0; i < s2_.size(); ++i) (void)fill_s2_pocket(i);
+  for (std::size_t i = 0; i < s2_.size(); ++i) (void)fill_s2_pocket({i});
   // Beyond the paper (remedy_side): a pocket that could not be filled has its side quads split
   // into two triangles (an inner face need not be a quad), the pockets on their other side
   // are withdrawn, and all of them are filled again; a few rounds.
@@ -231,15 +325,16 @@ void FrontBuilder::fill_s2_pockets() {
     if (again.empty()) break;
     for (std::size_t j : again)
       if (pockets_[j].how != Filled::no) withdraw(j);
-    for (std::size_t j : again) (void)fill_s2_pocket(j);
+    for (std::size_t j : again) (void)fill_s2_pocket({j});
   }
+  if (merge_ && split_) merge_failed_pockets(faces_at);  // with the local front: once "move less" is done
   for (std::size_t i = 0; i < s2_.size(); ++i) {
     const Pocket& st = pockets_[i];
     if (st.how == Filled::no) {
       fail(s2_[i], st.faces, st.why);
       continue;
     }
-    count(st.how);
+    if (st.lead == static_cast<std::size_t>(-1)) count(st.how);
   }
 }
 
@@ -352,10 +447,11 @@ void FrontBuilder::run() {
 }  // namespace detail
 
 VolumeConnection connect_volume(InsertionContext& ctx, const std::vector<FrontFace>& s2,
-                                const std::vector<FrontFace>& s3, bool paper_only, bool split_pockets) {
+                                const std::vector<FrontFace>& s3, bool paper_only, bool split_pockets,
+                                bool merge_pockets) {
   ctx.added_points.clear();
   VolumeConnection out;
-  detail::FrontBuilder(ctx, s2, s3, paper_only, split_pockets, out).run();
+  detail::FrontBuilder(ctx, s2, s3, paper_only, split_pockets, merge_pockets, out).run();
   return out;
 }
 

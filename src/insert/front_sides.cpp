@@ -12,8 +12,15 @@
 namespace nhmd::insert::detail {
 
 FrontBuilder::FrontBuilder(InsertionContext& ctx, const std::vector<FrontFace>& s2, const std::vector<FrontFace>& s3,
-                           bool paper_only, bool split_pockets, VolumeConnection& out)
-    : ctx_(ctx), s2_(s2), s3_(s3), paper_only_(paper_only), split_(split_pockets && !paper_only), out_(out), guard_(ctx) {
+                           bool paper_only, bool split_pockets, bool merge_pockets, VolumeConnection& out)
+    : ctx_(ctx),
+      s2_(s2),
+      s3_(s3),
+      paper_only_(paper_only),
+      split_(split_pockets && !paper_only),
+      merge_(merge_pockets && !paper_only),
+      out_(out),
+      guard_(ctx) {
   for (const FrontFace& f : s3_)
     for (int i = 0; i < f.size; ++i) s3s_.local.emplace(f.nodes[i], 0);
   index_t next = 0;

@@ -36,6 +36,10 @@ struct InsertOptions {
   /// surface_repairs.cpp and connect_lines.cpp's next-closest fallback do; detection and the
   /// self-check are the same (a result that fails the self-check is reported, not written).
   bool paper_only = false;
+  /// Volume targets, beyond the paper (front.hpp, remedy_merge): the S'' faces on both sides of
+  /// an edge without valid side faces, or a face no cell fills and its neighbours, filled as
+  /// one pocket. Off with paper_only whatever it says; off here only to compare.
+  bool merge_pockets = true;
   /// Called at the start of each phase with its name (for progress output); may be empty.
   std::function<void(std::string_view)> progress;
 };
@@ -62,6 +66,8 @@ struct InsertReport {
   /// Remedies of the front (beyond the paper; none with paper_only): another interior point,
   /// a split pocket, a side face off the plain shortest path. Room rounds count in room_rounds.
   std::size_t remedy_point = 0, remedy_split = 0, remedy_side = 0;
+  /// Pockets of the front made of several S'' faces (remedy_merge, front.hpp).
+  std::size_t remedy_merge = 0;
   /// Rounds of the pipeline's "move less" remedy (stuck nodes move half as far onto S').
   std::size_t remedy_move_less = 0;
   /// Runs of the pipeline again with S' twice and four times as far (the "thicker gap" remedy,

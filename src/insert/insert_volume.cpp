@@ -213,7 +213,7 @@ void run_volume(InsertionContext& ctx, const InsertOptions& options, double frac
     ctx.index_work_region();  // the kept 1D/2D cells near the hole, for the filler guard
     phases.start("connect volume", again.empty() ? "" : "connect volume" + again);
     const std::vector<FrontFace> s2_faces = target_side_faces(ctx, s2);
-    front = connect_volume(ctx, s2_faces, s3, options.paper_only, split);
+    front = connect_volume(ctx, s2_faces, s3, options.paper_only, split, options.merge_pockets);
     std::vector<index_t> stuck = front.stuck_nodes;
     self_check.clear();
     if (front.ok()) {
@@ -271,6 +271,7 @@ void run_volume(InsertionContext& ctx, const InsertOptions& options, double frac
   r.remedy_point = front.remedy_point;
   r.remedy_split = front.remedy_split;
   r.remedy_side = front.remedy_side;
+  r.remedy_merge = front.remedy_merge;
   for (const auto& f : front.failures) r.failures.push_back("connect volume: " + f);
   for (const auto& f : self_check) r.failures.push_back("self-check: " + f);
   for (const FillerCell& f : front.cells) ++r.added[static_cast<int>(f.type)];
