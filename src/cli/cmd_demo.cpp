@@ -123,9 +123,9 @@ Command add_demo(CLI::App& root) {
                                        rep.side_triangles, rep.side_quads, rep.pockets_primitive, rep.pockets_star,
                                        rep.pockets_s3, rep.added_points);
               std::cout << fmt::format("  remedies              {} other point(s), {} split pocket(s), {} side face(s) off "
-                                       "the shortest path, {} merged pocket(s), {} move-less round(s), {} room round(s), {} thicker-gap "
+                                       "the shortest path, {} merged pocket(s), {} move-less round(s), {} move-back round(s), {} room round(s), {} thicker-gap "
                                        "run(s)\n",
-                                       rep.remedy_point, rep.remedy_split, rep.remedy_side, rep.remedy_merge, rep.remedy_move_less,
+                                       rep.remedy_point, rep.remedy_split, rep.remedy_side, rep.remedy_merge, rep.remedy_move_less, rep.remedy_move_back,
                                        rep.room_rounds, rep.remedy_offset);
               for (CellType t : all_cell_types) {
                 const auto& q = rep.filler_quality[static_cast<int>(t)];

@@ -1,5 +1,5 @@
 // nhmd insert TARGET TOOL -o OUT [--report FILE.json] [--violations FILE] [--extra-layers N] [--room-rounds N]
-// [--paper-only] [--no-extraction] [--no-merge-pockets] [--threads N] [--quiet] [--trust-inputs]: both inputs are checked first
+// [--paper-only] [--no-extraction] [--no-merge-pockets] [--no-move-back] [--threads N] [--quiet] [--trust-inputs]: both inputs are checked first
 // (check/input_check.hpp; invalid: exit 2); the insertion pipeline of insert/insert.hpp for line,
 // surface and volume targets. A failed self-check writes no mesh: it prints the evidence, writes
 // the report (and the failing pockets to --violations), and exits 1.
@@ -29,6 +29,7 @@ struct InsertArgs {
   bool paper_only = false;
   bool no_extraction = false;
   bool no_merge_pockets = false;
+  bool no_move_back = false;
   double offset_fraction = 0.5;
 };
 
@@ -88,7 +89,8 @@ nlohmann::json report_json(const InsertArgs& a, const insert::InsertReport& r, d
                    {"remedies", {{"other_interior_point", r.remedy_point}, {"split_pocket", r.remedy_split},
                                  {"side_off_shortest_path", r.remedy_side},
                                  {"merged_pockets", r.remedy_merge},
-                                 {"move_less_rounds", r.remedy_move_less}, {"offset_runs", r.remedy_offset}, {"room_rounds", r.room_rounds},
+                                 {"move_less_rounds", r.remedy_move_less},
+                                 {"move_back_rounds", r.remedy_move_back}, {"offset_runs", r.remedy_offset}, {"room_rounds", r.room_rounds},
                                  {"cells_removed_for_room", r.removed_room}}},
                    {"filler_quality", q}};
   }
@@ -132,6 +134,9 @@ Command add_insert(CLI::App& root) {
   app->add_flag("--no-merge-pockets", a->no_merge_pockets,
                 "Volume targets: do not fill the S'' faces of a failed pocket together with their neighbours "
                 "as one pocket (a remedy beyond the paper; for comparison and diagnosis)");
+  app->add_flag("--no-move-back", a->no_move_back,
+                "Volume targets: where the hole cannot grow around a pocket the front cannot fill, do not move its "
+                "nodes away from the tool into their kept cells (a remedy beyond the paper; for comparison)");
   app->add_option("--offset-fraction", a->offset_fraction,
                   "Volume targets: S' moves each node of the tool's surface this share of the shortest edge at "
                   "the node (the paper's 0.5; larger: a thicker gap)")
@@ -163,6 +168,7 @@ Command add_insert(CLI::App& root) {
             options.paper_only = a->paper_only;
             options.extract = !a->no_extraction;
             options.merge_pockets = !a->no_merge_pockets;
+            options.move_back = !a->no_move_back;
             options.offset_fraction = a->offset_fraction;
             options.progress = progress;
             const insert::InsertResult result = insert::insert_mesh(target, tool, options, a->target, a->tool);

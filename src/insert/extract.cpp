@@ -281,8 +281,12 @@ Extraction extract_offset(InsertionContext& ctx, const OffsetSurface& offset, co
     });
     if (std::isfinite(best)) reach[k] = best;
     // A remedy (beyond the paper, insert_volume.cpp): a node near a pocket the front could not
-    // fill moves only part of the way (0: it stays).
-    if (!options.move_scale.empty()) reach[k] *= options.move_scale[v];
+    // fill moves only part of the way (0: it stays); where the hole cannot grow there, it moves
+    // back, away from S' (a negative share, of its shortest side: "move back").
+    if (!options.move_scale.empty()) {
+      const double s = options.move_scale[v];
+      reach[k] = s >= 0 ? reach[k] * s : s * shortest_side(faces, s2.node_faces[k], v, input);
+    }
   }
 
   // The faces' swept boxes: every position a node can take lies on [p, p + reach * dir].

@@ -56,6 +56,8 @@ struct ExtractionOptions {
   bool move = true;          // false: S'' is the terminal faces where they are (no extraction)
   /// Per target node (empty: 1 for all), the share of its move it may make: the pipeline's
   /// "move less" remedy (insert_volume.cpp) for nodes of pockets the front could not fill.
+  /// Negative: the "move back" remedy, the node moves away from S' (into its kept cells, which
+  /// the same checks keep valid) by -move_scale of its shortest terminal-face side.
   std::vector<double> move_scale;
 };
 

@@ -40,6 +40,10 @@ struct InsertOptions {
   /// an edge without valid side faces, or a face no cell fills and its neighbours, filled as
   /// one pocket. Off with paper_only whatever it says; off here only to compare.
   bool merge_pockets = true;
+  /// Volume targets, beyond the paper (insert_volume.cpp, "move back"): where the hole cannot
+  /// grow around a pocket the front cannot fill, its nodes move away from the tool, into their
+  /// kept cells. Off with paper_only; off here only to compare.
+  bool move_back = true;
   /// Called at the start of each phase with its name (for progress output); may be empty.
   std::function<void(std::string_view)> progress;
 };
@@ -70,6 +74,9 @@ struct InsertReport {
   std::size_t remedy_merge = 0;
   /// Rounds of the pipeline's "move less" remedy (stuck nodes move half as far onto S').
   std::size_t remedy_move_less = 0;
+  /// Rounds of its "move back" remedy (where the hole cannot grow: stuck nodes move away from
+  /// the tool, into their kept cells).
+  std::size_t remedy_move_back = 0;
   /// Runs of the pipeline again with S' twice and four times as far (the "thicker gap" remedy,
   /// insert_volume.cpp; none with paper_only).
   std::size_t remedy_offset = 0;

@@ -5,13 +5,17 @@
 // --paper-only) extract and connect again, reusing the context's structures: "move less" (the
 // pocket's nodes move half as far onto S', down to not at all: a thicker gap there), then the
 // local front for the pockets no star fills (front_fill.cpp, remedy_split), then a room round
-// (the hole grows by one local layer around them, never into the target's boundary cells). Where that still fails, the whole pipeline runs again from the offset with S' twice,
+// (the hole grows by one local layer around them, never into a cell with a node on the target's
+// boundary), then, where the hole cannot grow, "move back" (the stuck nodes move away from the
+// tool, into their kept cells, 1/8 then 1/4 of their shortest side). Where that still fails,
+// the whole pipeline runs again from the offset with S' twice,
 // then four times as far (the "thicker gap" runs, remedy_offset; none with --paper-only).
 // Part 2 handles a tool inside the target, away from its boundary: a removal that reaches the
 // target's boundary (the tool meets it or pokes out, part 3: issue 14) is reported, not written.
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <map>
 
@@ -61,6 +65,8 @@ std::size_t removed_boundary_faces(const InsertionContext& ctx, std::string& fir
 // exactly even where the hole reaches one of its nodes.
 struct TargetBoundary {
   std::vector<char> nodes, cells;  // per target node, per target cell: 1 on the boundary
+  /// Per target cell: 1 where a node of it is on the boundary (a face, an edge or a node).
+  std::vector<char> touching;
 };
 TargetBoundary target_boundary(const InsertionContext& ctx) {
   const Nhmd& mesh = ctx.target_mesh;
@@ -76,6 +82,9 @@ TargetBoundary target_boundary(const InsertionContext& ctx) {
       for (int i = 0; i < fn.size; ++i) b.nodes[fn.nodes[i].value] = 1;
     }
   }
+  b.touching = b.cells;
+  for (std::size_t c = 0; c < ctx.target.num_cells(); ++c)
+    for (index_t v : ctx.target.cell(c)) b.touching[c] = b.touching[c] || b.nodes[v];
   return b;
 }
 
@@ -137,6 +146,9 @@ void quality(const InsertionContext& ctx, const std::vector<FillerCell>& fillers
   for (auto& s : r.filler_quality)
     if (s.cells) s.mean /= static_cast<double>(s.cells);
 }
+
+// The "move back" steps, in shortest terminal-face sides at the node.
+constexpr std::array<double, 2> kMoveBack = {0.125, 0.25};
 
 // One run of the pipeline with S' at `fraction` of d_m. Leaves its failures in the report.
 // At most `rounds` rounds of remedies (move less, room).
@@ -231,7 +243,7 @@ void run_volume(InsertionContext& ctx, const InsertOptions& options, double frac
     bool held_back = false;
     if (options.extract) {
       for (index_t v : stuck) {
-        if (move_scale[v] == 0) continue;
+        if (move_scale[v] <= 0) continue;  // in place, or moved back (below)
         move_scale[v] = move_scale[v] <= 0.25 ? 0.0 : move_scale[v] * 0.5;
         held_back = true;
       }
@@ -246,8 +258,24 @@ void run_volume(InsertionContext& ctx, const InsertOptions& options, double frac
       continue;
     }
     phases.start("make room");
-    if (make_room(ctx, stuck, &boundary.cells) == 0) break;
-    ++r.room_rounds;
+    if (make_room(ctx, stuck, &boundary.touching) > 0) {
+      ++r.room_rounds;
+      continue;
+    }
+    // Where the hole cannot grow there (its cells touch the target's boundary), "move back":
+    // the stuck nodes move away from the tool, into their kept cells (the extraction's checks
+    // keep them valid), by 1/8, then 1/4 of their shortest side: a thicker gap where the tool
+    // comes within about a cell of the target's boundary. The boundary's own nodes never move.
+    bool backed = false;
+    if (options.extract && options.move_back) {
+      for (index_t v : stuck) {
+        if (boundary.nodes[v] || move_scale[v] <= -kMoveBack[1]) continue;
+        move_scale[v] = move_scale[v] < 0 ? -kMoveBack[1] : -kMoveBack[0];
+        backed = true;
+      }
+    }
+    if (!backed) break;
+    ++r.remedy_move_back;
   }
 
   r.removed = det.removed_by_type;

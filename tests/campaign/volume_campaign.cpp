@@ -48,7 +48,7 @@ template <typename Report>
 std::size_t remedies(const Report& r) {
   std::size_t n = r.room_rounds;
   if constexpr (requires { r.remedy_point; }) n += r.remedy_point + r.remedy_split + r.remedy_side;
-  if constexpr (requires { r.remedy_merge; }) n += r.remedy_merge;
+  if constexpr (requires { r.remedy_merge; }) n += r.remedy_merge + r.remedy_move_back;
   if constexpr (requires { r.remedy_move_less; }) n += r.remedy_move_less;
   if constexpr (requires { r.remedy_offset; }) n += r.remedy_offset;
   return n;
