@@ -16,24 +16,14 @@
 #include "generators/volume_case.hpp"
 #include "insert/insert.hpp"
 #include "support/insert_cases.hpp"
+#include "support/volume_cases.hpp"
 
 namespace nhmd::test {
 namespace {
 
 gen::VolumeCaseSpec fine_tool_in_coarse_tets() {
-  gen::VolumeCaseSpec s;
-  s.seed = 17;
-  s.target = gen::TargetType::tet;
-  s.tool = gen::ToolType::pyramid_tet_cylinder;
-  s.cells = {4, 4, 7};
-  s.split = 6;
-  s.jitter = 8;
-  s.res = 2;
-  s.elongation = 1000;
-  s.rotation = {-3, -1, -2, -4};
-  s.size = 159;
-  s.at = {730, 399, 164};
-  return s;
+  return volume_case_spec(17, "target=tet tool=pyramid-tet-cylinder cells=4,4,7 split=6 jitter=8 res=2 "
+                              "elongation=1000 rotation=-3,-1,-2,-4 size=159 at=730,399,164");
 }
 
 TEST(VolumeFrontMerge, PocketsAcrossAFailedSideFaceAreFilledAsOne) {
@@ -42,14 +32,8 @@ TEST(VolumeFrontMerge, PocketsAcrossAFailedSideFaceAreFilledAsOne) {
   insert::InsertOptions o;
   o.room_rounds = 4;
   const insert::InsertResult r = insert::insert_mesh(c.target, c.tool, o);
-  ASSERT_TRUE(r.report.ok()) << spec.command() << "\n" << joined(r.report.failures, 5);
+  ASSERT_TRUE(inserted_and_valid(spec, c, r));
   EXPECT_GT(r.report.remedy_merge, 0u) << "no pocket was merged: the case no longer tests the merge";
-  const auto own = check_insertion(c.target, c.tool, r.mesh);
-  EXPECT_TRUE(own.empty()) << joined(own);
-#if defined(NHMD_HAVE_REFERENCE)
-  const auto oracles = reference_check(c.target, c.tool, r.mesh);
-  EXPECT_TRUE(oracles.empty()) << joined(oracles);
-#endif
 }
 
 TEST(VolumeFrontMerge, WithoutTheMergeTheSameCaseFailsInTheFrontAndWritesNothing) {

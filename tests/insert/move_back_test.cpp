@@ -11,40 +11,23 @@
 
 #include "generators/volume_case.hpp"
 #include "insert/insert.hpp"
-#include "support/insert_cases.hpp"
+#include "support/volume_cases.hpp"
 
 namespace nhmd::test {
 namespace {
 
 gen::VolumeCaseSpec tool_low_in_a_hybrid_box() {
-  gen::VolumeCaseSpec s;
-  s.seed = 60;
-  s.target = gen::TargetType::hybrid;
-  s.tool = gen::ToolType::prism_cylinder;
-  s.cells = {5, 9, 6};
-  s.split = 6;
-  s.jitter = 3;
-  s.res = 3;
-  s.elongation = 1000;
-  s.rotation = {3, -3, -5, -2};
-  s.size = 181;
-  s.at = {311, 743, 68};
-  return s;
+  return volume_case_spec(60, "target=hybrid tool=prism-cylinder cells=5,9,6 split=6 jitter=3 res=3 "
+                              "elongation=1000 rotation=3,-3,-5,-2 size=181 at=311,743,68");
 }
 
 TEST(VolumeMoveBack, ThinPocketsNearTheBoundaryLayerInsertOnceTheirNodesMoveBack) {
   const gen::VolumeCaseSpec spec = tool_low_in_a_hybrid_box();
   const gen::VolumeCase c = gen::build_volume_case(spec);
   const insert::InsertResult r = insert::insert_mesh(c.target, c.tool, insert::InsertOptions{});
-  ASSERT_TRUE(r.report.ok()) << spec.command() << "\n" << joined(r.report.failures, 5);
+  ASSERT_TRUE(inserted_and_valid(spec, c, r));
   EXPECT_GT(r.report.remedy_move_back, 0u) << "no node moved back: the case no longer tests it";
   EXPECT_EQ(r.report.remedy_offset, 0u) << "the paper's S' run should insert";
-  const auto own = check_insertion(c.target, c.tool, r.mesh);
-  EXPECT_TRUE(own.empty()) << joined(own);
-#if defined(NHMD_HAVE_REFERENCE)
-  const auto oracles = reference_check(c.target, c.tool, r.mesh);
-  EXPECT_TRUE(oracles.empty()) << joined(oracles);
-#endif
 }
 
 TEST(VolumeMoveBack, WithoutItTheSameCaseIsReportedAndNothingIsWritten) {
