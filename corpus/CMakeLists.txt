@@ -36,10 +36,14 @@ foreach(_row IN LISTS _rows)
            COMMAND nhmd_corpus_case --corpus ${CMAKE_CURRENT_SOURCE_DIR} --data ${PROJECT_SOURCE_DIR}/data
                    --nhmd $<TARGET_FILE:nhmd> ${_id})
   set_tests_properties(corpus.${_id} PROPERTIES LABELS "corpus;${_labels}" TIMEOUT 300)
-  # unfilled: every remedy runs before the failure is reported (real-decimated-max: 164 s quiet);
   # nightly: the large rows (paper-fig11-large inserts twice for `deterministic`: 246 s at load 4.5)
-  if("unfilled" IN_LIST _labels OR "nightly" IN_LIST _labels)
+  if("nightly" IN_LIST _labels)
     set_tests_properties(corpus.${_id} PROPERTIES TIMEOUT 900)
+  endif()
+  # unfilled: every remedy runs before the failure is reported (real-decimated-max: 164 s quiet
+  # before move back; over 900 s at load 3-4 with it, 32 room rounds of a growing hole)
+  if("unfilled" IN_LIST _labels)
+    set_tests_properties(corpus.${_id} PROPERTIES TIMEOUT 1800)
   endif()
   # "pending" rows run too: a known failure must be reported and write nothing (judge.cpp).
 endforeach()
