@@ -41,9 +41,9 @@ foreach(_row IN LISTS _rows)
     set_tests_properties(corpus.${_id} PROPERTIES TIMEOUT 900)
   endif()
   # unfilled: every remedy runs before the failure is reported (real-decimated-max: 164 s quiet
-  # before move back; over 900 s at load 3-4 with it, 32 room rounds of a growing hole)
+  # before move back; about 1000 s at load 3 with it, 32 room rounds of a growing hole)
   if("unfilled" IN_LIST _labels)
-    set_tests_properties(corpus.${_id} PROPERTIES TIMEOUT 1800)
+    set_tests_properties(corpus.${_id} PROPERTIES TIMEOUT 2700)
   endif()
   # "pending" rows run too: a known failure must be reported and write nothing (judge.cpp).
 endforeach()
