@@ -58,16 +58,18 @@ std::size_t removed_boundary_faces(const InsertionContext& ctx, std::string& fir
   return n;
 }
 
-// The target's outer boundary (faces of one 3D cell only): its nodes and the 3D cells with
-// such a face. Beyond the paper: the room rounds never remove those cells, so the hole of a
+// The target's outer boundary (faces of one 3D cell only): its nodes and the cells with a
+// node on it (every cell with a boundary face among them). Beyond the paper: the room rounds
+// never remove those cells, so the hole of a
 // tool inside the target stays closed however often it grows (part 2's case); and a terminal
 // node on the boundary never moves (its move_scale is 0), so the target's boundary is kept
 // exactly even where the hole reaches one of its nodes.
 struct TargetBoundary {
-  std::vector<char> nodes, cells;  // per target node, per target cell: 1 on the boundary
+  std::vector<char> nodes;  // per target node: 1 on the boundary
   /// Per target cell: 1 where a node of it is on the boundary (a face, an edge or a node).
   std::vector<char> touching;
 };
+
 TargetBoundary target_boundary(const InsertionContext& ctx) {
   const Nhmd& mesh = ctx.target_mesh;
   TargetBoundary b{std::vector<char>(ctx.target.num_points(), 0), std::vector<char>(ctx.target.num_cells(), 0)};
@@ -77,12 +79,10 @@ TargetBoundary target_boundary(const InsertionContext& ctx) {
     for (int lf = 0; lf < d.num_faces; ++lf) {
       mesh.faces_across({CellId(c), static_cast<std::uint8_t>(lf)}, across);
       if (!across.empty()) continue;
-      b.cells[mesh.input_cell(CellId(c))] = 1;
       const LocalNodes fn = mesh.face_nodes({CellId(c), static_cast<std::uint8_t>(lf)});
       for (int i = 0; i < fn.size; ++i) b.nodes[fn.nodes[i].value] = 1;
     }
   }
-  b.touching = b.cells;
   for (std::size_t c = 0; c < ctx.target.num_cells(); ++c)
     for (index_t v : ctx.target.cell(c)) b.touching[c] = b.touching[c] || b.nodes[v];
   return b;
