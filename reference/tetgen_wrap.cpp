@@ -14,6 +14,7 @@
 #include <fstream>
 #include <random>
 #include <regex>
+#include <set>
 #include <stdexcept>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -158,6 +159,58 @@ std::pair<std::string, int> run_detect(const Plc& plc, const std::vector<std::si
   std::filesystem::remove_all(dir, ec);
   return {output, rc};
 }
+
+/// switches with TetGen's `n` (neighbours) added where it is missing.
+std::string with_neighbors(const std::string& switches) {
+  return switches.find('n') == std::string::npos ? switches + "n" : switches;
+}
+
+/// The region attribute of each tet of tm, taken from its component: the tets joined across
+/// faces that are not on the PLC (not among tm.subfaces). TetGen 1.5.0 assigns attributes when
+/// it carves the regions and does not pass them on to some tets it makes later (the Steiner
+/// points of -Y, the flips of its optimisation): those read 0 inside a seeded region. A
+/// component whose tets carry more than one non-zero attribute is an error (two seeds of
+/// different regions with no PLC face between them); one with none keeps 0.
+std::vector<double> attributes_by_component(const TetMesh& tm) {
+  if (tm.attributes.empty()) return {};
+  if (tm.neighbors.size() != tm.tets.size()) throw std::runtime_error("tetgen: no neighbours in the output");
+  std::set<std::array<int, 3>> on_plc(tm.subfaces.begin(), tm.subfaces.end());
+  std::vector<double> attr(tm.tets.size(), 0);
+  std::vector<char> seen(tm.tets.size(), 0);
+  std::vector<std::size_t> component, stack;
+  for (std::size_t s = 0; s < tm.tets.size(); ++s) {
+    if (seen[s]) continue;
+    component.clear();
+    stack = {s};
+    seen[s] = 1;
+    double a = 0;
+    while (!stack.empty()) {
+      const std::size_t t = stack.back();
+      stack.pop_back();
+      component.push_back(t);
+      if (tm.attributes[t] != 0) {
+        if (a != 0 && a != tm.attributes[t])
+          throw std::runtime_error(fmt::format("tetgen: regions {} and {} meet without a PLC face between them", a,
+                                               tm.attributes[t]));
+        a = tm.attributes[t];
+      }
+      for (int k = 0; k < 4; ++k) {
+        const int nb = tm.neighbors[t][k];
+        if (nb < 0 || seen[nb]) continue;
+        // TetGen's neighbour k is across the face opposite corner k.
+        std::array<int, 3> f{};
+        for (int j = 0, w = 0; j < 4; ++j)
+          if (j != k) f[w++] = tm.tets[t][j];
+        std::sort(f.begin(), f.end());
+        if (on_plc.count(f)) continue;
+        seen[nb] = 1;
+        stack.push_back(static_cast<std::size_t>(nb));
+      }
+    }
+    for (std::size_t t : component) attr[t] = a;
+  }
+  return attr;
+}
 }  // namespace
 
 SelfIntersectionReport detect_self_intersections(const Plc& plc) {
@@ -199,10 +252,11 @@ double region_volume(const Plc& plc, const std::string& switches, const std::vec
       char msg[512];
       int len;
       try {
-        const TetMesh tm = tetrahedralize(p, switches, regions);
+        const TetMesh tm = tetrahedralize(p, with_neighbors(switches), regions);
+        const std::vector<double> attr = attributes_by_component(tm);
         double v = 0;
         for (std::size_t t = 0; t < tm.tets.size(); ++t) {
-          if (tm.attributes.empty() || tm.attributes[t] != attribute) continue;
+          if (attr.empty() || attr[t] != attribute) continue;
           const Point &a = tm.points[tm.tets[t][0]], &b = tm.points[tm.tets[t][1]], &c = tm.points[tm.tets[t][2]],
                       &d = tm.points[tm.tets[t][3]];
           const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]},

@@ -38,6 +38,8 @@ struct TetMesh {
 /// the caller. Where the child does not come back, the same PLC is run again with its points
 /// reversed, then in two seeded shuffles (the region is the same whatever the order); throws
 /// std::runtime_error naming each attempt's end if all four fail, or TetGen's error code.
+/// The attribute of a tet is that of its component (the tets joined across faces not on the
+/// PLC): TetGen 1.5.0 leaves 0 on some tets it makes after carving (data/tetgen/README.md).
 [[nodiscard]] double region_volume(const Plc& plc, const std::string& switches,
                                    const std::vector<std::array<double, 4>>& regions, double attribute);
 
