@@ -1,5 +1,7 @@
 #include "generators/box.hpp"
 
+#include <fmt/format.h>
+
 #include <stdexcept>
 
 #include "generators/centered_split.hpp"
@@ -129,6 +131,10 @@ MeshArrays prism_box(const BoxSpec& s) {
 
 MeshArrays hybrid_box(const BoxSpec& s) {
   if (s.cells[0] < 3) throw std::invalid_argument("hybrid_box: needs at least 3 cells along x");
+  if (s.jitter > max_hybrid_jitter)
+    throw std::invalid_argument(fmt::format("hybrid_box: jitter {} exceeds {} (its centred pyramids must stay "
+                                            "star-shaped, box.hpp)",
+                                            s.jitter, max_hybrid_jitter));
   const MeshArrays hexes = hex_box(s);
   const Grid g{s.cells[0], s.cells[1], s.cells[2]};
   const std::uint64_t salt = mix64(s.seed ^ 0x687962726964ULL);

@@ -23,6 +23,16 @@ struct BoxSpec {
 /// below its smallest singular value (0.618 for the worst prism corner, 1 for hex/tet corners).
 inline constexpr double max_box_jitter = 0.1;
 
+/// Largest jitter of hybrid_box. Valid is not enough there: a pyramid of a centre split has
+/// its apex at the hex's centre, and its centroid stands only h/10 above its base, so a warped
+/// base can put the centroid behind one of its triangles (the cell is then not star-shaped
+/// from its centroid, the input check refuses it, and the overlap oracle finds it crossing the
+/// pyramid on the other side of that quad). To first order the height is h (1/10 - 11/10 J),
+/// zero at J = 1/11; a search over the jitter box's corners with the second-order terms
+/// (scripts/pyramid-jitter-bound.py) finds it first negative near J = 0.066. 0.05 keeps a
+/// third of the height (0.031 h). Found by the volume campaign: hybrid seed 1092 at J = 0.1.
+inline constexpr double max_hybrid_jitter = 0.05;
+
 /// Node (i,j,k) of the grid, index i + (nx+1)*(j + (ny+1)*k); exact at lo and hi.
 [[nodiscard]] std::vector<std::array<double, 3>> box_grid_points(const BoxSpec& spec);
 
@@ -42,7 +52,8 @@ inline constexpr double max_box_jitter = 0.1;
 /// A conforming hybrid of all four 3D types, needs cells[0] >= 3: the first third in x is
 /// hexes, the second prism columns (full height), the last third a seeded mix of hexes and
 /// cells split from their centre into pyramids and tets (pyramids wherever such a cell meets
-/// a quad face of a hex or prism). The per-face choice pyramid/tets is seeded.
+/// a quad face of a hex or prism). The per-face choice pyramid/tets is seeded. Throws
+/// std::invalid_argument if spec.jitter exceeds max_hybrid_jitter.
 [[nodiscard]] MeshArrays hybrid_box(const BoxSpec& spec);
 
 }  // namespace nhmd::gen

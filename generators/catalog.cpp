@@ -233,7 +233,7 @@ const Kind kKinds[] = {
     {"hex-box", Role::target, "structured hex grid (node i+(nx+1)(j+(ny+1)k))", kBox, make_hex_box},
     {"tet-box", Role::target, "hex grid, each hex split into 5 (parity-mirrored) or 6 (Kuhn) tets", "--lo --hi --cells --jitter --split", make_tet_box},
     {"prism-box", Role::target, "hex grid, each hex split into two prisms along z", kBox, make_prism_box},
-    {"hybrid-box", Role::target, "hex | prism columns | seeded hex+pyramid+tet thirds along x (cells x >= 3)", kBox, make_hybrid_box},
+    {"hybrid-box", Role::target, "hex | prism columns | seeded hex+pyramid+tet thirds along x (cells x >= 3; --jitter at most 0.05, the others 0.1)", kBox, make_hybrid_box},
     {"folded-hex", Role::target, "one hex folded inside with all 8 corners positive (seeded search): corners pass, whole cell fails", "", make_folded_hex},
     {"quad-plane", Role::target, "quads of the mid plane normal to --axis", "--lo --hi --cells --axis", make_quad_plane},
     {"quad-cross", Role::target, "planes z=mid and y=mid sharing a line: non-manifold quad surface", "--lo --hi --cells", make_quad_cross},

@@ -125,6 +125,14 @@ MeshArrays shaped_tool(const VolumeCaseSpec& s) {
   return m;
 }
 
+}  // namespace
+
+int max_jitter_percent(TargetType t) {
+  const double m = t == TargetType::hybrid ? max_hybrid_jitter : max_box_jitter;
+  return static_cast<int>(std::lround(100 * m));
+}
+
+namespace {
 // Seeded draws of the geometry, one attempt; every field is drawn so that the stream does not
 // depend on what is fixed.
 void draw_geometry(Rng& rng, VolumeCaseSpec& s, const VolumeCaseConstraints& f) {
@@ -146,7 +154,7 @@ void draw_geometry(Rng& rng, VolumeCaseSpec& s, const VolumeCaseConstraints& f) 
   for (int& a : at) a = static_cast<int>(rng.below(1001));
   s.cells = f.cells.value_or(cells);
   s.split = f.split.value_or(split);
-  s.jitter = f.jitter.value_or(jitter);
+  s.jitter = f.jitter.value_or(std::min(jitter, max_jitter_percent(s.target)));
   s.res = f.res.value_or(res);
   s.elongation = f.elongation.value_or(elongation);
   s.rotation = f.rotation.value_or(rotation);
@@ -185,7 +193,9 @@ std::string VolumeCaseSpec::validate() const {
   for (int a = 0; a < 3; ++a)
     if (cells[a] < 3 || cells[a] > 40) return fmt::format("cells {} not in [3, 40]", join(cells));
   if (split != 5 && split != 6) return fmt::format("split {} is not 5 or 6", split);
-  if (jitter < 0 || jitter > 10) return fmt::format("jitter {} not in [0, 10]", jitter);
+  if (jitter < 0 || jitter > max_jitter_percent(target))
+    return fmt::format("jitter {} not in [0, {}] for a {} target{}", jitter, max_jitter_percent(target),
+                       name(target), target == TargetType::hybrid ? " (generators/box.hpp, max_hybrid_jitter)" : "");
   if (res < 1 || res > 4) return fmt::format("res {} not in [1, 4]", res);
   if (elongation < 1000 || elongation > 3000) return fmt::format("elongation {} not in [1000, 3000]", elongation);
   for (int x : rotation)
@@ -335,7 +345,7 @@ VolumeCaseSpec volume_case_from_bytes(std::span<const std::uint8_t> bytes) {
   s.tool = all_tool_types[u8() % all_tool_types.size()];
   for (int& c : s.cells) c = 4 + static_cast<int>(u8() % 7);
   s.split = u8() % 2 ? 5 : 6;
-  s.jitter = static_cast<int>(u8() % 11);
+  s.jitter = std::min(static_cast<int>(u8() % 11), max_jitter_percent(s.target));
   s.res = 1 + static_cast<int>(u8() % 3);
   s.elongation = 1000 + static_cast<int>(u16() % 501);
   for (int& q : s.rotation) q = static_cast<int>(u8() % 11) - 5;

@@ -13,7 +13,8 @@
 //   target box    the unit cube [0,1]^3; cells per axis uniform in [4, 10], each axis on its
 //                 own; tet split 5 or 6 (tet targets), each 1/2
 //   target jitter 0 with probability 1/2, else uniform in {1..10} % of a cell (interior nodes;
-//                 box.hpp's bound keeps every cell valid)
+//                 box.hpp's bound keeps every cell valid), lowered to 5 for hybrid targets
+//                 (max_jitter_percent: draws 5..10 give 5, 6/10 of the jittered hybrid cases)
 //   tool shape    res uniform in {1, 2, 3} (ToolType says what it sets); elongation along the
 //                 tool's own x: 1 with probability 1/2, else uniform in [1, 1.5] (permille)
 //   rotation      identity with probability 1/4, else an exact rational rotation from an
@@ -71,6 +72,9 @@ inline constexpr std::array<ToolType, 8> all_tool_types{
 /// Throws std::invalid_argument naming the valid names.
 [[nodiscard]] TargetType target_type_from_name(std::string_view s);
 [[nodiscard]] ToolType tool_type_from_name(std::string_view s);
+/// The largest `jitter` (percent of a cell) of a target type: 10 (box.hpp's max_box_jitter),
+/// 5 for hybrid (max_hybrid_jitter: its centred pyramids). A draw above it is lowered to it.
+[[nodiscard]] int max_jitter_percent(TargetType t);
 /// True for the tools that are closed shells (2D cells), false for volume tools.
 [[nodiscard]] bool is_shell(ToolType t);
 
@@ -82,7 +86,7 @@ struct VolumeCaseSpec {
   ToolType tool = ToolType::tet_ball;
   std::array<int, 3> cells{6, 6, 6};   // target cells per axis, 3..40 (hybrid: x >= 3)
   int split = 6;                       // tet target: 5 or 6 tets per hex
-  int jitter = 0;                      // target interior node jitter, % of a cell, 0..10
+  int jitter = 0;                      // target interior node jitter, % of a cell, 0..max_jitter_percent
   int res = 1;                         // tool resolution, 1..4
   int elongation = 1000;               // permille along the tool's own x, 1000..3000
   std::array<int, 4> rotation{1, 0, 0, 0};  // integer quaternion, components in [-20, 20], not all 0

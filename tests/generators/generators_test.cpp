@@ -15,6 +15,7 @@
 #include "generators/surfaces.hpp"
 #include "generators/tet_ball.hpp"
 #include "generators/transform.hpp"
+#include "geometry/cell_star.hpp"
 #include "support/mesh_checks.hpp"
 
 namespace nhmd::gen {
@@ -86,12 +87,28 @@ TEST(Generators, UnknownKindAndTransform) {
   EXPECT_THROW((void)generate(*find_kind("hex-box"), p), std::invalid_argument);
 }
 
+/// "" or the first cell that is not star-shaped from its centroid (the input check's rule and
+/// the overlap oracle's view of a cell, geometry/cell_star.hpp).
+std::string check_star_shaped_cells(const MeshArrays& m) {
+  std::vector<geo::Vec3> p;
+  for (std::size_t c = 0; c < m.num_cells(); ++c) {
+    const auto n = m.cell(c);
+    p.clear();
+    for (index_t v : n) p.push_back(m.points[v]);
+    const int f = geo::face_seen_from_behind(m.cell_types[c], n, p, /*strict=*/false);
+    if (f >= 0) return fmt::format("cell {} ({}): its centroid sees local face {} from behind", c, name(m.cell_types[c]), f);
+  }
+  return "";
+}
+
 TEST(Boxes, JitteredBoxesStayValidConformingAndFillTheBox) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     BoxSpec s{{-1, 0, 2}, {1, 0.5, 3.5}, {5, 4, 3}, max_box_jitter, seed};
+    BoxSpec h = s;
+    h.jitter = max_hybrid_jitter;
     const std::string where = fmt::format("seed {}", seed);
     const double box_volume = 2 * 0.5 * 1.5;
-    for (const MeshArrays& m : {hex_box(s), tet_box(s, 5), tet_box(s, 6), prism_box(s), hybrid_box(s)}) {
+    for (const MeshArrays& m : {hex_box(s), tet_box(s, 5), tet_box(s, 6), prism_box(s), hybrid_box(h)}) {
       EXPECT_EQ(check_positive_cells(m), "") << where;
       EXPECT_EQ(check_conforming_volume(m), "") << where;
       EXPECT_EQ(check_boundary_on_box(m, s.lo, s.hi), "") << where;
@@ -99,6 +116,25 @@ TEST(Boxes, JitteredBoxesStayValidConformingAndFillTheBox) {
       EXPECT_NEAR(volume_3d(m), box_volume, 1e-12) << where;
     }
   }
+}
+
+// Every cell of every box kind at its largest jitter is star-shaped from its centroid, the
+// rule nhmd insert's input check applies (a hybrid box at jitter 0.1 broke it: campaign hybrid
+// seed 1092, a centred pyramid on a warped quad, box.hpp). 400 boxes of 9 x 8 x 8 cells per kind;
+// with max_hybrid_jitter raised to 0.1 five of the hybrid boxes fail here (0.07: none).
+TEST(Boxes, AtTheirLargestJitterEveryCellIsStarShapedFromItsCentroid) {
+  for (std::uint64_t seed = 1; seed <= 400; ++seed) {
+    const BoxSpec s{{0, 0, 0}, {1, 1, 1}, {9, 8, 8}, max_box_jitter, seed};
+    BoxSpec h = s;
+    h.jitter = max_hybrid_jitter;
+    const std::string where = fmt::format("seed {}", seed);
+    EXPECT_EQ(check_star_shaped_cells(hex_box(s)), "") << "hex box, " << where;
+    EXPECT_EQ(check_star_shaped_cells(tet_box(s, 5)), "") << "tet box, " << where;
+    EXPECT_EQ(check_star_shaped_cells(prism_box(s)), "") << "prism box, " << where;
+    EXPECT_EQ(check_star_shaped_cells(hybrid_box(h)), "") << "hybrid box, " << where;
+  }
+  BoxSpec over{{0, 0, 0}, {1, 1, 1}, {6, 5, 5}, max_hybrid_jitter * 1.01, 1};
+  EXPECT_THROW((void)hybrid_box(over), std::invalid_argument);
 }
 
 TEST(Boxes, CountsAndTypes) {

@@ -6,6 +6,7 @@
 
 #if defined(NHMD_HAVE_REFERENCE)
 #include "../geometry/validity_cells.hpp"
+#include "generators/box.hpp"
 #include "generators/catalog.hpp"
 #include "generators/folded_hex.hpp"
 #include "reference/check.hpp"
@@ -60,8 +61,8 @@ TEST(GeneratorOracles, JitteredTargetsPass) {
     for (int seed = 1; seed <= 10; ++seed) {
       Params p;
       p.seed = static_cast<std::uint64_t>(seed);
-      p.jitter = 0.1;
-      expect_oracles_pass(generate(*find_kind(name), p).mesh, fmt::format("{} jitter 0.1 seed {}", name, seed));
+      p.jitter = std::string_view(name) == "hybrid-box" ? max_hybrid_jitter : max_box_jitter;  // box.hpp
+      expect_oracles_pass(generate(*find_kind(name), p).mesh, fmt::format("{} jitter {} seed {}", name, *p.jitter, seed));
     }
 }
 

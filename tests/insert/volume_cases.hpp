@@ -117,6 +117,11 @@ inline std::pair<std::uint64_t, std::uint64_t> random_seeds(std::uint64_t count)
 /// S' scaled by a random factor in [1.05, 1.25]. The name says all of it, seed first.
 inline std::unique_ptr<Case> random_case(std::uint64_t seed) {
   gen::Rng rng(gen::mix64(seed));
+  // The hybrid box stands less jitter (gen::max_hybrid_jitter): the same draw, lowered to it.
+  auto hybrid_jitter = [](gen::BoxSpec b) {
+    b.jitter = std::min(b.jitter, gen::max_hybrid_jitter);
+    return b;
+  };
   gen::BoxSpec box;
   box.cells = {8, 8, 8};
   box.jitter = rng.uniform(0.0, 0.1);
@@ -127,7 +132,7 @@ inline std::unique_ptr<Case> random_case(std::uint64_t seed) {
                       : target_type == 1 ? gen::tet_box(box, 5)
                       : target_type == 2 ? gen::tet_box(box, 6)
                       : target_type == 3 ? gen::prism_box(box)
-                                         : gen::hybrid_box(box);
+                                         : gen::hybrid_box(hybrid_jitter(box));
   const char* tool_names[] = {"tet ball", "rotated hex block", "triangle shell"};
   const int tool_type = static_cast<int>(rng.below(3));
   const double factor = rng.uniform(1.05, 1.25);
