@@ -12,10 +12,14 @@
 // Prints one table (per target type, then per tool type), writes DIR/summary.json,
 // DIR/cases.jsonl (one line per case) and DIR/manifest: a corpus/regressions row for every
 // failed, oracle or error case (files DIR/regressions/NAME.{target,tool}.vtk, made by the row's
-// command; `pending` on rows that are reported failures), ready to copy into corpus/regressions/.
+// command; `unfilled` on rows that are reported failures: the corpus gate says where the tool is
+// not clear of the boundary cells, and such a row takes `pending` instead), ready to copy into
+// corpus/regressions/.
 //
 // usage: nhmd_volume_campaign [--per-type N] [--seed S] [--out DIR] [--shard K/M] [--targets hex,tet,...]
 //        [--note TEXT]   (TEXT goes into each row's comment: the commit that was run, say)
+//        [--seed-list FILE] (the seeds in FILE, one per line, instead of S..S+N-1: re-running the
+//                         cases a change touched, or the failures of an earlier campaign)
 //        [--draw-only]   (draw and build the cases, no insertion: cases.jsonl has each spec, for the
 //                         distribution of what is drawn)
 #include <fmt/format.h>
@@ -100,8 +104,8 @@ std::string reason(const std::string& line) {
 
 int usage(const std::string& why) {
   std::cerr << "nhmd_volume_campaign: " << why
-            << "\nusage: nhmd_volume_campaign [--per-type N] [--seed S] [--out DIR] [--shard K/M] [--targets hex,tet,prism,hybrid]"
-               " [--note TEXT]\n";
+            << "\nusage: nhmd_volume_campaign [--per-type N] [--seed S] [--seed-list FILE] [--out DIR] [--shard K/M]"
+               " [--targets hex,tet,prism,hybrid] [--note TEXT] [--draw-only]\n";
   return 3;
 }
 
@@ -113,6 +117,7 @@ int main(int argc, char** argv) {
   std::string out = "volume-campaign", note;
   std::size_t shard = 0, shards = 1;
   bool draw_only = false;
+  std::vector<std::uint64_t> seed_list;
   std::vector<gen::TargetType> targets(gen::all_target_types.begin(), gen::all_target_types.end());
   try {
     for (int i = 1; i < argc; ++i) {
@@ -126,6 +131,15 @@ int main(int argc, char** argv) {
       else if (a == "--out") out = value();
       else if (a == "--note") note = value();
       else if (a == "--draw-only") draw_only = true;
+      else if (a == "--seed-list") {
+        const std::string file = value();
+        std::ifstream in(file);
+        if (!in) throw std::invalid_argument("--seed-list: cannot read " + file);
+        std::uint64_t v = 0;
+        while (in >> v) seed_list.push_back(v);
+        if (!in.eof()) throw std::invalid_argument("--seed-list: " + file + " holds something that is not a seed");
+        if (seed_list.empty()) throw std::invalid_argument("--seed-list: " + file + " holds no seed");
+      }
       else if (a == "--shard") {
         const std::string v = value();
         const auto slash = v.find('/');
@@ -153,17 +167,18 @@ int main(int argc, char** argv) {
   std::ofstream cases_file(fs::path(out) / "cases.jsonl");
   std::ofstream manifest(fs::path(out) / "manifest");
   manifest << "# volume campaign rows (corpus/regressions/manifest's format): copy the rows and their files into\n"
-              "# corpus/regressions/ (see its README); 'pending' rows are reported failures, the others outputs that\n"
+              "# corpus/regressions/ (see its README); 'unfilled' rows are reported failures, the others outputs that\n"
               "# failed an oracle or that an oracle could not judge (error).\n";
   std::map<std::string, Tally> by_target, by_tool;
   std::map<std::string, std::size_t> reasons;  // failure kind -> cases that report it
   Tally all;
   const auto start = std::chrono::steady_clock::now();
   std::size_t index = 0;
+  if (!seed_list.empty()) per_type = seed_list.size();
   for (gen::TargetType target : targets)
     for (std::size_t i = 0; i < per_type; ++i, ++index) {
       if (index % shards != shard) continue;
-      const std::uint64_t case_seed = seed + i;
+      const std::uint64_t case_seed = seed_list.empty() ? seed + i : seed_list[i];
       gen::VolumeCaseConstraints fixed;
       fixed.target = target;
       Tally t;
@@ -242,11 +257,11 @@ int main(int argc, char** argv) {
           std::cerr << id << ": could not write its files: " << e.what() << "\n";
         }
         const char* volume = gen::is_shell(spec.tool) ? "volume=target-enclosed" : "volume=target";
-        manifest << fmt::format("# {} (nhmd_volume_campaign --seed {}{}{}): {}\n", outcome, seed, note.empty() ? "" : ", ",
+        manifest << fmt::format("# {} (nhmd_volume_campaign, case seed {}{}{}): {}\n", outcome, case_seed, note.empty() ? "" : ", ",
                                 note, first_line(why));
         manifest << fmt::format("regression-{} | regression | regressions/{} | regressions/{} | ok tool-kept outside "
                                 "conforming valid {} deterministic | regression,smoke,volume{} | {}\n",
-                                id, target_file, tool_file, volume, outcome == "failed" ? ",pending" : "",
+                                id, target_file, tool_file, volume, outcome == "failed" ? ",unfilled" : "",
                                 spec.command(target_file, tool_file))
                  << std::flush;
       }
@@ -255,8 +270,9 @@ int main(int argc, char** argv) {
 
   const std::string head = fmt::format("{:<27} {:>6} {:>7} {:>7} {:>8} {:>6} {:>6} {:>6} {:>9} {:>9}", "kind", "cases",
                                        "passed", "", "remedied", "failed", "oracle", "error", "insert_s", "check_s");
-  std::cout << fmt::format("volume campaign: {} cases per target type, seeds {}..{}, shard {}/{}, {:.1f} s\n", per_type,
-                           seed, seed + per_type - 1, shard, shards, seconds_since(start));
+  std::cout << fmt::format("volume campaign: {} cases per target type, seeds {}, shard {}/{}, {:.1f} s\n", per_type,
+                           seed_list.empty() ? fmt::format("{}..{}", seed, seed + per_type - 1) : "from --seed-list",
+                           shard, shards, seconds_since(start));
   std::cout << head << "\n";
   for (const auto& [k, t] : by_target) std::cout << row("target " + k, t) << "\n";
   for (const auto& [k, t] : by_tool) std::cout << row("tool " + k, t) << "\n";
@@ -266,6 +282,7 @@ int main(int argc, char** argv) {
   nlohmann::json summary = to_json(all);
   summary["per_type"] = per_type;
   summary["seed"] = seed;
+  if (!seed_list.empty()) summary["seed_list"] = seed_list;
   summary["shard"] = fmt::format("{}/{}", shard, shards);
   for (const auto& [k, t] : by_target) summary["targets"][k] = to_json(t);
   for (const auto& [k, t] : by_tool) summary["tools"][k] = to_json(t);
