@@ -152,8 +152,8 @@ constexpr std::array<double, 2> kMoveBack = {0.125, 0.25};
 
 // One run of the pipeline with S' at `fraction` of d_m. Leaves its failures in the report.
 // At most `rounds` rounds of remedies (move less, room).
-void run_volume(InsertionContext& ctx, const InsertOptions& options, double fraction, int rounds, Phases& phases,
-                InsertResult& result) {
+void run_volume(InsertionContext& ctx, const TargetBoundary& boundary, const InsertOptions& options, double fraction,
+                int rounds, Phases& phases, InsertResult& result) {
   InsertReport& r = result.report;
   phases.start("offset");
   OffsetOptions oo;
@@ -181,7 +181,6 @@ void run_volume(InsertionContext& ctx, const InsertOptions& options, double frac
   Extraction s2;
   VolumeConnection front;
   std::vector<double> move_scale;  // the "move less" remedy, per target node
-  const TargetBoundary boundary = target_boundary(ctx);
   move_scale.assign(ctx.target.num_points(), 1.0);
   for (std::size_t v = 0; v < move_scale.size(); ++v)
     if (boundary.nodes[v]) move_scale[v] = 0.0;  // the target's boundary never moves
@@ -332,6 +331,7 @@ void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& 
   const int runs = options.paper_only || options.room_rounds == 0 ? 1 : 3;
   std::vector<std::string> first_failures;
   MeshArrays first_violations;
+  const TargetBoundary boundary = target_boundary(ctx);  // the target is the same in every run
   for (int k = 0; k < runs; ++k) {
     const int rounds = k == 0 ? options.room_rounds : options.room_rounds / 8;
     if (k > 0) {
@@ -342,7 +342,7 @@ void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& 
       result.violations = MeshArrays{};
       ++r.remedy_offset;
     }
-    run_volume(ctx, options, options.offset_fraction * static_cast<double>(1 << k), rounds, phases, result);
+    run_volume(ctx, boundary, options, options.offset_fraction * static_cast<double>(1 << k), rounds, phases, result);
     if (r.ok()) return;
     if (k == 0) {
       first_failures = r.failures;
