@@ -1,4 +1,4 @@
-// libFuzzer target: the Gmsh MSH reader (2.2 and 4.1, ASCII and binary), written back in the
+// libFuzzer target: the Gmsh MSH reader (2.2 and 4.1, ASCII and binary; with --linear), written back in the
 // four forms and read again.
 #include "io/mesh_io.hpp"
 #include "roundtrip.hpp"
@@ -9,7 +9,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   auto writer = [](const char* how, const char* version, bool binary) {
     return fuzz::Writer{how, [=](std::ostream& o, const MeshArrays& m) { io::format_msh(o, m, version, binary); }};
   };
-  fuzz::read_write_read({reinterpret_cast<const char*>(data), size}, io::parse_msh,
+  fuzz::read_write_read({reinterpret_cast<const char*>(data), size}, [](std::string_view d, const std::string& n) { return io::parse_msh(d, n, {.linear = true}); },
                         {writer("MSH 4.1 ASCII", "4.1", false), writer("MSH 4.1 binary", "4.1", true),
                          writer("MSH 2.2 ASCII", "2.2", false), writer("MSH 2.2 binary", "2.2", true)});
   return 0;

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/read_input.hpp"
 #include "io/file_util.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/error.hpp"
@@ -34,13 +35,13 @@ Command add_check(CLI::App& root) {
             if (a->target.empty() != a->tool.empty()) throw UsageError("check: --target and --tool go together");
             const ref::ValidityRule rule =
                 a->validity == "corners" ? ref::ValidityRule::corners : ref::ValidityRule::whole_cell;
-            const MeshArrays out = io::read_mesh(a->output);
+            const MeshArrays out = read_input(a->output);
             ref::CheckReport r;
             if (a->target.empty()) {
               r = ref::check_mesh(out, rule);
             } else {
-              const MeshArrays target = io::read_mesh(a->target);
-              const MeshArrays tool = io::read_mesh(a->tool);
+              const MeshArrays target = read_input(a->target);
+              const MeshArrays tool = read_input(a->tool);
               r = ref::check_insertion_output(out, target, tool, rule);
             }
             std::cout << "check " << a->output << "\n" << ref::summary_text(r);

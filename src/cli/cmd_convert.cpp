@@ -1,5 +1,6 @@
 // nhmd convert IN OUT: rewrite a mesh in another format (formats chosen by extension).
 #include "cli/command.hpp"
+#include "cli/read_input.hpp"
 #include "io/mesh_io.hpp"
 
 namespace nhmd::cli {
@@ -16,7 +17,7 @@ Command add_convert(CLI::App& root) {
       ->check(CLI::IsMember({"4.1", "2.2"}))
       ->default_val("4.1");
   return {app, [in, out, opts]() {
-            const MeshArrays mesh = io::read_mesh(*in);
+            const MeshArrays mesh = read_input(*in);
             io::write_mesh(*out, mesh, *opts);
             return 0;
           }};

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "cli/command.hpp"
+#include "cli/read_input.hpp"
 #include "generators/catalog.hpp"
 #include "generators/transform.hpp"
 #include "io/mesh_io.hpp"
@@ -96,7 +97,7 @@ Command add_generate(CLI::App& root) {
             if (!a->fit.empty()) {
               if (o_lo->count() || o_hi->count()) throw UsageError("generate: --fit replaces --lo/--hi: give one or the other");
               if (!(a->margin >= 0)) throw UsageError("generate: --margin must be >= 0");
-              const gen::Box3 b = gen::bounding_box(io::read_mesh(a->fit));
+              const gen::Box3 b = gen::bounding_box(read_input(a->fit));
               std::array<double, 3> lo{}, hi{};
               for (int i = 0; i < 3; ++i) {
                 const double grow = a->margin * std::max(b.hi[i] - b.lo[i], 1e-3);

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/command.hpp"
+#include "cli/read_input.hpp"
 #include "cli/mesh_summary.hpp"
 #include "io/mesh_io.hpp"
 
@@ -18,7 +19,7 @@ Command add_info(CLI::App& root) {
   app->add_option("FILE", *file, "Mesh file (.vtk .vtu .msh .mesh .e .exo .cgns .off .obj .stl .ply)")->required();
   app->add_flag("--json", *json, "Print one JSON object instead of text");
   return {app, [file, json]() {
-            const MeshArrays mesh = io::read_mesh(*file);
+            const MeshArrays mesh = read_input(*file);
             const MeshSummary s = summarize(mesh);
             if (*json) std::cout << to_json(s).dump(2) << "\n";
             else std::cout << to_text(s, *file);

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "cli/read_input.hpp"
 #include "insert/insert.hpp"
 #include "io/file_util.hpp"
 #include "io/mesh_io.hpp"
@@ -157,8 +158,8 @@ Command add_insert(CLI::App& root) {
               throw UsageError(fmt::format("{}: unsupported output format", a->out));
             if (!a->violations.empty() && !io::is_supported_extension(io::extension_of(a->violations)))
               throw UsageError(fmt::format("{}: unsupported violations format", a->violations));
-            const MeshArrays target = io::read_mesh(a->target);
-            const MeshArrays tool = io::read_mesh(a->tool);
+            const MeshArrays target = read_input(a->target);
+            const MeshArrays tool = read_input(a->tool);
             const double read_s = elapsed();
             insert::InsertOptions options;
             options.extra_layers = a->extra_layers;

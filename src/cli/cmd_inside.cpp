@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/read_input.hpp"
 #include "insert/inside.hpp"
 #include "insert/tool_surface.hpp"
 #include "io/file_util.hpp"
@@ -87,7 +88,7 @@ Command add_inside(CLI::App& root) {
       "Output: one word per point line, in input order. Exit 0 on success, 2 if SURFACE is not closed or not "
       "consistently oriented (the open edges are named) or POINTS has a bad line (file:line).");
   return {app, [a]() {
-            const MeshArrays mesh = io::read_mesh(a->surface);
+            const MeshArrays mesh = read_input(a->surface);
             const insert::ToolSurface surface = insert::build_tool_surface(mesh, a->surface);
             const std::vector<geo::Point3> points = parse_points(io::read_file_bytes(a->points), a->points);
             const insert::InsideTest test(surface);

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "cli/command.hpp"
+#include "cli/read_input.hpp"
 #include "insert/context.hpp"
 #include "insert/offset.hpp"
 #include "io/mesh_io.hpp"
@@ -48,7 +49,7 @@ Command add_offset(CLI::App& root) {
       "least and largest distance moved, time). Exit 0 with a valid S', 1 if none was found (each failing node named; OUT is not "
       "written), 2 for a bad tool (not closed, not oriented).");
   return {app, [a]() {
-            const MeshArrays tool = io::read_mesh(a->tool);
+            const MeshArrays tool = read_input(a->tool);
             const MeshArrays no_target;  // S' reads the tool side of the context only
             const insert::InsertionContext ctx(no_target, tool, a->tool);
             insert::OffsetOptions o = a->options;

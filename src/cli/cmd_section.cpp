@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cli/command.hpp"
+#include "cli/read_input.hpp"
 #include "io/file_util.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/error.hpp"
@@ -33,7 +34,7 @@ Command add_section(CLI::App& root) {
                               render::cell_type_field));
   return {app, [=]() {
             if (io::extension_of(*out) != "png") throw UsageError(fmt::format("section: the output '{}' must end in .png", *out));
-            const MeshArrays mesh = io::read_mesh(*file);
+            const MeshArrays mesh = read_input(*file);
             render::SectionOptions o;
             o.axis = *axis == "x" ? 0 : *axis == "y" ? 1 : 2;
             if (at_opt->count() > 0) o.at = *at;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/read_input.hpp"
 #include "mesh/error.hpp"
 
 int main(int argc, char** argv) {
@@ -27,6 +28,11 @@ int main(int argc, char** argv) {
   commands.push_back(cli::add_inside(root));
   commands.push_back(cli::add_offset(root));
   commands.push_back(cli::add_section(root));
+  // --linear is global: before the command (nhmd --linear check ...) or among the options of
+  // every command that reads a mesh (all but demo, which writes its own).
+  cli::add_read_options(root);
+  for (auto& c : commands)
+    if (c.app->get_name() != "demo") cli::add_read_options(*c.app);
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -11,7 +11,8 @@ bool is_supported_extension(const std::string& ext) {
          ext == "stl" || ext == "ply" || ext == "e" || ext == "exo" || ext == "cgns";
 }
 
-MeshArrays read_mesh(const std::string& path) {
+MeshArrays read_mesh(const std::string& path, const ReadOptions& options, ReadReport* report) {
+  if (report != nullptr) *report = {};
   const std::string ext = extension_of(path);
   MeshArrays m;
   if (ext == "off" || ext == "obj" || ext == "stl" || ext == "ply") {
@@ -22,9 +23,9 @@ MeshArrays read_mesh(const std::string& path) {
     m = read_cgns(path);
   } else if (ext == "vtk" || ext == "vtu" || ext == "msh" || ext == "mesh") {
     const std::string data = read_file_bytes(path);
-    if (ext == "vtk") m = parse_vtk(data, path);
-    else if (ext == "vtu") m = parse_vtu(data, path);
-    else if (ext == "msh") m = parse_msh(data, path);
+    if (ext == "vtk") m = parse_vtk(data, path, options, report);
+    else if (ext == "vtu") m = parse_vtu(data, path, options, report);
+    else if (ext == "msh") m = parse_msh(data, path, options, report);
     else m = parse_medit(data, path);
   } else {
     throw InputError(fmt::format("{}: unknown mesh format '.{}' (known: .vtk .vtu .msh .mesh .e .exo .cgns .off .obj .stl .ply)",

@@ -6,9 +6,12 @@
 // cell numbering as MeshArrays::file_ids (mesh/file_ids.hpp; README "How messages name cells
 // and nodes"): MSH tags, MEDIT's 1-based per-section indices, VTK ids. Bad input throws
 // InputError naming the file and the line or byte offset. Writers write atomically.
+// Second-order cells (MSH, VTK, VTU) are read as their linear corner cells with
+// ReadOptions::linear and refused without it (io/high_order.hpp); the other formats hold none.
 #pragma once
 #include <string>
 
+#include "io/high_order.hpp"
 #include "mesh/mesh_arrays.hpp"
 
 namespace nhmd::io {
@@ -18,7 +21,8 @@ struct WriteOptions {
   std::string msh_version = "4.1";  // "4.1" or "2.2"
 };
 
-[[nodiscard]] MeshArrays read_mesh(const std::string& path);
+/// `report` (optional) receives what --linear changed.
+[[nodiscard]] MeshArrays read_mesh(const std::string& path, const ReadOptions& options = {}, ReadReport* report = nullptr);
 void write_mesh(const std::string& path, const MeshArrays& mesh, const WriteOptions& options = {});
 
 /// True if the extension names a format nhmd reads.
@@ -26,11 +30,14 @@ void write_mesh(const std::string& path, const MeshArrays& mesh, const WriteOpti
 
 // Per-format entry points (used by read_mesh/write_mesh; callable directly for tests).
 // `name` is the file name used in error messages; `data` the whole file content.
-[[nodiscard]] MeshArrays parse_vtk(std::string_view data, const std::string& name);
+[[nodiscard]] MeshArrays parse_vtk(std::string_view data, const std::string& name, const ReadOptions& options = {},
+                                   ReadReport* report = nullptr);
 void format_vtk(std::ostream& out, const MeshArrays& mesh, bool binary);
-[[nodiscard]] MeshArrays parse_vtu(std::string_view data, const std::string& name);
+[[nodiscard]] MeshArrays parse_vtu(std::string_view data, const std::string& name, const ReadOptions& options = {},
+                                   ReadReport* report = nullptr);
 void format_vtu(std::ostream& out, const MeshArrays& mesh, bool binary);
-[[nodiscard]] MeshArrays parse_msh(std::string_view data, const std::string& name);
+[[nodiscard]] MeshArrays parse_msh(std::string_view data, const std::string& name, const ReadOptions& options = {},
+                                   ReadReport* report = nullptr);
 void format_msh(std::ostream& out, const MeshArrays& mesh, const std::string& version, bool binary);
 [[nodiscard]] MeshArrays parse_medit(std::string_view data, const std::string& name);
 void format_medit(std::ostream& out, const MeshArrays& mesh);

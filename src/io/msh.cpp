@@ -5,8 +5,11 @@
 //   are the element tags of the kept cells: messages name nodes and elements by them.
 //   Parametric coordinates (4.1) are read and dropped.
 // - $Elements: the seven linear types (Gmsh ids 1-7) become cells in file order; point elements
-//   (type 15) are dropped (their node stays, possibly isolated); any other type (higher order,
-//   unknown) is rejected with the line or byte offset and the type.
+//   (type 15) are dropped (their node stays, possibly isolated); the second-order types 8-14 and
+//   16-19 become the linear cell of their corners with ReadOptions::linear (io/high_order.hpp:
+//   their other nodes are dropped where no cell uses them) and are rejected without it, naming
+//   the element, its type and --linear; any other type (third order, unknown) is rejected with
+//   the line or byte offset and the type.
 // - Tags: cell data "gmsh:geometrical" (the elementary entity) and "gmsh:physical" (2.x: the
 //   element's first two tags; 4.1: the entity tag of the block and the first physical tag of that
 //   entity in $Entities; 0 where there is none).
@@ -24,6 +27,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cctype>
 #include <cmath>
 #include <limits>
@@ -31,6 +35,7 @@
 #include <span>
 
 #include "io/file_util.hpp"
+#include "io/high_order.hpp"
 #include "io/mesh_io.hpp"
 #include "io/msh_common.hpp"
 
@@ -49,8 +54,9 @@ constexpr std::size_t at_cursor = std::numeric_limits<std::size_t>::max();
 
 class MshReader {
  public:
-  MshReader(std::string_view data, const std::string& name) : data_(data), name_(name), tc_(data, name) {}
-  MeshArrays read();
+  MshReader(std::string_view data, const std::string& name, const ReadOptions& options)
+      : data_(data), name_(name), tc_(data, name), linearizer_(options) {}
+  MeshArrays read(ReadReport* report);
 
  private:
   // Where: at_cursor = the text cursor (line in ASCII files, byte offset in binary ones).
@@ -72,6 +78,9 @@ class MshReader {
   index_t node_index(std::uint64_t tag, std::int64_t element, std::size_t byte) const;
   void add_cell(std::int64_t tag, int gmsh_type, std::span<const index_t> nodes, std::int64_t geometrical,
                 std::int64_t physical, int entity_dim, std::size_t byte);
+  // Nodes an element of Gmsh type `type` lists in the file (linear, point or second order);
+  // fails for other types, and for second order without --linear naming element `tag`.
+  int file_type_nodes(std::int64_t type, std::int64_t tag, std::size_t byte) const;
   void read_physical_names();
   void read_data(std::string_view section);
 
@@ -86,6 +95,7 @@ class MshReader {
   bool have_elements_ = false;
   bool have_entities_ = false;
   msh::NodeTagMap tags_;
+  Linearizer linearizer_;
   MeshArrays mesh_;
   std::vector<std::int64_t> physical_;
   std::vector<std::uint64_t> element_tags_;  // of the kept cells, in cell order
@@ -205,10 +215,28 @@ void MshReader::add_cell(std::int64_t tag, int gmsh_type, std::span<const index_
   element_tags_.push_back(static_cast<std::uint64_t>(tag));
   if (mesh_.connectivity.size() + nodes.size() >= invalid_index)
     fail("too many cell nodes for 32-bit indices (build with NHMD_INDEX64)", byte);
-  mesh_.add_cell(*cell_type_from_gmsh(gmsh_type), nodes);
+  if (const auto ho = msh::high_order_type(gmsh_type)) {  // file_type_nodes() allowed it: --linear
+    const CellType t = *cell_type_from_gmsh(ho->linear);
+    const auto corners = static_cast<std::size_t>(num_nodes(t));
+    mesh_.add_cell(t, nodes.first(corners));
+    linearizer_.add(nodes.subspan(corners));
+  } else {
+    mesh_.add_cell(*cell_type_from_gmsh(gmsh_type), nodes);
+  }
   geometrical_.push_back(geometrical);
   physical_.push_back(physical);
   entity_dim_.push_back(static_cast<std::int8_t>(entity_dim));
+}
+
+int MshReader::file_type_nodes(std::int64_t type, std::int64_t tag, std::size_t byte) const {
+  const auto named = [tag](const std::string& m) { return tag > 0 ? fmt::format("element {}: {}", tag, m) : m; };
+  if (type > 0 && type < 1000)
+    if (const int nn = msh::supported_type_nodes(static_cast<int>(type)); nn > 0) return nn;
+  if (const auto ho = msh::high_order_type(type)) {
+    if (!linearizer_.enabled()) fail(named(msh::second_order_message(type)), byte);
+    return ho->nodes;
+  }
+  fail(named(msh::unsupported_type_message(type)), byte);
 }
 
 // ---- MSH 2.x ----------------------------------------------------------------------------
@@ -241,13 +269,12 @@ void MshReader::read_nodes_v2() {
 
 void MshReader::read_elements_v2() {
   const std::uint64_t n = text_count(8, "elements");
-  std::array<index_t, 8> nodes{};
+  std::array<index_t, 27> nodes{};  // hex27 at most
   if (!binary_) {
     for (std::uint64_t e = 0; e < n; ++e) {
       const std::int64_t tag = tc_.integer();
       const std::int64_t type = tc_.integer();
-      const int nn = (type > 0 && type < 1000) ? msh::supported_type_nodes(static_cast<int>(type)) : 0;
-      if (nn == 0) fail(fmt::format("element {}: {}", tag, msh::unsupported_type_message(type)));
+      const int nn = file_type_nodes(type, tag, at_cursor);
       const std::uint64_t ntags = text_count(2, "element tags");
       std::int64_t physical = 0, geometrical = 0;
       for (std::uint64_t k = 0; k < ntags; ++k) {
@@ -272,8 +299,9 @@ void MshReader::read_elements_v2() {
     const std::int32_t type = bc.read<std::int32_t>();
     const std::int32_t count = bc.read<std::int32_t>();
     const std::int32_t ntags = bc.read<std::int32_t>();
-    const int nn = msh::supported_type_nodes(type);
-    if (nn == 0) fail(msh::unsupported_type_message(type), at);
+    // The block's first element names it in a message (its tag follows the header).
+    const std::int64_t first_tag = bc.remaining() >= 4 ? ByteCursor(bc).read<std::int32_t>() : 0;
+    const int nn = file_type_nodes(type, first_tag, at);
     if (count <= 0 || static_cast<std::uint64_t>(count) > n - done)
       fail(fmt::format("element block of {} elements: {} of the {} declared remain", count, n - done, n), at);
     if (ntags < 0) fail(fmt::format("negative number of element tags: {}", ntags), at);
@@ -425,7 +453,7 @@ void MshReader::read_nodes_v4() {
 }
 
 void MshReader::read_elements_v4() {
-  std::array<index_t, 8> nodes{};
+  std::array<index_t, 27> nodes{};  // hex27 at most
   std::uint64_t done = 0, total = 0;
   if (!binary_) {
     const std::uint64_t blocks = text_count(8, "element blocks");
@@ -436,8 +464,17 @@ void MshReader::read_elements_v4() {
       const int dim = static_cast<int>(tc_.integer_in(0, 3, "entity dimension"));
       const std::int64_t entity = tc_.integer();
       const std::int64_t type = tc_.integer();
-      const int nn = (type > 0 && type < 1000) ? msh::supported_type_nodes(static_cast<int>(type)) : 0;
-      if (nn == 0) fail(msh::unsupported_type_message(type));
+      int nn = (type > 0 && type < 1000) ? msh::supported_type_nodes(static_cast<int>(type)) : 0;
+      if (const auto ho = msh::high_order_type(type); ho && linearizer_.enabled()) nn = ho->nodes;
+      if (nn == 0) {  // refused: the block's first element names it in the message
+        const std::uint64_t count = text_count(0, "elements in block");
+        std::int64_t first = 0;
+        if (count > 0) {
+          const std::string_view t = tc_.peek_token();
+          (void)std::from_chars(t.data(), t.data() + t.size(), first);
+        }
+        (void)file_type_nodes(type, first, at_cursor);
+      }
       const std::uint64_t n = text_count(2 * (1 + static_cast<std::uint64_t>(nn)), "elements in block");
       if (n > total - done)
         fail(fmt::format("element blocks hold more elements than the {} the $Elements header declares", total));
@@ -467,8 +504,12 @@ void MshReader::read_elements_v4() {
       const std::int32_t type = bc.read<std::int32_t>();
       const std::uint64_t n = size_value(bc);
       if (dim < 0 || dim > 3) fail(fmt::format("entity dimension {} out of range [0, 3]", dim), at);
-      const int nn = msh::supported_type_nodes(type);
-      if (nn == 0) fail(msh::unsupported_type_message(type), at);
+      std::int64_t first_tag = 0;  // the block's first element names it in a message
+      if (n > 0 && bc.remaining() >= static_cast<std::size_t>(size_bytes_)) {
+        ByteCursor peek = bc;
+        first_tag = static_cast<std::int64_t>(size_value(peek));
+      }
+      const int nn = file_type_nodes(type, first_tag, at);
       if (n > total - done)
         fail(fmt::format("element blocks hold more elements than the {} the $Elements header declares", total), at);
       bc.check_count(n, sz * (1 + static_cast<std::uint64_t>(nn)), "elements in block");
@@ -588,7 +629,7 @@ void MshReader::read_data(std::string_view section) {
   (on_nodes ? mesh_.point_data : mesh_.cell_fields)[name] = DataArray{comps, std::move(values)};
 }
 
-MeshArrays MshReader::read() {
+MeshArrays MshReader::read(ReadReport* report) {
   if (tc_.at_end()) fail("empty file: expected $MeshFormat");
   if (tc_.token() != "$MeshFormat") fail("not a Gmsh MSH file: expected $MeshFormat first");
   read_format();
@@ -637,11 +678,15 @@ MeshArrays MshReader::read() {
   mesh_.file_ids.cells = Numbering::from_ids("element", std::vector<std::int64_t>(element_tags_.begin(), element_tags_.end()));
   mesh_.cell_data["gmsh:geometrical"] = std::move(geometrical_);
   mesh_.cell_data["gmsh:physical"] = std::move(physical_);
+  const ReadReport r = linearizer_.finish(mesh_);  // after $NodeData: it is indexed by file node
+  if (report != nullptr) *report = r;
   return std::move(mesh_);
 }
 
 }  // namespace
 
-MeshArrays parse_msh(std::string_view data, const std::string& name) { return MshReader(data, name).read(); }
+MeshArrays parse_msh(std::string_view data, const std::string& name, const ReadOptions& options, ReadReport* report) {
+  return MshReader(data, name, options).read(report);
+}
 
 }  // namespace nhmd::io

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "io/high_order.hpp"
 #include "mesh/cell_type.hpp"
 
 namespace nhmd::io::msh {
@@ -14,7 +15,24 @@ int supported_type_nodes(int id) {
   return 0;
 }
 
-std::string unsupported_type_message(std::int64_t id) {
+std::optional<HighOrderType> high_order_type(std::int64_t id) {
+  switch (id) {
+    case 8: return HighOrderType{3, 1};
+    case 9: return HighOrderType{6, 2};
+    case 10: return HighOrderType{9, 3};
+    case 11: return HighOrderType{10, 4};
+    case 12: return HighOrderType{27, 5};
+    case 13: return HighOrderType{18, 6};
+    case 14: return HighOrderType{14, 7};
+    case 16: return HighOrderType{8, 3};
+    case 17: return HighOrderType{20, 5};
+    case 18: return HighOrderType{15, 6};
+    case 19: return HighOrderType{13, 7};
+    default: return std::nullopt;
+  }
+}
+
+const char* type_name(std::int64_t id) {
   // Names from Gmsh's GmshDefines.h / the MSH documentation, for the message only.
   static constexpr std::pair<int, const char*> names[] = {
       {8, "3-node second-order line"},       {9, "6-node second-order triangle"},
@@ -31,12 +49,21 @@ std::string unsupported_type_message(std::int64_t id) {
       {31, "56-node fifth-order tetrahedron"}, {92, "64-node third-order hexahedron"},
       {93, "125-node fourth-order hexahedron"},
   };
-  const char* what = "unknown type";
   for (const auto& [k, n] : names)
-    if (k == id) what = n;
+    if (k == id) return n;
+  return "unknown type";
+}
+
+std::string second_order_message(std::int64_t id) {
+  return fmt::format("element type {} ({}) is second order: {}", id, type_name(id), linear_option_hint);
+}
+
+std::string unsupported_type_message(std::int64_t id) {
+  const char* what = type_name(id);
   return fmt::format(
       "element type {} ({}) is not supported: nhmd reads the linear Gmsh types 1-7 "
-      "(line, triangle, quadrangle, tetrahedron, hexahedron, prism, pyramid) and skips points (15)",
+      "(line, triangle, quadrangle, tetrahedron, hexahedron, prism, pyramid), the second-order 8-14 and 16-19 "
+      "with --linear, and skips points (15)",
       id, what);
 }
 

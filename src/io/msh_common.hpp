@@ -18,9 +18,25 @@ inline constexpr int gmsh_point_type = 15;
 /// Nodes per element of Gmsh type `id` for the types nhmd reads (1..7 and 15); 0 for others.
 [[nodiscard]] int supported_type_nodes(int id);
 
+/// A second-order Gmsh type nhmd reads with --linear (io/high_order.hpp): its node count and the
+/// linear type of its corners (the first num_nodes(linear) nodes, in that type's order).
+struct HighOrderType {
+  int nodes = 0;
+  int linear = 0;  // Gmsh id of the linear type
+};
+/// Types 8-14 and 16-19 (line3, tri6, quad9, tet10, hex27, prism18, pyramid14, quad8, hex20,
+/// prism15, pyramid13); nullopt for others.
+[[nodiscard]] std::optional<HighOrderType> high_order_type(std::int64_t id);
+
+/// Gmsh's name of a type id for messages ("10-node second-order tetrahedron", "unknown type").
+[[nodiscard]] const char* type_name(std::int64_t id);
+
 /// "element type 11 (10-node second-order tetrahedron) is not supported: ..." for any id
-/// that supported_type_nodes() rejects.
+/// that supported_type_nodes() and high_order_type() reject.
 [[nodiscard]] std::string unsupported_type_message(std::int64_t id);
+
+/// "element type 11 (10-node second-order tetrahedron) is second order: nhmd holds ... --linear".
+[[nodiscard]] std::string second_order_message(std::int64_t id);
 
 /// Sparse Gmsh node tags (any positive integers, any order) -> dense indices 0..n-1 in file
 /// order. Dense lookup table when the largest tag is small next to n, sorted pairs otherwise,

@@ -63,20 +63,64 @@ int vtk_cell_node_count(std::int64_t id) {
   return -1;
 }
 
-void check_vtk_cell_type(std::int64_t id, const std::string& where) {
+std::optional<VtkHighOrder> vtk_high_order(std::int64_t id) {
+  // VTK's vtkCellType.h and the cells' documentation: corners first, in the linear order.
+  switch (id) {
+    case 21: return VtkHighOrder{3, 3};    // quadratic edge
+    case 22: return VtkHighOrder{6, 5};    // quadratic triangle
+    case 23: return VtkHighOrder{8, 9};    // quadratic quad
+    case 24: return VtkHighOrder{10, 10};  // quadratic tetra
+    case 25: return VtkHighOrder{20, 12};  // quadratic hexahedron
+    case 26: return VtkHighOrder{15, 13};  // quadratic wedge
+    case 27: return VtkHighOrder{13, 14};  // quadratic pyramid
+    case 28: return VtkHighOrder{9, 9};    // biquadratic quad
+    case 29: return VtkHighOrder{27, 12};  // triquadratic hexahedron
+    case 30: return VtkHighOrder{6, 9};    // quadratic-linear quad
+    case 31: return VtkHighOrder{12, 13};  // quadratic-linear wedge
+    case 32: return VtkHighOrder{18, 13};  // biquadratic-quadratic wedge
+    case 33: return VtkHighOrder{24, 12};  // biquadratic-quadratic hexahedron
+    case 34: return VtkHighOrder{7, 5};    // biquadratic triangle
+    default: return std::nullopt;
+  }
+}
+
+int vtk_file_node_count(std::int64_t id, bool linear) {
+  const int n = vtk_cell_node_count(id);
+  if (n >= 0 || !linear) return n;
+  if (const auto ho = vtk_high_order(id)) return ho->nodes;
+  return -1;
+}
+
+void check_vtk_cell_type(std::int64_t id, const std::string& where, bool linear) {
+  if (vtk_cell_node_count(id) >= 0) return;
+  if (const auto ho = vtk_high_order(id)) {
+    if (linear) return;
+    throw InputError(where + fmt::format("VTK cell type {} ({}) is second order: {}", id, vtk_cell_type_name(id),
+                                         linear_option_hint));
+  }
   if (vtk_cell_node_count(id) < 0)
     throw InputError(where + fmt::format("VTK cell type {} ({}) is not supported: nhmd reads the linear types line 3, "
                                          "triangle 5, quad 9, tetra 10, hexahedron 12, wedge 13, pyramid 14 (pixel 8 "
-                                         "and voxel 11 are converted, vertex 1 is dropped)",
+                                         "and voxel 11 are converted, vertex 1 is dropped, the second-order 21-34 with --linear)",
                                          id, vtk_cell_type_name(id)));
 }
 
-bool append_vtk_cell(MeshArrays& m, std::int64_t vtk_type, std::span<const index_t> n, const std::string& where) {
-  check_vtk_cell_type(vtk_type, where);
-  const int want = vtk_cell_node_count(vtk_type);
+bool append_vtk_cell(MeshArrays& m, std::int64_t vtk_type, std::span<const index_t> n, const std::string& where,
+                     Linearizer* linearizer) {
+  const bool linear = linearizer != nullptr && linearizer->enabled();
+  check_vtk_cell_type(vtk_type, where, linear);
+  const int want = vtk_file_node_count(vtk_type, linear);
   if (static_cast<int>(n.size()) != want)
     throw InputError(where + fmt::format("VTK {} cell must have {} nodes, has {}", vtk_cell_type_name(vtk_type), want,
                                          n.size()));
+  if (const auto ho = vtk_high_order(vtk_type)) {  // check_vtk_cell_type allowed it: --linear
+    const auto corners = static_cast<std::size_t>(vtk_cell_node_count(ho->linear));
+    // The second-order wedges list their corners in our (Gmsh's) order, not vtkWedge's (header).
+    if (ho->linear == 13) m.add_cell(CellType::prism, n.first(corners));
+    else append_vtk_cell(m, ho->linear, n.first(corners), where);
+    linearizer->add(n.subspan(corners));
+    return true;
+  }
   switch (vtk_type) {
     case 1: return false;
     case 8: m.add_cell(CellType::quadrilateral, {n[0], n[1], n[3], n[2]}); return true;

@@ -61,8 +61,9 @@ enum class Section { none, cell_data, point_data };
 
 class LegacyReader {
  public:
-  LegacyReader(std::string_view data, const std::string& name) : data_(data), name_(name), cur_(data, name) {}
-  MeshArrays run();
+  LegacyReader(std::string_view data, const std::string& name, const ReadOptions& options)
+      : data_(data), name_(name), cur_(data, name), linearizer_(options) {}
+  MeshArrays run(ReadReport* report);
 
  private:
   // --- value blocks: `count` values of type `type`, ASCII tokens or binary big-endian ---
@@ -92,6 +93,7 @@ class LegacyReader {
   std::string_view data_;
   std::string name_;
   TextCursor cur_;
+  Linearizer linearizer_;
   bool binary_ = false;
   std::uint64_t header_line_ = 1;
   Section section_ = Section::none;
@@ -280,9 +282,9 @@ void LegacyReader::read_cell_types(const std::vector<std::string_view>& args) {
   cell_types_.resize(n);
   for (std::uint64_t c = 0; c < n; ++c) {
     cell_types_[c] = next_int();
-    if (vtk_cell_node_count(cell_types_[c]) < 0) {
+    if (vtk_file_node_count(cell_types_[c], linearizer_.enabled()) < 0) {
       try {
-        check_vtk_cell_type(cell_types_[c], fmt::format("cell {}: ", c));
+        check_vtk_cell_type(cell_types_[c], fmt::format("cell {}: ", c), linearizer_.enabled());
       } catch (const InputError& e) {
         fail_value(e.what());
       }
@@ -430,7 +432,8 @@ MeshArrays LegacyReader::assemble() {
       if (v >= m.points.size())
         throw InputError(at_line(name_, cells_line_) +
                          fmt::format("cell {}: node index {} out of range (the file has {} points)", c, v, m.points.size()));
-    kept[c] = append_vtk_cell(m, cell_types_[c], nodes, at_line(name_, cells_line_) + fmt::format("cell {}: ", c));
+    kept[c] = append_vtk_cell(m, cell_types_[c], nodes, at_line(name_, cells_line_) + fmt::format("cell {}: ", c),
+                              &linearizer_);
   }
   set_vtk_file_ids(m, kept, "VTK");
   for (auto& [key, values] : cell_data_) {
@@ -445,7 +448,7 @@ MeshArrays LegacyReader::assemble() {
   return m;
 }
 
-MeshArrays LegacyReader::run() {
+MeshArrays LegacyReader::run(ReadReport* report) {
   const std::string_view first = cur_.rest_of_line();
   const std::string magic = "# vtk datafile version";
   std::string lower(first.substr(0, std::min(first.size(), magic.size())));
@@ -495,7 +498,10 @@ MeshArrays LegacyReader::run() {
     }
   }
   if (!have_dataset) throw InputError(fmt::format("{}: no DATASET line", name_));
-  return assemble();
+  MeshArrays m = assemble();
+  const ReadReport r = linearizer_.finish(m);
+  if (report != nullptr) *report = r;
+  return m;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -517,7 +523,9 @@ bool fits_int32(const std::vector<std::int64_t>& v) {
 
 }  // namespace
 
-MeshArrays parse_vtk(std::string_view data, const std::string& name) { return LegacyReader(data, name).run(); }
+MeshArrays parse_vtk(std::string_view data, const std::string& name, const ReadOptions& options, ReadReport* report) {
+  return LegacyReader(data, name, options).run(report);
+}
 
 void format_vtk(std::ostream& out, const MeshArrays& m, bool binary) {
   const std::size_t n = m.num_points(), nc = m.num_cells();

@@ -73,8 +73,9 @@ std::uint64_t parse_count(const XmlScanner& sc, const XmlTag& tag, std::string_v
 
 class VtuReader {
  public:
-  VtuReader(std::string_view data, const std::string& name) : data_(data), name_(name), sc_(data, name) {}
-  MeshArrays run();
+  VtuReader(std::string_view data, const std::string& name, const ReadOptions& options)
+      : data_(data), name_(name), sc_(data, name), linearizer_(options) {}
+  MeshArrays run(ReadReport* report);
 
  private:
   void scan();
@@ -97,6 +98,7 @@ class VtuReader {
   std::string_view data_;
   std::string name_;
   XmlScanner sc_;
+  Linearizer linearizer_;
   bool swap_ = false;
   bool header64_ = false;
   bool compressed_ = false;
@@ -415,16 +417,17 @@ void VtuReader::read_piece(const PieceRef& p, MeshArrays& m, std::map<std::strin
     prev = offsets[c];
   }
   const std::vector<std::int64_t> conn = ints(*p.connectivity, static_cast<std::uint64_t>(prev));
-  std::array<index_t, 8> nodes{};
+  std::array<index_t, 27> nodes{};  // triquadratic hexahedron at most
   std::int64_t begin = 0;
   const std::string where_types = where(*p.types);  // once: line_of() scans the file
   for (std::size_t c = 0; c < p.num_cells; ++c) {
     const std::string where_cell = where_types + fmt::format("cell {}: ", c);
-    check_vtk_cell_type(types[c], where_cell);
+    const bool linear = linearizer_.enabled();
+    check_vtk_cell_type(types[c], where_cell, linear);
     const std::int64_t k = offsets[c] - begin;
-    if (k != vtk_cell_node_count(types[c]))
+    if (k != vtk_file_node_count(types[c], linear))
       throw InputError(where_cell + fmt::format("VTK {} cell must have {} nodes, offsets give {}",
-                                                vtk_cell_type_name(types[c]), vtk_cell_node_count(types[c]), k));
+                                                vtk_cell_type_name(types[c]), vtk_file_node_count(types[c], linear), k));
     for (std::int64_t i = 0; i < k; ++i) {
       const std::int64_t v = conn[static_cast<std::size_t>(begin + i)];
       if (v < 0 || static_cast<std::uint64_t>(v) >= p.num_points)
@@ -432,7 +435,8 @@ void VtuReader::read_piece(const PieceRef& p, MeshArrays& m, std::map<std::strin
                                                               c, v, p.num_points));
       nodes[static_cast<std::size_t>(i)] = static_cast<index_t>(base + static_cast<std::uint64_t>(v));
     }
-    kept.push_back(append_vtk_cell(m, types[c], std::span<const index_t>(nodes.data(), static_cast<std::size_t>(k)), where_cell));
+    kept.push_back(append_vtk_cell(m, types[c], std::span<const index_t>(nodes.data(), static_cast<std::size_t>(k)),
+                                   where_cell, &linearizer_));
     begin = offsets[c];
   }
   for (const ArrayRef& a : p.cell_data) {
@@ -442,7 +446,7 @@ void VtuReader::read_piece(const PieceRef& p, MeshArrays& m, std::map<std::strin
   }
 }
 
-MeshArrays VtuReader::run() {
+MeshArrays VtuReader::run(ReadReport* report) {
   scan();
   MeshArrays m;
   std::vector<bool> kept;
@@ -485,6 +489,8 @@ MeshArrays VtuReader::run() {
       if (kept[c]) out.values.insert(out.values.end(), a.values.begin() + c * comps, a.values.begin() + (c + 1) * comps);
     m.cell_fields[k] = std::move(out);
   }
+  const ReadReport r = linearizer_.finish(m);  // after the point arrays: they are indexed by file point
+  if (report != nullptr) *report = r;
   return m;
 }
 
@@ -546,7 +552,9 @@ static void real_array(VtuWriter& w, const std::string& name, const DataArray& a
       });
 }
 
-MeshArrays parse_vtu(std::string_view data, const std::string& name) { return VtuReader(data, name).run(); }
+MeshArrays parse_vtu(std::string_view data, const std::string& name, const ReadOptions& options, ReadReport* report) {
+  return VtuReader(data, name, options).run(report);
+}
 
 void format_vtu(std::ostream& out, const MeshArrays& m, bool binary) {
   const std::size_t n = m.num_points(), nc = m.num_cells();

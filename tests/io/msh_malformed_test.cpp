@@ -83,7 +83,7 @@ TEST(MshMalformed, TableOfAsciiCases) {
       {"element node not defined", replaced(b22, "1 1 2 3 4", "1 1 2 3 7"), "refers to node 7", 13},
       {"element node 0", replaced(b22, "1 1 2 3 4", "1 1 2 0 4"), "refers to node 0", 13},
       {"element node negative", replaced(b22, "1 1 2 3 4", "1 1 2 -3 4"), "refers to node -3", 13},
-      {"second-order tet", replaced(b22, "1 4 2 1 1", "1 11 2 1 1"), "type 11 (10-node second-order tetrahedron)", 13},
+      {"second-order tet", replaced(b22, "1 4 2 1 1", "1 11 2 1 1"), "type 11 (10-node second-order tetrahedron) is second order", 13},
       {"type 0", replaced(b22, "1 4 2 1 1", "1 0 2 1 1"), "type 0 (unknown type) is not supported", 13},
       {"type huge", replaced(b22, "1 4 2 1 1", "1 4000000000 2 1 1"), "type 4000000000", 13},
       {"huge tag count", replaced(b22, "1 4 2 1 1", "1 4 2000000 1 1"), "declared 2000000 element tags", 13},

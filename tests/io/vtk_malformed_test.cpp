@@ -84,7 +84,7 @@ std::vector<Bad> bad_inputs() {
       {"missing cell types", false, kHead + "POINTS 4 double\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 3\n", "CELLS without CELL_TYPES", ":7:"},
       {"cell type count", false, kTet + "", "", ""},  // placeholder, replaced below
       {"quadratic cell", false, kHead + "POINTS 4 double\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n24\n",
-       "VTK cell type 24 (quadratic tetra) is not supported", ":10:"},
+       "VTK cell type 24 (quadratic tetra) is second order: nhmd holds the seven linear cell types; read with --linear", ":10:"},
       {"unknown cell type", false, kHead + "POINTS 4 double\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n99\n",
        "VTK cell type 99 (unknown)", ":10:"},
       {"polygon", false, kHead + "POINTS 4 double\n0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n7\n",
