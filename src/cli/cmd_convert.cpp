@@ -11,7 +11,7 @@ Command add_convert(CLI::App& root) {
   auto out = std::make_shared<std::string>();
   auto opts = std::make_shared<io::WriteOptions>();
   app->add_option("IN", *in, "Input mesh")->required();
-  app->add_option("OUT", *out, "Output mesh (.vtk .vtu .msh .mesh .e .exo .cgns .off .obj .stl .ply)")->required();
+  app->add_option("OUT", *out, "Output mesh (.vtk .vtu .msh .mesh .e .exo .cgns .ele .off .obj .stl .ply)")->required();
   app->add_flag("--binary", opts->binary, "Write binary where the format allows (VTK, VTU, MSH, STL, PLY)");
   app->add_option("--msh-version", opts->msh_version, "MSH version to write")
       ->check(CLI::IsMember({"4.1", "2.2"}))

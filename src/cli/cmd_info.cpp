@@ -16,7 +16,7 @@ Command add_info(CLI::App& root) {
                                           "boundary and non-manifold entities, and NHMD storage of a mesh");
   auto file = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  app->add_option("FILE", *file, "Mesh file (.vtk .vtu .msh .mesh .e .exo .cgns .off .obj .stl .ply)")->required();
+  app->add_option("FILE", *file, "Mesh file (.vtk .vtu .msh .mesh .e .exo .cgns .ele .off .obj .stl .ply)")->required();
   app->add_flag("--json", *json, "Print one JSON object instead of text");
   return {app, [file, json]() {
             const MeshArrays mesh = read_input(*file);

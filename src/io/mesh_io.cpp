@@ -8,7 +8,7 @@ namespace nhmd::io {
 
 bool is_supported_extension(const std::string& ext) {
   return ext == "vtk" || ext == "vtu" || ext == "msh" || ext == "mesh" || ext == "off" || ext == "obj" ||
-         ext == "stl" || ext == "ply" || ext == "e" || ext == "exo" || ext == "cgns";
+         ext == "stl" || ext == "ply" || ext == "e" || ext == "exo" || ext == "cgns" || ext == "node" || ext == "ele" || ext == "face";
 }
 
 MeshArrays read_mesh(const std::string& path, const ReadOptions& options, ReadReport* report) {
@@ -21,6 +21,8 @@ MeshArrays read_mesh(const std::string& path, const ReadOptions& options, ReadRe
     m = read_exodus(path);
   } else if (ext == "cgns") {
     m = read_cgns(path);
+  } else if (ext == "node" || ext == "ele" || ext == "face") {
+    m = read_tetgen(path, options, report);
   } else if (ext == "vtk" || ext == "vtu" || ext == "msh" || ext == "mesh") {
     const std::string data = read_file_bytes(path);
     if (ext == "vtk") m = parse_vtk(data, path, options, report);
@@ -28,7 +30,7 @@ MeshArrays read_mesh(const std::string& path, const ReadOptions& options, ReadRe
     else if (ext == "msh") m = parse_msh(data, path, options, report);
     else m = parse_medit(data, path);
   } else {
-    throw InputError(fmt::format("{}: unknown mesh format '.{}' (known: .vtk .vtu .msh .mesh .e .exo .cgns .off .obj .stl .ply)",
+    throw InputError(fmt::format("{}: unknown mesh format '.{}' (known: .vtk .vtu .msh .mesh .e .exo .cgns .node .ele .face .off .obj .stl .ply)",
                                  path, ext));
   }
   validate_arrays(m, path);
@@ -50,8 +52,12 @@ void write_mesh(const std::string& path, const MeshArrays& mesh, const WriteOpti
     write_cgns(path, mesh);
     return;
   }
+  if (ext == "node" || ext == "ele" || ext == "face") {
+    write_tetgen(path, mesh);
+    return;
+  }
   if (ext != "vtk" && ext != "vtu" && ext != "msh" && ext != "mesh")
-    throw UsageError(fmt::format("{}: unknown output format '.{}' (known: .vtk .vtu .msh .mesh .e .exo .cgns .off .obj .stl .ply)",
+    throw UsageError(fmt::format("{}: unknown output format '.{}' (known: .vtk .vtu .msh .mesh .e .exo .cgns .node .ele .face .off .obj .stl .ply)",
                                  path, ext));
   write_file_atomically(path, [&](std::ostream& out) {
     if (ext == "vtk") format_vtk(out, mesh, options.binary);

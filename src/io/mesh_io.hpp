@@ -1,6 +1,6 @@
 // Reading and writing meshes, format chosen by file extension:
 //   .vtk (legacy 4.2 written; 4.2 and 5.1 read), .vtu, .msh (2.2 and 4.1; 4.1 written),
-//   .mesh (MEDIT; versions 1-4 read, 2 written), .e .exo (Exodus II, exodus.cpp), .cgns (cgns.cpp), .off .obj .stl .ply (surfaces; see read_surface below).
+//   .mesh (MEDIT; versions 1-4 read, 2 written), .node .ele .face (TetGen, tetgen.cpp), .e .exo (Exodus II, exodus.cpp), .cgns (cgns.cpp), .off .obj .stl .ply (surfaces; see read_surface below).
 // Readers return cells in file order with the internal node order (mesh/cell_type.hpp) and
 // keep physical/elementary tags and MEDIT references as cell data, and the file's own node and
 // cell numbering as MeshArrays::file_ids (mesh/file_ids.hpp; README "How messages name cells
@@ -59,5 +59,10 @@ void write_exodus(const std::string& path, const MeshArrays& mesh);
 [[nodiscard]] MeshArrays read_cgns(const std::string& path);
 void write_cgns(const std::string& path, const MeshArrays& mesh);
 void write_surface(const std::string& path, const MeshArrays& mesh, bool binary);
+/// TetGen's .node/.ele/.face (tetgen.cpp): `path` is any of FILE.node, FILE.ele, FILE.face and
+/// names the set; what is kept and how is in tetgen.cpp's header and the README's format table.
+[[nodiscard]] MeshArrays read_tetgen(const std::string& path, const ReadOptions& options = {},
+                                     ReadReport* report = nullptr);
+void write_tetgen(const std::string& path, const MeshArrays& mesh);
 
 }  // namespace nhmd::io
