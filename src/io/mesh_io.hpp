@@ -6,7 +6,9 @@
 // cell numbering as MeshArrays::file_ids (mesh/file_ids.hpp; README "How messages name cells
 // and nodes"): MSH tags, MEDIT's 1-based per-section indices, VTK ids. Bad input throws
 // InputError naming the file and the line or byte offset. Writers write atomically.
-// Second-order cells (MSH, VTK, VTU) are read as their linear corner cells with
+// FILE.EXT.gz (EXT a format parsed from bytes) is inflated in memory first (zlib_util.hpp:
+// gunzip, with its ratio guard against decompression bombs).
+// Second-order cells (MSH, VTK, VTU, TetGen) are read as their linear corner cells with
 // ReadOptions::linear and refused without it (io/high_order.hpp); the other formats hold none.
 #pragma once
 #include <string>
