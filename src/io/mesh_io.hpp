@@ -1,14 +1,19 @@
 // Reading and writing meshes, format chosen by file extension:
 //   .vtk (legacy 4.2 written; 4.2 and 5.1 read), .vtu, .msh (2.2 and 4.1; 4.1 written),
-//   .mesh (MEDIT; versions 1-4 read, 2 written), .e .exo (Exodus II, exodus.cpp), .cgns (cgns.cpp), .off .obj .stl .ply (surfaces; see read_surface below).
+//   .mesh (MEDIT; versions 1-4 read, 2 written), .node .ele .face (TetGen, tetgen.cpp), .e .exo (Exodus II, exodus.cpp), .cgns (cgns.cpp), .off .obj .stl .ply (surfaces; see read_surface below).
 // Readers return cells in file order with the internal node order (mesh/cell_type.hpp) and
 // keep physical/elementary tags and MEDIT references as cell data, and the file's own node and
 // cell numbering as MeshArrays::file_ids (mesh/file_ids.hpp; README "How messages name cells
 // and nodes"): MSH tags, MEDIT's 1-based per-section indices, VTK ids. Bad input throws
 // InputError naming the file and the line or byte offset. Writers write atomically.
+// FILE.EXT.gz (EXT a format parsed from bytes) is inflated in memory first (zlib_util.hpp:
+// gunzip, with its ratio guard against decompression bombs).
+// Second-order cells (MSH, VTK, VTU, TetGen) are read as their linear corner cells with
+// ReadOptions::linear and refused without it (io/high_order.hpp); the other formats hold none.
 #pragma once
 #include <string>
 
+#include "io/high_order.hpp"
 #include "mesh/mesh_arrays.hpp"
 
 namespace nhmd::io {
@@ -18,7 +23,8 @@ struct WriteOptions {
   std::string msh_version = "4.1";  // "4.1" or "2.2"
 };
 
-[[nodiscard]] MeshArrays read_mesh(const std::string& path);
+/// `report` (optional) receives what --linear changed.
+[[nodiscard]] MeshArrays read_mesh(const std::string& path, const ReadOptions& options = {}, ReadReport* report = nullptr);
 void write_mesh(const std::string& path, const MeshArrays& mesh, const WriteOptions& options = {});
 
 /// True if the extension names a format nhmd reads.
@@ -26,11 +32,14 @@ void write_mesh(const std::string& path, const MeshArrays& mesh, const WriteOpti
 
 // Per-format entry points (used by read_mesh/write_mesh; callable directly for tests).
 // `name` is the file name used in error messages; `data` the whole file content.
-[[nodiscard]] MeshArrays parse_vtk(std::string_view data, const std::string& name);
+[[nodiscard]] MeshArrays parse_vtk(std::string_view data, const std::string& name, const ReadOptions& options = {},
+                                   ReadReport* report = nullptr);
 void format_vtk(std::ostream& out, const MeshArrays& mesh, bool binary);
-[[nodiscard]] MeshArrays parse_vtu(std::string_view data, const std::string& name);
+[[nodiscard]] MeshArrays parse_vtu(std::string_view data, const std::string& name, const ReadOptions& options = {},
+                                   ReadReport* report = nullptr);
 void format_vtu(std::ostream& out, const MeshArrays& mesh, bool binary);
-[[nodiscard]] MeshArrays parse_msh(std::string_view data, const std::string& name);
+[[nodiscard]] MeshArrays parse_msh(std::string_view data, const std::string& name, const ReadOptions& options = {},
+                                   ReadReport* report = nullptr);
 void format_msh(std::ostream& out, const MeshArrays& mesh, const std::string& version, bool binary);
 [[nodiscard]] MeshArrays parse_medit(std::string_view data, const std::string& name);
 void format_medit(std::ostream& out, const MeshArrays& mesh);
@@ -52,5 +61,10 @@ void write_exodus(const std::string& path, const MeshArrays& mesh);
 [[nodiscard]] MeshArrays read_cgns(const std::string& path);
 void write_cgns(const std::string& path, const MeshArrays& mesh);
 void write_surface(const std::string& path, const MeshArrays& mesh, bool binary);
+/// TetGen's .node/.ele/.face (tetgen.cpp): `path` is any of FILE.node, FILE.ele, FILE.face and
+/// names the set; what is kept and how is in tetgen.cpp's header and the README's format table.
+[[nodiscard]] MeshArrays read_tetgen(const std::string& path, const ReadOptions& options = {},
+                                     ReadReport* report = nullptr);
+void write_tetgen(const std::string& path, const MeshArrays& mesh);
 
 }  // namespace nhmd::io
