@@ -151,9 +151,10 @@ void quality(const InsertionContext& ctx, const std::vector<FillerCell>& fillers
 constexpr std::array<double, 2> kMoveBack = {0.125, 0.25};
 
 // One run of the pipeline with S' at `fraction` of d_m. Leaves its failures in the report.
-// At most `rounds` rounds of remedies (move less, room).
+// At most `rounds` rounds of remedies (move less, the local front, room, move back), and at
+// most `room` of them room rounds.
 void run_volume(InsertionContext& ctx, const TargetBoundary& boundary, const InsertOptions& options, double fraction,
-                int rounds, Phases& phases, InsertResult& result) {
+                int rounds, int room, Phases& phases, InsertResult& result) {
   InsertReport& r = result.report;
   phases.start("offset");
   OffsetOptions oo;
@@ -186,6 +187,7 @@ void run_volume(InsertionContext& ctx, const TargetBoundary& boundary, const Ins
     if (boundary.nodes[v]) move_scale[v] = 0.0;  // the target's boundary never moves
   std::vector<std::string> self_check;
   bool split = false;  // the local front (front_fill.cpp): once "move less" has nothing left to hold back
+  int room_rounds = 0;
   for (int round = 0;; ++round) {
     const std::string again = round > 0 ? fmt::format(" (room round {})", round) : "";
     std::string first;
@@ -257,8 +259,9 @@ void run_volume(InsertionContext& ctx, const TargetBoundary& boundary, const Ins
       continue;
     }
     phases.start("make room");
-    if (make_room(ctx, stuck, &boundary.touching) > 0) {
+    if (room_rounds < room && make_room(ctx, stuck, &boundary.touching) > 0) {
       ++r.room_rounds;
+      ++room_rounds;
       continue;
     }
     // Where the hole cannot grow there (its cells touch the target's boundary), "move back":
@@ -326,14 +329,19 @@ void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& 
   // --paper-only. Where every run fails, the failures (and --violations) reported are those of
   // the paper's run, and the last run's first failure follows them; the counts are the last
   // run's.
-  // The paper's S' gets the whole --room-rounds budget (a case that inserts in the first run
-  // does exactly what it did without the thicker runs); each thicker run an eighth of it.
+  // The paper's S' gets the whole --room-rounds budget, in rounds of every remedy (a case that
+  // inserts in the first run does exactly what it did without the thicker runs); each thicker
+  // run an eighth of it in room rounds, and as many rounds of the other remedies as they take
+  // (each is finite: move less halves to nothing, the local front comes once, move back has two
+  // steps). Capping those too starved the thicker runs: campaign hex seed 840 needs 6 move-less
+  // rounds and the local front at twice the offset, and fails within a cap of 4 rounds.
   const int runs = options.paper_only || options.room_rounds == 0 ? 1 : 3;
   std::vector<std::string> first_failures;
   MeshArrays first_violations;
   const TargetBoundary boundary = target_boundary(ctx);  // the target is the same in every run
   for (int k = 0; k < runs; ++k) {
-    const int rounds = k == 0 ? options.room_rounds : options.room_rounds / 8;
+    const int rounds = k == 0 ? options.room_rounds : std::numeric_limits<int>::max();
+    const int room = k == 0 ? std::numeric_limits<int>::max() : options.room_rounds / 8;
     if (k > 0) {
       r.failures.clear();
       r.added = {};
@@ -342,7 +350,8 @@ void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& 
       result.violations = MeshArrays{};
       ++r.remedy_offset;
     }
-    run_volume(ctx, boundary, options, options.offset_fraction * static_cast<double>(1 << k), rounds, phases, result);
+    run_volume(ctx, boundary, options, options.offset_fraction * static_cast<double>(1 << k), rounds, room, phases,
+               result);
     if (r.ok()) return;
     if (k == 0) {
       first_failures = r.failures;
