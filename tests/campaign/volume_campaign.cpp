@@ -206,6 +206,11 @@ int main(int argc, char** argv) {
         t.insert_s = seconds_since(t0);
         line["remedies"] = remedies(r.report);
         line["room_rounds"] = r.report.room_rounds;
+        // Per remedy, for the figures of how many cases needed which.
+        line["remedy"] = {{"point", r.report.remedy_point},         {"split", r.report.remedy_split},
+                          {"side", r.report.remedy_side},           {"merge", r.report.remedy_merge},
+                          {"move_less", r.report.remedy_move_less}, {"move_back", r.report.remedy_move_back},
+                          {"offset_runs", r.report.remedy_offset}};
         line["removed_room"] = r.report.removed_room;
         if (!r.report.ok()) {
           outcome = "failed";
