@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/check_outputs.hpp"
 #include "cli/command.hpp"
 #include "io/file_util.hpp"
 #include "io/mesh_io.hpp"
@@ -24,14 +25,16 @@ Command add_check(CLI::App& root) {
   app->add_option("OUTPUT", a->output, "Mesh to check (any format nhmd reads)")->required();
   app->add_option("--target", a->target, "Target mesh the OUTPUT was inserted into (needs --tool)");
   app->add_option("--tool", a->tool, "Tool mesh inserted into the target (needs --target)");
-  app->add_option("--json", a->json, "Write the full report as JSON to this file");
-  app->add_option("--violations", a->violations, "Write the offending cells/faces/nodes to this mesh (.vtu, .vtk)");
+  app->add_option("--json", a->json, "Write the full report as JSON to this file ('-': to stdout, the text then goes to stderr)");
+  app->add_option("--violations", a->violations, "Write the offending cells/faces/nodes to this mesh (.vtu or .vtk)");
   app->add_option("--validity", a->validity,
                   "Validity rule: whole-cell (default: the Jacobian positive over each whole cell, exact) or "
                   "corners (Verdict's rule: every corner tet positive; a hex can fold inside and pass)")
       ->check(CLI::IsMember({"whole-cell", "corners"}));
   return {app, [a]() {
             if (a->target.empty() != a->tool.empty()) throw UsageError("check: --target and --tool go together");
+            const CheckOutputs outputs{a->json, a->violations};
+            validate_check_outputs(outputs);  // every option before any mesh is read
             const ref::ValidityRule rule =
                 a->validity == "corners" ? ref::ValidityRule::corners : ref::ValidityRule::whole_cell;
             const MeshArrays out = io::read_mesh(a->output);
@@ -43,11 +46,9 @@ Command add_check(CLI::App& root) {
               const MeshArrays tool = io::read_mesh(a->tool);
               r = ref::check_insertion_output(out, target, tool, rule);
             }
-            std::cout << "check " << a->output << "\n" << ref::summary_text(r);
-            if (!a->json.empty())
-              io::write_file_atomically(a->json, [&](std::ostream& o) { o << ref::to_json(r).dump(2) << "\n"; });
-            if (!a->violations.empty()) io::write_mesh(a->violations, ref::violations_mesh(out, r));
-            return r.passed() ? 0 : static_cast<int>(ExitCode::check_failed);
+            return finish_check(
+                outputs, r.passed(), "check " + a->output + "\n" + ref::summary_text(r),
+                [&] { return ref::to_json(r).dump(2) + "\n"; }, [&] { return ref::violations_mesh(out, r); });
           }};
 }
 
