@@ -1,6 +1,7 @@
 // check.hpp: runs the oracles and formats their verdicts. Plain C++.
 #include "reference/check.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <fmt/format.h>
 
@@ -12,7 +13,8 @@
 namespace nhmd::ref {
 namespace {
 template <class F>
-void timed(CheckReport& r, F&& f) {
+void timed(CheckReport& r, const CheckOptions& opt, const char* oracle, F&& f) {
+  if (opt.progress) opt.progress(oracle);
   const auto t0 = std::chrono::steady_clock::now();
   r.verdicts.push_back(f());
   r.seconds[r.verdicts.back().oracle] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -43,24 +45,40 @@ void name_offenders(CheckReport& r, const MeshArrays& m) {
 }
 }  // namespace
 
-CheckReport check_mesh(const MeshArrays& m, ValidityRule rule) {
+CheckReport check_mesh(const MeshArrays& m, const CheckOptions& opt) {
   validate_arrays(m, "mesh to check");
   CheckReport r;
-  timed(r, [&] { return check_validity(m, rule); });
-  timed(r, [&] { return check_conformity(m); });
-  timed(r, [&] { return check_overlap(m); });
+  r.max_offenders = opt.max_offenders;
+  r.text_offenders = opt.text_offenders;
+  const std::size_t keep = opt.max_offenders;
+  timed(r, opt, "validity", [&] { return check_validity(m, opt.rule, keep); });
+  timed(r, opt, "conformity", [&] { return check_conformity(m, keep); });
+  timed(r, opt, "overlap", [&] { return check_overlap(m, keep); });
   name_offenders(r, m);
+  return r;
+}
+
+CheckReport check_mesh(const MeshArrays& m, ValidityRule rule) {
+  CheckOptions opt;
+  opt.rule = rule;
+  return check_mesh(m, opt);
+}
+
+CheckReport check_insertion_output(const MeshArrays& out, const MeshArrays& target, const MeshArrays& tool,
+                                   const CheckOptions& opt) {
+  validate_arrays(target, "target");
+  validate_arrays(tool, "tool");
+  CheckReport r = check_mesh(out, opt);
+  timed(r, opt, "insertion", [&] { return check_insertion(out, target, tool, opt.max_offenders); });
+  name_offenders(r, out);
   return r;
 }
 
 CheckReport check_insertion_output(const MeshArrays& out, const MeshArrays& target, const MeshArrays& tool,
                                    ValidityRule rule) {
-  validate_arrays(target, "target");
-  validate_arrays(tool, "tool");
-  CheckReport r = check_mesh(out, rule);
-  timed(r, [&] { return check_insertion(out, target, tool); });
-  name_offenders(r, out);
-  return r;
+  CheckOptions opt;
+  opt.rule = rule;
+  return check_insertion_output(out, target, tool, opt);
 }
 
 std::string summary_text(const CheckReport& r) {
@@ -74,7 +92,10 @@ std::string summary_text(const CheckReport& r) {
     if (t != r.seconds.end()) s += fmt::format("  ({:.2f} s)", t->second);
     s += "\n";
     for (const auto& n : v.notes) s += fmt::format("  note: {}\n", n);
-    for (std::size_t i = 0; i < v.offenders.size() && i < 5; ++i) s += fmt::format("  {}\n", v.offenders[i].detail);
+    const std::size_t shown = std::min(v.offenders.size(), r.text_offenders);
+    for (std::size_t i = 0; i < shown; ++i) s += fmt::format("  {}\n", v.offenders[i].detail);
+    if (v.violations > shown)
+      s += fmt::format("  ... and {} more (--max-offenders all to see them)\n", v.violations - shown);
   }
   s += r.passed() ? "check: PASS\n" : "check: FAIL\n";
   return s;
@@ -96,6 +117,8 @@ nlohmann::json to_json(const CheckReport& r) {
     o["notes"] = v.notes;
     const auto t = r.seconds.find(v.oracle);
     o["seconds"] = t == r.seconds.end() ? 0.0 : t->second;
+    o["truncated"] = v.offenders.size() < v.violations;
+    o["offenders_total"] = v.violations;
     o["offenders"] = nlohmann::json::array();
     for (const Offender& f : v.offenders)
       o["offenders"].push_back({{"kind", f.kind}, {"cells", f.cells}, {"nodes", f.nodes}, {"face", f.face},
@@ -104,6 +127,10 @@ nlohmann::json to_json(const CheckReport& r) {
     j["oracles"].push_back(o);
   }
   j["ids"] = {{"format", r.id_format}, {"numbering", r.numbering}};
+  if (r.max_offenders == all_offenders)
+    j["max_offenders"] = "all";
+  else
+    j["max_offenders"] = r.max_offenders;
   return j;
 }
 

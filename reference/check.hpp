@@ -3,6 +3,9 @@
 // given), with a one-line-per-oracle summary, a JSON report and a violations mesh.
 #pragma once
 #include <nlohmann/json.hpp>
+#include <cstdint>
+#include <functional>
+#include <string_view>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,11 +18,26 @@ namespace nhmd::ref {
 
 inline constexpr int check_schema_version = 1;
 
+/// Offenders the text shows per oracle unless told otherwise (the JSON has every kept one).
+inline constexpr std::size_t default_text_offenders = 5;
+/// "every offender" for CheckOptions::max_offenders and text_offenders.
+inline constexpr std::size_t all_offenders = SIZE_MAX;
+
+struct CheckOptions {
+  ValidityRule rule = ValidityRule::whole_cell;
+  std::size_t max_offenders = default_max_offenders;    // kept per oracle (JSON, violations mesh)
+  std::size_t text_offenders = default_text_offenders;  // shown per oracle by summary_text
+  /// Called with an oracle's name before it runs (nhmd check's progress on stderr); may be empty.
+  std::function<void(std::string_view)> progress;
+};
+
 struct CheckReport {
   std::vector<Verdict> verdicts;   // validity, conformity, overlap[, insertion]
   std::map<std::string, double> seconds;  // time per oracle
   std::string numbering;  // which numbering the names and *_ids use (MeshArrays::numbering_line)
   std::string id_format;  // the checked file's format ("Gmsh MSH", "VTK", ...; empty: not read from a file)
+  std::size_t max_offenders = default_max_offenders;    // as checked (CheckOptions)
+  std::size_t text_offenders = default_text_offenders;
   [[nodiscard]] bool passed() const {
     for (const Verdict& v : verdicts)
       if (!v.passed()) return false;
@@ -28,18 +46,24 @@ struct CheckReport {
 };
 
 /// Validity (whole-cell by default, see validity.hpp), conformity and overlap of one mesh.
+[[nodiscard]] CheckReport check_mesh(const MeshArrays& mesh, const CheckOptions& options);
 [[nodiscard]] CheckReport check_mesh(const MeshArrays& mesh, ValidityRule rule = ValidityRule::whole_cell);
 /// The same plus the insertion oracle for output = insert(target, tool).
+[[nodiscard]] CheckReport check_insertion_output(const MeshArrays& output, const MeshArrays& target,
+                                                 const MeshArrays& tool, const CheckOptions& options);
 [[nodiscard]] CheckReport check_insertion_output(const MeshArrays& output, const MeshArrays& target,
                                                  const MeshArrays& tool,
                                                  ValidityRule rule = ValidityRule::whole_cell);
 
-/// One line per oracle: PASS/FAIL, violations by kind, and its measures (min quality per type).
+/// One line per oracle: PASS/FAIL, violations by kind, and its measures (min quality per type),
+/// then its first r.text_offenders offenders and, where it found more, "... and N more
+/// (--max-offenders all to see them)".
 [[nodiscard]] std::string summary_text(const CheckReport& r);
 /// {"schema": "nhmd-check", "schema_version": 1, "passed", "oracles": [{"oracle", "passed",
-///  "violations", "counts", "measures", "notes", "seconds", "offenders": [{"kind", "cells",
+///  "violations", "counts", "measures", "notes", "seconds", "truncated", "offenders_total", "offenders": [{"kind", "cells",
 ///  "nodes", "face", "points", "detail", "cell_ids", "cell_names", "node_ids", "face_ids"}]}],
-///  "ids": {"format", "numbering"}}; offenders are the first ones of each oracle. cells, nodes
+///  "ids": {"format", "numbering"}}; offenders are the first r.max_offenders of each oracle,
+///  "truncated" says whether it found more, "offenders_total" how many (its violations). cells, nodes
 ///  and face are 0-based positions; the *_ids are the file's numbers of the same entities (Gmsh
 ///  tags, MEDIT's 1-based indices, VTK's ids; the positions for a mesh not read from a file).
 [[nodiscard]] nlohmann::json to_json(const CheckReport& r);

@@ -281,8 +281,9 @@ void check_hanging(const MeshArrays& m, const FaceGroups& g, const std::vector<i
 }
 }  // namespace
 
-Verdict check_conformity(const MeshArrays& m) {
+Verdict check_conformity(const MeshArrays& m, std::size_t max_offenders) {
   Verdict v;
+  v.max_offenders = max_offenders;
   v.oracle = "conformity";
   const FaceGroups g = group_faces(m);
   check_faces(m, g, v);

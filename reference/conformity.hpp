@@ -11,6 +11,6 @@ namespace nhmd::ref {
 /// hanging_node, coincident_nodes. Measures (information, not violations): boundary_faces,
 /// interior_faces, surface_boundary_edges, surface_manifold_edges, surface_non_manifold_edges,
 /// surface_inconsistent_edges (2D cells sharing an edge with the same orientation).
-[[nodiscard]] Verdict check_conformity(const MeshArrays& mesh);
+[[nodiscard]] Verdict check_conformity(const MeshArrays& mesh, std::size_t max_offenders = default_max_offenders);
 
 }  // namespace nhmd::ref

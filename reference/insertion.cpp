@@ -545,8 +545,10 @@ double volume_of_3d_cells(const MeshArrays& m) {
   return v / 6;
 }
 
-Verdict check_insertion(const MeshArrays& out, const MeshArrays& target, const MeshArrays& tool) {
+Verdict check_insertion(const MeshArrays& out, const MeshArrays& target, const MeshArrays& tool,
+                        std::size_t max_offenders) {
   Verdict v;
+  v.max_offenders = max_offenders;
   v.oracle = "insertion";
   std::unordered_map<P, index_t, PointHash> out_node;
   for (std::size_t i = 0; i < out.num_points(); ++i) out_node.emplace(out.points[i], static_cast<index_t>(i));

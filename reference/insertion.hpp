@@ -32,7 +32,8 @@ namespace nhmd::ref {
 /// whose "origin" cell data is origin::filler (reference/origin.hpp); without that data the gap
 /// checks are skipped with a note. Volumes use each mesh's faces with quads split along the
 /// diagonal through the smallest node id.
-[[nodiscard]] Verdict check_insertion(const MeshArrays& output, const MeshArrays& target, const MeshArrays& tool);
+[[nodiscard]] Verdict check_insertion(const MeshArrays& output, const MeshArrays& target, const MeshArrays& tool,
+                                      std::size_t max_offenders = default_max_offenders);
 
 /// Signed volume of the 3D cells (divergence theorem over their faces, quads split as above).
 [[nodiscard]] double volume_of_3d_cells(const MeshArrays& m);

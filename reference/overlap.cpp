@@ -573,8 +573,9 @@ std::vector<std::pair<std::size_t, std::size_t>> overlapping_pairs(const MeshArr
   return {bad.begin(), bad.end()};
 }
 
-Verdict check_overlap(const MeshArrays& m) {
+Verdict check_overlap(const MeshArrays& m, std::size_t max_offenders) {
   Verdict v;
+  v.max_offenders = max_offenders;
   v.oracle = "overlap";
   std::size_t candidates = 0;
   const auto bad = overlapping_pairs(m, nullptr, &candidates);

@@ -58,8 +58,9 @@ int cgal_orientation(const std::array<double, 3>& a, const std::array<double, 3>
   return static_cast<int>(CGAL::orientation(pt(a), pt(b), pt(c), pt(d)));
 }
 
-Verdict check_validity(const MeshArrays& m, ValidityRule rule) {
+Verdict check_validity(const MeshArrays& m, ValidityRule rule, std::size_t max_offenders) {
   Verdict v;
+  v.max_offenders = max_offenders;
   v.oracle = "validity";
   std::array<double, 7> min_q, min_ratio;
   min_q.fill(std::numeric_limits<double>::infinity());

@@ -18,7 +18,8 @@ namespace nhmd::ref {
 /// is counted as "undecided_cells" in the measures and named in a "warning:" note, not a
 /// violation).
 enum class ValidityRule { whole_cell, corners };
-[[nodiscard]] Verdict check_validity(const MeshArrays& mesh, ValidityRule rule = ValidityRule::whole_cell);
+[[nodiscard]] Verdict check_validity(const MeshArrays& mesh, ValidityRule rule = ValidityRule::whole_cell,
+                                     std::size_t max_offenders = default_max_offenders);
 
 /// CGAL's exact orientation of four points: +1, 0 or -1 (sign of det(b-a, c-a, d-a)).
 [[nodiscard]] int cgal_orientation(const std::array<double, 3>& a, const std::array<double, 3>& b,

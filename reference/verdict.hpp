@@ -11,6 +11,9 @@
 
 namespace nhmd::ref {
 
+/// Offenders an oracle keeps as evidence unless told otherwise (every violation is counted).
+inline constexpr std::size_t default_max_offenders = 100;
+
 struct Offender {
   std::string kind;                          // e.g. "negative_corner", "hanging_node"
   std::vector<index_t> cells;                // cell ids of the checked mesh (file order)
@@ -32,7 +35,7 @@ struct Verdict {
   std::map<std::string, double> measures;    // informative numbers (min quality, volumes, ...)
   std::vector<Offender> offenders;           // the first max_offenders violations
   std::vector<std::string> notes;            // what was skipped and why
-  std::size_t max_offenders = 100;
+  std::size_t max_offenders = default_max_offenders;  // SIZE_MAX: every one
 
   [[nodiscard]] bool passed() const { return violations == 0; }
   /// Records one violation (counted always, kept as evidence while fewer than max_offenders).

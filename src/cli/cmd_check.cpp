@@ -1,10 +1,11 @@
-// nhmd check OUTPUT [--target T --tool S] [--json FILE] [--violations FILE] [--validity RULE]: runs the
+// nhmd check OUTPUT [--target T --tool S] [--json FILE|-] [--violations FILE] [--validity RULE] [--max-offenders N|all] [--quiet]: runs the
 // independent oracles of reference/ (validity, conformity, overlap; insertion with T and S).
 // Built only with the reference library (NHMD_HAVE_REFERENCE).
 #ifdef NHMD_HAVE_REFERENCE
 #include <iostream>
 #include <memory>
 
+#include "cli/check_options.hpp"
 #include "cli/check_outputs.hpp"
 #include "cli/command.hpp"
 #include "io/file_util.hpp"
@@ -19,7 +20,9 @@ Command add_check(CLI::App& root) {
       "check", "Check a mesh with the independent oracles (CGAL, TetGen): validity, conformity, overlap; "
                "with --target and --tool also the guarantees of an insertion. Exit 0 pass, 1 violations");
   struct Args {
-    std::string output, target, tool, json, violations, validity = "whole-cell";
+    std::string output, target, tool, json, violations, validity = "whole-cell", max_offenders;
+    bool quiet = false;
+    CLI::Option* max_offenders_given = nullptr;
   };
   auto a = std::make_shared<Args>();
   app->add_option("OUTPUT", a->output, "Mesh to check (any format nhmd reads)")->required();
@@ -31,20 +34,23 @@ Command add_check(CLI::App& root) {
                   "Validity rule: whole-cell (default: the Jacobian positive over each whole cell, exact) or "
                   "corners (Verdict's rule: every corner tet positive; a hex can fold inside and pass)")
       ->check(CLI::IsMember({"whole-cell", "corners"}));
+  a->max_offenders_given = app->add_option("--max-offenders", a->max_offenders,
+                  "Offenders kept per oracle, N or 'all' (default: the text shows 5, the JSON 100)");
+  app->add_flag("--quiet", a->quiet, "No progress messages on stderr");
   return {app, [a]() {
             if (a->target.empty() != a->tool.empty()) throw UsageError("check: --target and --tool go together");
             const CheckOutputs outputs{a->json, a->violations};
             validate_check_outputs(outputs);  // every option before any mesh is read
-            const ref::ValidityRule rule =
-                a->validity == "corners" ? ref::ValidityRule::corners : ref::ValidityRule::whole_cell;
+            const ref::CheckOptions options = check_options(
+                a->validity, a->max_offenders_given->count() ? std::optional(a->max_offenders) : std::nullopt, a->quiet);
             const MeshArrays out = io::read_mesh(a->output);
             ref::CheckReport r;
             if (a->target.empty()) {
-              r = ref::check_mesh(out, rule);
+              r = ref::check_mesh(out, options);
             } else {
               const MeshArrays target = io::read_mesh(a->target);
               const MeshArrays tool = io::read_mesh(a->tool);
-              r = ref::check_insertion_output(out, target, tool, rule);
+              r = ref::check_insertion_output(out, target, tool, options);
             }
             return finish_check(
                 outputs, r.passed(), "check " + a->output + "\n" + ref::summary_text(r),
