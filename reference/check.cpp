@@ -87,6 +87,7 @@ std::string summary_text(const CheckReport& r) {
   for (const Verdict& v : r.verdicts) {
     s += fmt::format("{:<11} {}  {} violation(s)", v.oracle + ":", v.passed() ? "PASS" : "FAIL", v.violations);
     for (const auto& [k, n] : v.counts) s += fmt::format(", {} {}", k, n);
+    for (const auto& [k, n] : v.tallies) s += fmt::format("; {} {}", k, n);
     for (const auto& [k, x] : v.measures) s += fmt::format("; {} {:.6g}", k, x);
     const auto t = r.seconds.find(v.oracle);
     if (t != r.seconds.end()) s += fmt::format("  ({:.2f} s)", t->second);
@@ -113,6 +114,7 @@ nlohmann::json to_json(const CheckReport& r) {
     o["passed"] = v.passed();
     o["violations"] = v.violations;
     o["counts"] = v.counts;
+    o["tallies"] = v.tallies;
     o["measures"] = v.measures;
     o["notes"] = v.notes;
     const auto t = r.seconds.find(v.oracle);

@@ -16,7 +16,7 @@
 
 namespace nhmd::ref {
 
-inline constexpr int check_schema_version = 1;
+inline constexpr int check_schema_version = 2;  // 2: tallies apart from measures, truncation, inputs
 
 /// Offenders the text shows per oracle unless told otherwise (the JSON has every kept one).
 inline constexpr std::size_t default_text_offenders = 5;
@@ -60,7 +60,8 @@ struct CheckReport {
 /// (--max-offenders all to see them)".
 [[nodiscard]] std::string summary_text(const CheckReport& r);
 /// {"schema": "nhmd-check", "schema_version": 1, "passed", "oracles": [{"oracle", "passed",
-///  "violations", "counts", "measures", "notes", "seconds", "truncated", "offenders_total", "offenders": [{"kind", "cells",
+///  "violations", "counts" (violations by kind), "tallies" (integer
+///  counts: faces, edges, pairs, cells), "measures" (reals: qualities, volumes), "notes", "seconds", "truncated", "offenders_total", "offenders": [{"kind", "cells",
 ///  "nodes", "face", "points", "detail", "cell_ids", "cell_names", "node_ids", "face_ids"}]}],
 ///  "ids": {"format", "numbering"}}; offenders are the first r.max_offenders of each oracle,
 ///  "truncated" says whether it found more, "offenders_total" how many (its violations). cells, nodes

@@ -99,8 +99,8 @@ void check_faces(const MeshArrays& m, const FaceGroups& g, Verdict& v) {
       v.add(std::move(o));
     }
   }
-  v.measures["boundary_faces"] = static_cast<double>(boundary);
-  v.measures["interior_faces"] = static_cast<double>(interior);
+  v.tallies["boundary_faces"] = boundary;
+  v.tallies["interior_faces"] = interior;
 }
 
 void check_surface_edges(const MeshArrays& m, Verdict& v) {
@@ -129,10 +129,10 @@ void check_surface_edges(const MeshArrays& m, Verdict& v) {
     } else ++nonman;
     i = j;
   }
-  v.measures["surface_boundary_edges"] = static_cast<double>(bnd);
-  v.measures["surface_manifold_edges"] = static_cast<double>(man);
-  v.measures["surface_non_manifold_edges"] = static_cast<double>(nonman);
-  v.measures["surface_inconsistent_edges"] = static_cast<double>(incons);
+  v.tallies["surface_boundary_edges"] = bnd;
+  v.tallies["surface_manifold_edges"] = man;
+  v.tallies["surface_non_manifold_edges"] = nonman;
+  v.tallies["surface_inconsistent_edges"] = incons;
 }
 
 /// Nodes used by cells, in id order.

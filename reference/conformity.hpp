@@ -8,7 +8,7 @@
 namespace nhmd::ref {
 
 /// Violation kinds: face_shared_by_more_than_two, face_same_orientation, quad_met_by_triangles,
-/// hanging_node, coincident_nodes. Measures (information, not violations): boundary_faces,
+/// hanging_node, coincident_nodes. Tallies (integer counts, not violations): boundary_faces,
 /// interior_faces, surface_boundary_edges, surface_manifold_edges, surface_non_manifold_edges,
 /// surface_inconsistent_edges (2D cells sharing an edge with the same orientation).
 [[nodiscard]] Verdict check_conformity(const MeshArrays& mesh, std::size_t max_offenders = default_max_offenders);

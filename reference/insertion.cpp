@@ -189,10 +189,10 @@ void check_surface_edges(const MeshArrays& out, const MeshArrays& target, const 
                            out.node_list({e.first, e.second}), out.typed_cell_name(u.second));
     v.add(std::move(o));
   }
-  v.measures["surface_open_edges"] = static_cast<double>(open);
-  v.measures["surface_open_edges_on_target_boundary"] = static_cast<double>(on_target);
-  v.measures["surface_open_edges_on_tool"] = static_cast<double>(on_tool);
-  v.measures["surface_open_edges_bridging"] = static_cast<double>(bridging);
+  v.tallies["surface_open_edges"] = open;
+  v.tallies["surface_open_edges_on_target_boundary"] = on_target;
+  v.tallies["surface_open_edges_on_tool"] = on_tool;
+  v.tallies["surface_open_edges_bridging"] = bridging;
 }
 
 /// The orientation rule (issue 17; README "Orientation of an insertion's output"): two 2D
@@ -301,9 +301,9 @@ void check_orientation(const MeshArrays& out, const MeshArrays& target, Verdict&
                            uses[1].cell, e.first, e.second);
     v.add(std::move(o));
   }
-  v.measures["surface_orientation_manifold_edges"] = static_cast<double>(manifold);
-  v.measures["surface_orientation_inconsistent_edges"] = static_cast<double>(bad);
-  v.measures["surface_orientation_inconsistent_edges_exempt"] = static_cast<double>(across);
+  v.tallies["surface_orientation_manifold_edges"] = manifold;
+  v.tallies["surface_orientation_inconsistent_edges"] = bad;
+  v.tallies["surface_orientation_inconsistent_edges_exempt"] = across;
 }
 
 /// Guarantee 3, line form: every loose end of the output's line cells (a node used by one line
@@ -348,9 +348,9 @@ void check_line_ends(const MeshArrays& out, const MeshArrays& target, const Mesh
                            out.typed_cell_name(d.second));
     v.add(std::move(o));
   }
-  v.measures["line_loose_ends"] = static_cast<double>(loose);
-  v.measures["line_loose_ends_on_target"] = static_cast<double>(on_target);
-  v.measures["line_loose_ends_on_tool"] = static_cast<double>(on_tool);
+  v.tallies["line_loose_ends"] = loose;
+  v.tallies["line_loose_ends_on_target"] = on_target;
+  v.tallies["line_loose_ends_on_tool"] = on_tool;
 }
 
 /// Whether cell c of m has a quad face (a quad cell: itself) whose four corners are the
@@ -451,10 +451,18 @@ void check_gap(const MeshArrays& out, Verdict& v) {
     v.notes.push_back("no \"origin\" cell data: the filled gap was not checked");
     return;
   }
+  // Fillers of every dimension are counted (filler triangles and lines of surface and line
+  // targets too); the gap is the 3D ones.
   std::vector<std::size_t> filler;
-  for (std::size_t c = 0; c < out.num_cells(); ++c)
-    if (it->second[c] == origin::filler && dimension(out.cell_types[c]) == 3) filler.push_back(c);
-  v.measures["filler_cells"] = static_cast<double>(filler.size());
+  std::array<std::size_t, 4> by_dim{};
+  for (std::size_t c = 0; c < out.num_cells(); ++c) {
+    if (it->second[c] != origin::filler) continue;
+    const int d = dimension(out.cell_types[c]);
+    ++by_dim[static_cast<std::size_t>(d)];
+    if (d == 3) filler.push_back(c);
+  }
+  v.tallies["filler_cells"] = by_dim[0] + by_dim[1] + by_dim[2] + by_dim[3];
+  for (int d = 1; d <= 3; ++d) v.tallies[fmt::format("filler_cells.{}d", d)] = by_dim[static_cast<std::size_t>(d)];
   if (filler.empty()) {
     v.notes.push_back("no 3D filler cells: the filled gap was not checked");
     return;
@@ -493,7 +501,7 @@ void check_gap(const MeshArrays& out, Verdict& v) {
     plc.triangles.push_back(r);
   }
   const auto rep = tetgen::detect_self_intersections(plc);
-  v.measures["gap_intersecting_pairs"] = static_cast<double>(rep.intersecting_pairs);
+  v.tallies["gap_intersecting_pairs"] = rep.intersecting_pairs;
   if (rep.intersecting_pairs > 0) {
     v.add(face_offender("gap_boundary_self_intersecting", {},
                         fmt::format("TetGen -d: {} pairs of faces of the filled gap's boundary intersect",

@@ -79,7 +79,7 @@ class TetgenInside {
 };
 
 /// Asks both oracles about every point; a disagreement is a violation ("inside_disagreement",
-/// with the point and both answers). Measures: points, inside, outside, boundary (CGAL's).
+/// with the point and both answers). Tallies: points, inside, outside, boundary (CGAL's), tetgen_tets.
 [[nodiscard]] Verdict compare_inside(const Surface& s, std::span<const std::array<double, 3>> points);
 
 }  // namespace nhmd::ref

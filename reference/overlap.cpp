@@ -579,7 +579,7 @@ Verdict check_overlap(const MeshArrays& m, std::size_t max_offenders) {
   v.oracle = "overlap";
   std::size_t candidates = 0;
   const auto bad = overlapping_pairs(m, nullptr, &candidates);
-  v.measures["candidate_pairs"] = static_cast<double>(candidates);
+  v.tallies["candidate_pairs"] = candidates;
   std::vector<Pair> solid, mixed, low;
   for (const auto& [a, b] : bad) {
     const int da = dimension(m.cell_types[a]), db = dimension(m.cell_types[b]);

@@ -27,7 +27,7 @@ namespace nhmd::ref {
 /// business). Degenerate pieces (zero-length, zero-area, flat cone tets) are skipped: the
 /// validity oracle reports such cells. Pairs are decided on up to two threads.
 /// Violation kinds: cells_overlap (two 3D cells), cell_crosses_volume (a 1D/2D cell and a 3D
-/// cell), surface_cells_overlap (two 1D/2D cells). Measure: candidate_pairs.
+/// cell), surface_cells_overlap (two 1D/2D cells). Tally: candidate_pairs.
 [[nodiscard]] Verdict check_overlap(const MeshArrays& mesh, std::size_t max_offenders = default_max_offenders);
 
 /// Whether cells a and b of m overlap by the rule above (false for a == b).

@@ -104,11 +104,11 @@ Verdict compare_inside(const Surface& s, std::span<const std::array<double, 3>> 
                            points[i][2], side_name(a), side_name(b));
     v.add(std::move(o));
   }
-  v.measures["points"] = static_cast<double>(points.size());
-  v.measures["outside"] = static_cast<double>(n[0]);
-  v.measures["inside"] = static_cast<double>(n[1]);
-  v.measures["boundary"] = static_cast<double>(n[2]);
-  v.measures["tetgen_tets"] = static_cast<double>(tg.num_tets());
+  v.tallies["points"] = points.size();
+  v.tallies["outside"] = n[0];
+  v.tallies["inside"] = n[1];
+  v.tallies["boundary"] = n[2];
+  v.tallies["tetgen_tets"] = tg.num_tets();
   return v;
 }
 

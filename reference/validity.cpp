@@ -146,7 +146,7 @@ Verdict check_validity(const MeshArrays& m, ValidityRule rule, std::size_t max_o
     for (CellType t : all_cell_types)
       if (dimension(t) == 3 && n_type[static_cast<int>(t)] > 0)
         v.measures[fmt::format("min_jacobian_ratio.{}", name(t))] = min_ratio[static_cast<int>(t)];
-    if (undecided > 0) v.measures["undecided_cells"] = static_cast<double>(undecided);
+    if (undecided > 0) v.tallies["undecided_cells"] = undecided;
   } else {
     v.notes.push_back("rule: corners (Verdict's): the inside of hexes, prisms and pyramids is not checked");
   }

@@ -15,7 +15,7 @@ namespace nhmd::ref {
 /// minJ/maxJ over the whole cell; tets 1, or <= 0 when inverted).
 /// Rules: `corners` (Verdict: every corner tet positive) or `whole_cell` (also J > 0 inside:
 /// a cell folded inside is a "negative_jacobian" violation; one the subdivision cannot decide
-/// is counted as "undecided_cells" in the measures and named in a "warning:" note, not a
+/// is counted as "undecided_cells" in the tallies and named in a "warning:" note, not a
 /// violation).
 enum class ValidityRule { whole_cell, corners };
 [[nodiscard]] Verdict check_validity(const MeshArrays& mesh, ValidityRule rule = ValidityRule::whole_cell,

@@ -32,7 +32,8 @@ struct Verdict {
   std::string oracle;                        // validity, conformity, overlap, insertion, inside
   std::size_t violations = 0;
   std::map<std::string, std::size_t> counts; // violations by kind
-  std::map<std::string, double> measures;    // informative numbers (min quality, volumes, ...)
+  std::map<std::string, std::size_t> tallies;  // informative counts (faces, edges, pairs, cells): integers
+  std::map<std::string, double> measures;    // informative measurements (min quality, volumes): reals
   std::vector<Offender> offenders;           // the first max_offenders violations
   std::vector<std::string> notes;            // what was skipped and why
   std::size_t max_offenders = default_max_offenders;  // SIZE_MAX: every one

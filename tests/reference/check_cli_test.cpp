@@ -2,6 +2,7 @@
 // JSON report and the violations mesh.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -34,7 +35,7 @@ TEST(CheckCli, ExitCodesJsonAndViolations) {
   EXPECT_EQ(d.run(d.path("good.vtk") + " --json " + d.path("good.json")), 0);
   nlohmann::json j = nlohmann::json::parse(std::ifstream(d.path("good.json")));
   EXPECT_EQ(j["schema"], "nhmd-check");
-  EXPECT_EQ(j["schema_version"], 1);
+  EXPECT_EQ(j["schema_version"], 2);
   EXPECT_TRUE(j["passed"].get<bool>());
   EXPECT_EQ(j["oracles"].size(), 3u);
 
@@ -84,8 +85,25 @@ TEST(CheckCli, CorpusLineAndSurfaceInsertionsPass) {
     EXPECT_EQ(d.run(out + " --target " + target + " --tool " + tool + " --json " + d.path("r.json")), 0)
         << id << "\n" << std::ifstream(d.path("out.txt")).rdbuf();
     const nlohmann::json j = nlohmann::json::parse(std::ifstream(d.path("r.json")));
-    const auto& m = j["oracles"][3]["measures"];
+    const auto& m = j["oracles"][3]["tallies"];
     EXPECT_EQ(j["oracles"][3]["oracle"], "insertion");
+    // Fillers of every dimension are counted, as integers: the output's origin = 3 cells by
+    // dimension, counted here from the file.
+    const MeshArrays o = io::read_mesh(out);
+    std::array<std::size_t, 4> fill{};
+    for (std::size_t c = 0; c < o.num_cells(); ++c)
+      if (o.cell_data.at("origin")[c] == 3) ++fill[static_cast<std::size_t>(dimension(o.cell_types[c]))];
+    EXPECT_GT(fill[1] + fill[2], 0u) << id;
+    for (int dim = 1; dim <= 3; ++dim) {
+      const auto& n = m["filler_cells." + std::to_string(dim) + "d"];
+      EXPECT_TRUE(n.is_number_unsigned()) << id << " " << n;
+      EXPECT_EQ(n, fill[static_cast<std::size_t>(dim)]) << id << " dim " << dim;
+    }
+    EXPECT_EQ(m["filler_cells"], fill[1] + fill[2] + fill[3]) << id;
+    for (const auto& oracle : j["oracles"]) {
+      for (const auto& [k, n] : oracle["tallies"].items()) EXPECT_TRUE(n.is_number_unsigned()) << k << " " << n;
+      for (const auto& [k, x] : oracle["measures"].items()) EXPECT_TRUE(x.is_number_float()) << k << " " << x;
+    }
     if (std::string(id) == "paper-fig6") {
       EXPECT_GT(m["line_loose_ends_on_tool"].get<double>(), 0) << id;
     } else {

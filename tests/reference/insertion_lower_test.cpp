@@ -79,9 +79,9 @@ TEST(InsertionLower, CorrectSurfaceInsertionPasses) {
   const auto r = ref::check_insertion_output(k.output, k.target, k.tool);
   EXPECT_TRUE(r.passed()) << why(r);
   const auto& v = verdict(r, "insertion");
-  EXPECT_EQ(v.measures.at("surface_open_edges"), 24);  // the outer square and the ring on the tool
-  EXPECT_EQ(v.measures.at("surface_open_edges_on_target_boundary"), 16);
-  EXPECT_EQ(v.measures.at("surface_open_edges_on_tool"), 8);
+  EXPECT_EQ(v.tallies.at("surface_open_edges"), 24);  // the outer square and the ring on the tool
+  EXPECT_EQ(v.tallies.at("surface_open_edges_on_target_boundary"), 16);
+  EXPECT_EQ(v.tallies.at("surface_open_edges_on_tool"), 8);
 }
 
 TEST(InsertionLower, SurfaceHoleLeavesOpenEdges) {
@@ -118,11 +118,11 @@ TEST(InsertionLower, FillerBridgingTheTargetBoundaryToTheToolIsAllowed) {
   k.output = o.b.m;
   auto r = ref::check_insertion_output(k.output, k.target, k.tool);
   EXPECT_TRUE(r.passed()) << why(r);
-  EXPECT_EQ(verdict(r, "insertion").measures.at("surface_open_edges_bridging"), 0);
+  EXPECT_EQ(verdict(r, "insertion").tallies.at("surface_open_edges_bridging"), 0);
   // One filler: its edge (2,0)-(1,1) bridges; the kept quad [2,3]x[0,1]'s edge x=2 is open.
   r = ref::check_insertion_output(one_filler.output, one_filler.target, one_filler.tool);
   const auto& v = verdict(r, "insertion");
-  EXPECT_EQ(v.measures.at("surface_open_edges_bridging"), 1) << why(r);
+  EXPECT_EQ(v.tallies.at("surface_open_edges_bridging"), 1) << why(r);
   EXPECT_EQ(count(v, "open_surface_edge"), 1u) << why(r);
   EXPECT_EQ(v.offenders.at(0).points.at(0)[0], 2);
   EXPECT_EQ(v.offenders.at(0).points.at(1)[0], 2);
@@ -147,13 +147,13 @@ TEST(InsertionLower, FillerAgainstTheKeptCellsOrientationIsAViolation) {
   flipped.output = f.b.m;
   auto r = ref::check_insertion_output(k.output, k.target, k.tool);
   EXPECT_TRUE(r.passed()) << why(r);
-  EXPECT_EQ(verdict(r, "insertion").measures.at("surface_orientation_inconsistent_edges"), 0);
+  EXPECT_EQ(verdict(r, "insertion").tallies.at("surface_orientation_inconsistent_edges"), 0);
   r = ref::check_insertion_output(flipped.output, flipped.target, flipped.tool);
   for (const char* oracle : {"validity", "conformity", "overlap"}) EXPECT_TRUE(verdict(r, oracle).passed()) << why(r);
   const auto& v = verdict(r, "insertion");
   EXPECT_EQ(count(v, "surface_orientation_inconsistent"), 2u) << why(r);
   EXPECT_EQ(v.violations, 2u) << why(r);
-  EXPECT_EQ(v.measures.at("surface_orientation_inconsistent_edges"), 2);
+  EXPECT_EQ(v.tallies.at("surface_orientation_inconsistent_edges"), 2);
   std::set<std::pair<double, double>> ends;  // x of the two ends of each offending edge
   for (const auto& off : v.offenders) ends.insert(std::minmax(off.points.at(0)[0], off.points.at(1)[0]));
   EXPECT_EQ(ends, (std::set<std::pair<double, double>>{{2, 2}, {1, 2}}));
@@ -208,9 +208,9 @@ TEST(InsertionLower, CorrectLineInsertionPasses) {
   const auto r = ref::check_insertion_output(k.output, k.target, k.tool);
   EXPECT_TRUE(r.passed()) << why(r);
   const auto& v = verdict(r, "insertion");
-  EXPECT_EQ(v.measures.at("line_loose_ends"), 4);
-  EXPECT_EQ(v.measures.at("line_loose_ends_on_target"), 2);
-  EXPECT_EQ(v.measures.at("line_loose_ends_on_tool"), 2);
+  EXPECT_EQ(v.tallies.at("line_loose_ends"), 4);
+  EXPECT_EQ(v.tallies.at("line_loose_ends_on_target"), 2);
+  EXPECT_EQ(v.tallies.at("line_loose_ends_on_tool"), 2);
 }
 
 TEST(InsertionLower, LooseLineEnd) {

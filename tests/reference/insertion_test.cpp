@@ -95,10 +95,10 @@ TEST(InsertionOracle, CorrectVolumeInsertionWithFilledGapPasses) {
   const auto r = ref::check_insertion_output(k.output, k.target, k.tool);
   EXPECT_TRUE(r.passed()) << why(r);
   const auto& v = r.verdicts[3];
-  EXPECT_EQ(v.measures.at("filler_cells"), 24);
+  EXPECT_EQ(v.tallies.at("filler_cells"), 24);
   EXPECT_NEAR(v.measures.at("filler_volume"), 8 - 1.5 * 1.5 * 1.5, 1e-12);
   EXPECT_NEAR(v.measures.at("gap_tetgen_volume"), 8 - 1.5 * 1.5 * 1.5, 1e-9);
-  EXPECT_EQ(v.measures.at("gap_intersecting_pairs"), 0);
+  EXPECT_EQ(v.tallies.at("gap_intersecting_pairs"), 0);
   EXPECT_DOUBLE_EQ(v.measures.at("volume_output"), 64);
 }
 

@@ -45,8 +45,8 @@ void expect_agreement(const ref::Surface& s, const std::vector<P>& pts, const ch
   std::string why;
   for (const auto& o : v.offenders) why += o.detail + "\n";
   EXPECT_TRUE(v.passed()) << what << ": " << v.violations << " disagreements\n" << why;
-  EXPECT_GT(v.measures.at("inside"), 0) << what;
-  EXPECT_GT(v.measures.at("outside"), 0) << what;
+  EXPECT_GT(v.tallies.at("inside"), 0) << what;
+  EXPECT_GT(v.tallies.at("outside"), 0) << what;
 }
 
 std::vector<P> random_points(std::uint64_t seed, std::size_t n, double lo, double hi) {

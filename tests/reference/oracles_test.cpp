@@ -32,7 +32,7 @@ TEST(Oracles, ValidMeshesPassEverything) {
   EXPECT_GT(o.validity.measures.at("min_scaled_jacobian.wedge"), 0.0);
   EXPECT_GT(o.validity.measures.at("min_scaled_jacobian.pyramid"), 0.0);
   EXPECT_GT(o.validity.measures.at("min_scaled_jacobian.tetra"), 0.0);
-  EXPECT_EQ(o.conformity.measures.at("boundary_faces"), 5 + 3 + 3 + 2 + 4);  // hex, prisms, tets, pyramids
+  EXPECT_EQ(o.conformity.tallies.at("boundary_faces"), 5 + 3 + 3 + 2 + 4);  // hex, prisms, tets, pyramids
 }
 
 TEST(Oracles, InvertedHexIsInvalidOnly) {
@@ -185,5 +185,27 @@ TEST(Oracles, CheckReportJsonAndViolationsMesh) {
   EXPECT_NE(ref::summary_text(r).find("overlap:    FAIL"), std::string::npos) << ref::summary_text(r);
 }
 
+}  // namespace
+}  // namespace nhmd::test
+
+namespace nhmd::test {
+namespace {
+// Counts print and serialise as integers however large (not 2.00259e+06), measures as reals.
+TEST(Oracles, CountsAreIntegersMeasuresReals) {
+  ref::CheckReport r;
+  ref::Verdict v;
+  v.oracle = "overlap";
+  v.tallies["candidate_pairs"] = 2002590;
+  v.measures["volume_output"] = 64;
+  r.verdicts.push_back(v);
+  const std::string s = ref::summary_text(r);
+  EXPECT_NE(s.find("candidate_pairs 2002590"), std::string::npos) << s;
+  EXPECT_EQ(s.find("e+06"), std::string::npos) << s;
+  const auto j = ref::to_json(r);
+  EXPECT_TRUE(j["oracles"][0]["tallies"]["candidate_pairs"].is_number_unsigned());
+  EXPECT_EQ(j["oracles"][0]["tallies"]["candidate_pairs"], 2002590);
+  EXPECT_TRUE(j["oracles"][0]["measures"]["volume_output"].is_number_float());
+  EXPECT_EQ(j["oracles"][0]["tallies"].dump().find('.'), std::string::npos);
+}
 }  // namespace
 }  // namespace nhmd::test

@@ -220,7 +220,7 @@ TEST(OverlapDims, BoundaryAndInterfaceCellsOfAHexBoxAreNotOverlap) {
   }
   const Verdict ov = ref::check_overlap(m);
   EXPECT_TRUE(ov.passed()) << why(ov);
-  EXPECT_GT(ov.measures.at("candidate_pairs"), 0);
+  EXPECT_GT(ov.tallies.at("candidate_pairs"), 0);
 }
 
 TEST(OverlapDims, SurfaceToolOnJitteredTetFacesIsNotOverlap) {

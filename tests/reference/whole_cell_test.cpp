@@ -57,7 +57,7 @@ TEST(WholeCellOracle, UndecidedIsAWarningNotAViolation) {
   EXPECT_EQ(ref::whole_cell_validity(CellType::hexahedron, touching_hex()), ref::WholeCell::undecided);
   const ref::Verdict v = ref::check_validity(one_cell(CellType::hexahedron, touching_hex()));
   EXPECT_TRUE(v.passed());
-  EXPECT_EQ(v.measures.at("undecided_cells"), 1.0);
+  EXPECT_EQ(v.tallies.at("undecided_cells"), 1.0);
   ASSERT_EQ(v.notes.size(), 1u);
   EXPECT_EQ(v.notes[0].rfind("warning: hexahedron at position 0: whole-cell validity undecided", 0), 0u) << v.notes[0];
 }
