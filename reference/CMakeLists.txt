@@ -11,6 +11,9 @@ add_library(nhmd_reference STATIC ${NHMD_REF_SOURCES})
 add_library(nhmd::reference ALIAS nhmd_reference)
 target_include_directories(nhmd_reference PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
 target_link_libraries(nhmd_reference PUBLIC nhmd::core nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL ${TETGEN_LIB} OpenMeshCore)
+# ref::nhmd_version() for the JSON report; only check.cpp reads it.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/check.cpp PROPERTIES COMPILE_DEFINITIONS
+                            NHMD_VERSION="${PROJECT_VERSION}")
 
 # Gmsh's C++ API (libgmsh-dev) as a third validity opinion, in its own library so that the nhmd
 # command does not link Gmsh; only the tests use it. Optional: without libgmsh-dev the tests

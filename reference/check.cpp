@@ -50,6 +50,7 @@ CheckReport check_mesh(const MeshArrays& m, const CheckOptions& opt) {
   CheckReport r;
   r.max_offenders = opt.max_offenders;
   r.text_offenders = opt.text_offenders;
+  r.timings = opt.timings;
   const std::size_t keep = opt.max_offenders;
   timed(r, opt, "validity", [&] { return check_validity(m, opt.rule, keep); });
   timed(r, opt, "conformity", [&] { return check_conformity(m, keep); });
@@ -81,6 +82,16 @@ CheckReport check_insertion_output(const MeshArrays& out, const MeshArrays& targ
   return check_insertion_output(out, target, tool, opt);
 }
 
+CheckInput describe_input(std::string role, std::string path, const MeshArrays& m) {
+  CheckInput in{std::move(role), std::move(path), m.num_points(), {}};
+  const auto n = m.count_by_type();
+  for (std::size_t t = 0; t < n.size(); ++t)
+    if (n[t] > 0) in.cells[std::string(name(static_cast<CellType>(t)))] = n[t];
+  return in;
+}
+
+std::string nhmd_version() { return NHMD_VERSION; }
+
 std::string summary_text(const CheckReport& r) {
   std::string s;
   if (!r.passed() && !r.numbering.empty()) s += r.numbering + "\n";
@@ -106,7 +117,12 @@ nlohmann::json to_json(const CheckReport& r) {
   nlohmann::json j;
   j["schema"] = "nhmd-check";
   j["schema_version"] = check_schema_version;
+  j["nhmd_version"] = nhmd_version();
+  j["verdict"] = r.passed() ? "pass" : "fail";
   j["passed"] = r.passed();
+  j["inputs"] = nlohmann::json::array();
+  for (const CheckInput& in : r.inputs)
+    j["inputs"].push_back({{"role", in.role}, {"path", in.path}, {"nodes", in.nodes}, {"cells", in.cells}});
   j["oracles"] = nlohmann::json::array();
   for (const Verdict& v : r.verdicts) {
     nlohmann::json o;
@@ -117,8 +133,10 @@ nlohmann::json to_json(const CheckReport& r) {
     o["tallies"] = v.tallies;
     o["measures"] = v.measures;
     o["notes"] = v.notes;
-    const auto t = r.seconds.find(v.oracle);
-    o["seconds"] = t == r.seconds.end() ? 0.0 : t->second;
+    if (r.timings) {
+      const auto t = r.seconds.find(v.oracle);
+      o["seconds"] = t == r.seconds.end() ? 0.0 : t->second;
+    }
     o["truncated"] = v.offenders.size() < v.violations;
     o["offenders_total"] = v.violations;
     o["offenders"] = nlohmann::json::array();

@@ -27,9 +27,23 @@ struct CheckOptions {
   ValidityRule rule = ValidityRule::whole_cell;
   std::size_t max_offenders = default_max_offenders;    // kept per oracle (JSON, violations mesh)
   std::size_t text_offenders = default_text_offenders;  // shown per oracle by summary_text
+  bool timings = false;  // CheckReport::timings
   /// Called with an oracle's name before it runs (nhmd check's progress on stderr); may be empty.
   std::function<void(std::string_view)> progress;
 };
+
+/// A checked file as the JSON report names it: its role ("output", "target", "tool"), the path
+/// as given, and its size.
+struct CheckInput {
+  std::string role, path;
+  std::size_t nodes = 0;
+  std::map<std::string, std::size_t> cells;  // per cell type present ("hexahedron": 8000)
+};
+/// The input's size from the mesh read from `path`.
+[[nodiscard]] CheckInput describe_input(std::string role, std::string path, const MeshArrays& mesh);
+
+/// The version of nhmd that made a report (the project's version, CMakeLists.txt).
+[[nodiscard]] std::string nhmd_version();
 
 struct CheckReport {
   std::vector<Verdict> verdicts;   // validity, conformity, overlap[, insertion]
@@ -38,6 +52,8 @@ struct CheckReport {
   std::string id_format;  // the checked file's format ("Gmsh MSH", "VTK", ...; empty: not read from a file)
   std::size_t max_offenders = default_max_offenders;    // as checked (CheckOptions)
   std::size_t text_offenders = default_text_offenders;
+  std::vector<CheckInput> inputs;  // set by the caller that read them (nhmd check); may be empty
+  bool timings = false;  // to_json writes each oracle's "seconds" (two runs then differ)
   [[nodiscard]] bool passed() const {
     for (const Verdict& v : verdicts)
       if (!v.passed()) return false;
@@ -59,9 +75,11 @@ struct CheckReport {
 /// then its first r.text_offenders offenders and, where it found more, "... and N more
 /// (--max-offenders all to see them)".
 [[nodiscard]] std::string summary_text(const CheckReport& r);
-/// {"schema": "nhmd-check", "schema_version": 1, "passed", "oracles": [{"oracle", "passed",
+/// {"schema": "nhmd-check", "schema_version", "nhmd_version", "verdict" ("pass"/"fail"), "passed",
+///  "inputs": [{"role", "path", "nodes", "cells": {type: n}}], "max_offenders", "oracles": [{"oracle", "passed",
 ///  "violations", "counts" (violations by kind), "tallies" (integer
-///  counts: faces, edges, pairs, cells), "measures" (reals: qualities, volumes), "notes", "seconds", "truncated", "offenders_total", "offenders": [{"kind", "cells",
+///  counts: faces, edges, pairs, cells), "measures" (reals: qualities, volumes), "notes", "seconds" (only with
+///  r.timings), "truncated", "offenders_total", "offenders": [{"kind", "cells",
 ///  "nodes", "face", "points", "detail", "cell_ids", "cell_names", "node_ids", "face_ids"}]}],
 ///  "ids": {"format", "numbering"}}; offenders are the first r.max_offenders of each oracle,
 ///  "truncated" says whether it found more, "offenders_total" how many (its violations). cells, nodes

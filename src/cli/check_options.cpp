@@ -11,8 +11,9 @@
 namespace nhmd::cli {
 
 ref::CheckOptions check_options(const std::string& validity, const std::optional<std::string>& max_offenders,
-                                bool quiet) {
+                                bool quiet, bool timings) {
   ref::CheckOptions o;
+  o.timings = timings;
   if (validity == "corners")
     o.rule = ref::ValidityRule::corners;
   else if (validity == "whole-cell")

@@ -12,7 +12,8 @@ namespace nhmd::cli {
 /// (text and JSON N) or "all" (every offender), else UsageError. Progress: once the command has
 /// run for a second (counted from this call, before reading), each oracle's name as it starts,
 /// "nhmd check: 1.3 s: overlap" on stderr, as `nhmd insert` prints its phases; none if `quiet`.
+/// `timings`: seconds per oracle in the JSON.
 [[nodiscard]] ref::CheckOptions check_options(const std::string& validity, const std::optional<std::string>& max_offenders,
-                                              bool quiet);
+                                              bool quiet, bool timings);
 
 }  // namespace nhmd::cli

@@ -21,7 +21,7 @@ Command add_check(CLI::App& root) {
                "with --target and --tool also the guarantees of an insertion. Exit 0 pass, 1 violations");
   struct Args {
     std::string output, target, tool, json, violations, validity = "whole-cell", max_offenders;
-    bool quiet = false;
+    bool quiet = false, timings = false;
     CLI::Option* max_offenders_given = nullptr;
   };
   auto a = std::make_shared<Args>();
@@ -37,12 +37,13 @@ Command add_check(CLI::App& root) {
   a->max_offenders_given = app->add_option("--max-offenders", a->max_offenders,
                   "Offenders kept per oracle, N or 'all' (default: the text shows 5, the JSON 100)");
   app->add_flag("--quiet", a->quiet, "No progress messages on stderr");
+  app->add_flag("--timings", a->timings, "Seconds per oracle in the JSON (without, two runs give the same bytes)");
   return {app, [a]() {
             if (a->target.empty() != a->tool.empty()) throw UsageError("check: --target and --tool go together");
             const CheckOutputs outputs{a->json, a->violations};
             validate_check_outputs(outputs);  // every option before any mesh is read
-            const ref::CheckOptions options = check_options(
-                a->validity, a->max_offenders_given->count() ? std::optional(a->max_offenders) : std::nullopt, a->quiet);
+            const auto max = a->max_offenders_given->count() ? std::optional(a->max_offenders) : std::nullopt;
+            const ref::CheckOptions options = check_options(a->validity, max, a->quiet, a->timings);
             const MeshArrays out = io::read_mesh(a->output);
             ref::CheckReport r;
             if (a->target.empty()) {
@@ -51,7 +52,9 @@ Command add_check(CLI::App& root) {
               const MeshArrays target = io::read_mesh(a->target);
               const MeshArrays tool = io::read_mesh(a->tool);
               r = ref::check_insertion_output(out, target, tool, options);
+              r.inputs = {ref::describe_input("target", a->target, target), ref::describe_input("tool", a->tool, tool)};
             }
+            r.inputs.insert(r.inputs.begin(), ref::describe_input("output", a->output, out));
             return finish_check(
                 outputs, r.passed(), "check " + a->output + "\n" + ref::summary_text(r),
                 [&] { return ref::to_json(r).dump(2) + "\n"; }, [&] { return ref::violations_mesh(out, r); });

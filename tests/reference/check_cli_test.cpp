@@ -13,6 +13,7 @@
 
 #include "io/mesh_io.hpp"
 #include "mesh_cases.hpp"
+#include "report_schema.hpp"
 #include "support/files.hpp"
 
 namespace nhmd::test {
@@ -34,6 +35,7 @@ TEST(CheckCli, ExitCodesJsonAndViolations) {
   io::write_mesh(d.path("good.vtk"), hybrid_box());
   EXPECT_EQ(d.run(d.path("good.vtk") + " --json " + d.path("good.json")), 0);
   nlohmann::json j = nlohmann::json::parse(std::ifstream(d.path("good.json")));
+  expect_valid_check_report(j, "good");
   EXPECT_EQ(j["schema"], "nhmd-check");
   EXPECT_EQ(j["schema_version"], 2);
   EXPECT_TRUE(j["passed"].get<bool>());
@@ -45,6 +47,7 @@ TEST(CheckCli, ExitCodesJsonAndViolations) {
   io::write_mesh(d.path("bad.vtk"), b.m);
   EXPECT_EQ(d.run(d.path("bad.vtk") + " --json " + d.path("bad.json") + " --violations " + d.path("bad_v.vtk")), 1);
   j = nlohmann::json::parse(std::ifstream(d.path("bad.json")));
+  expect_valid_check_report(j, "bad");
   EXPECT_FALSE(j["passed"].get<bool>());
   EXPECT_EQ(j["oracles"][2]["offenders"][0]["kind"], "cells_overlap");
   const MeshArrays v = io::read_mesh(d.path("bad_v.vtk"));
@@ -85,6 +88,7 @@ TEST(CheckCli, CorpusLineAndSurfaceInsertionsPass) {
     EXPECT_EQ(d.run(out + " --target " + target + " --tool " + tool + " --json " + d.path("r.json")), 0)
         << id << "\n" << std::ifstream(d.path("out.txt")).rdbuf();
     const nlohmann::json j = nlohmann::json::parse(std::ifstream(d.path("r.json")));
+    expect_valid_check_report(j, id);
     const auto& m = j["oracles"][3]["tallies"];
     EXPECT_EQ(j["oracles"][3]["oracle"], "insertion");
     // Fillers of every dimension are counted, as integers: the output's origin = 3 cells by

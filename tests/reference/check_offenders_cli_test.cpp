@@ -9,6 +9,7 @@
 
 #include "io/mesh_io.hpp"
 #include "mesh_cases.hpp"
+#include "report_schema.hpp"
 #include "support/files.hpp"
 
 namespace nhmd::test {
@@ -36,6 +37,7 @@ Report check(const TempDir& d, const std::string& args) {
                                       shell_quote(json) + " " + args + " 2>&1");
   Report r{c.exit_code, c.output, {}};
   r.json = nlohmann::json::parse(read_text_file(json));
+  expect_valid_check_report(r.json, args);
   return r;
 }
 

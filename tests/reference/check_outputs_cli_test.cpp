@@ -10,6 +10,7 @@
 
 #include "io/mesh_io.hpp"
 #include "mesh_cases.hpp"
+#include "report_schema.hpp"
 #include "support/files.hpp"
 
 namespace nhmd::test {
@@ -80,6 +81,7 @@ TEST(CheckOutputsCli, JsonToStdoutTextToStderr) {
   const CheckRun r = check(d, shell_quote(d / "bad.vtk") + " --json -");
   EXPECT_EQ(r.code, 1) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);  // all of stdout is the JSON
+  expect_valid_check_report(j);
   EXPECT_EQ(j["schema"], "nhmd-check");
   EXPECT_FALSE(j["passed"].get<bool>());
   EXPECT_NE(r.err.find("overlap:"), std::string::npos) << r.err;

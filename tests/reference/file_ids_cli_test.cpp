@@ -17,6 +17,7 @@
 #include "io/mesh_io.hpp"
 #include "mesh/error.hpp"
 #include "reference/check.hpp"
+#include "report_schema.hpp"
 #include "support/file_ids_cases.hpp"
 #include "support/files.hpp"
 
@@ -90,6 +91,8 @@ TEST(FileIdsCli, CheckNamesOffendersByTheFilesNumbersInTextAndJson) {
     EXPECT_TRUE(contains(r.output, "ids: cells are ")) << r.output;
 
     const nlohmann::json j = nlohmann::json::parse(std::ifstream(json));
+
+    expect_valid_check_report(j);
     EXPECT_FALSE(j["ids"]["format"].get<std::string>().empty());
     bool saw_cell = false, saw_nodes = false;
     for (const auto& o : j["oracles"])
@@ -198,6 +201,7 @@ $EndElements
   EXPECT_TRUE(contains(r.output, "tool tetra element 77 (position 0) has no output cell")) << r.output;
   EXPECT_TRUE(contains(r.output, "output node 2003 (position 0) is not a tool node")) << r.output;
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(json));
+  expect_valid_check_report(j);
   std::set<long long> inside;
   for (const auto& o : j["oracles"])
     for (const auto& f : o["offenders"])
@@ -214,6 +218,7 @@ TEST(FileIdsCli, AMeshMadeInMemoryIsNamedByPositionAndSaysSo) {
   EXPECT_TRUE(contains(text, "tetra at position 1: corner tet at local node 0 is inverted")) << text;
   EXPECT_TRUE(contains(text, "ids: 0-based positions in the mesh's order (the mesh was not read from a file")) << text;
   const nlohmann::json j = ref::to_json(rep);
+  expect_valid_check_report(j);
   EXPECT_EQ(j["oracles"][0]["offenders"][0]["cell_ids"], nlohmann::json::array({1})) << j.dump(1);
   EXPECT_EQ(j["ids"]["format"], "");
   try {

@@ -5,6 +5,7 @@
 #include "generators/box.hpp"
 #include "geometry/cell_validity.hpp"
 #include "mesh_cases.hpp"
+#include "report_schema.hpp"
 #include "reference/check.hpp"
 #include "reference/conformity.hpp"
 #include "reference/overlap.hpp"
@@ -175,6 +176,7 @@ TEST(Oracles, CheckReportJsonAndViolationsMesh) {
   const ref::CheckReport r = ref::check_mesh(b.m);
   EXPECT_FALSE(r.passed());
   const auto j = ref::to_json(r);
+  expect_valid_check_report(j);
   EXPECT_EQ(j["schema_version"], ref::check_schema_version);
   EXPECT_EQ(j["oracles"][2]["oracle"], "overlap");
   EXPECT_EQ(j["oracles"][2]["violations"], 1);
@@ -202,6 +204,7 @@ TEST(Oracles, CountsAreIntegersMeasuresReals) {
   EXPECT_NE(s.find("candidate_pairs 2002590"), std::string::npos) << s;
   EXPECT_EQ(s.find("e+06"), std::string::npos) << s;
   const auto j = ref::to_json(r);
+  expect_valid_check_report(j);
   EXPECT_TRUE(j["oracles"][0]["tallies"]["candidate_pairs"].is_number_unsigned());
   EXPECT_EQ(j["oracles"][0]["tallies"]["candidate_pairs"], 2002590);
   EXPECT_TRUE(j["oracles"][0]["measures"]["volume_output"].is_number_float());
