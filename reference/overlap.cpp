@@ -573,12 +573,13 @@ std::vector<std::pair<std::size_t, std::size_t>> overlapping_pairs(const MeshArr
   return {bad.begin(), bad.end()};
 }
 
-Verdict check_overlap(const MeshArrays& m) {
+Verdict check_overlap(const MeshArrays& m, std::size_t max_offenders) {
   Verdict v;
+  v.max_offenders = max_offenders;
   v.oracle = "overlap";
   std::size_t candidates = 0;
   const auto bad = overlapping_pairs(m, nullptr, &candidates);
-  v.measures["candidate_pairs"] = static_cast<double>(candidates);
+  v.tallies["candidate_pairs"] = candidates;
   std::vector<Pair> solid, mixed, low;
   for (const auto& [a, b] : bad) {
     const int da = dimension(m.cell_types[a]), db = dimension(m.cell_types[b]);

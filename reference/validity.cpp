@@ -58,8 +58,9 @@ int cgal_orientation(const std::array<double, 3>& a, const std::array<double, 3>
   return static_cast<int>(CGAL::orientation(pt(a), pt(b), pt(c), pt(d)));
 }
 
-Verdict check_validity(const MeshArrays& m, ValidityRule rule) {
+Verdict check_validity(const MeshArrays& m, ValidityRule rule, std::size_t max_offenders) {
   Verdict v;
+  v.max_offenders = max_offenders;
   v.oracle = "validity";
   std::array<double, 7> min_q, min_ratio;
   min_q.fill(std::numeric_limits<double>::infinity());
@@ -145,7 +146,7 @@ Verdict check_validity(const MeshArrays& m, ValidityRule rule) {
     for (CellType t : all_cell_types)
       if (dimension(t) == 3 && n_type[static_cast<int>(t)] > 0)
         v.measures[fmt::format("min_jacobian_ratio.{}", name(t))] = min_ratio[static_cast<int>(t)];
-    if (undecided > 0) v.measures["undecided_cells"] = static_cast<double>(undecided);
+    if (undecided > 0) v.tallies["undecided_cells"] = undecided;
   } else {
     v.notes.push_back("rule: corners (Verdict's): the inside of hexes, prisms and pyramids is not checked");
   }
