@@ -329,18 +329,18 @@ void insert_volume(InsertionContext& ctx, const InsertOptions& options, Phases& 
   // --paper-only. Where every run fails, the failures (and --violations) reported are those of
   // the paper's run, and the last run's first failure follows them; the counts are the last
   // run's.
-  // The paper's S' gets the whole --room-rounds budget, in rounds of every remedy (a case that
-  // inserts in the first run does exactly what it did without the thicker runs); each thicker
-  // run an eighth of it in room rounds, and as many rounds of the other remedies as they take
-  // (each is finite: move less halves to nothing, the local front comes once, move back has two
-  // steps). Capping those too starved the thicker runs: campaign hex seed 840 needs 6 move-less
-  // rounds and the local front at twice the offset, and fails within a cap of 4 rounds.
+  // Each run gets --room-rounds rounds of remedies of every kind (move less, the local front,
+  // room, move back; a case that inserts in the first run does exactly what it did without the
+  // thicker runs); the thicker runs grow the hole in at most an eighth of them. Before, a
+  // thicker run had an eighth of the rounds of every kind, which stopped it before the local
+  // front: campaign hex seed 840 needs 6 move-less rounds and the local front at twice the
+  // offset, hex seed 641 9-12 rounds, hex seed 508 17-24.
   const int runs = options.paper_only || options.room_rounds == 0 ? 1 : 3;
   std::vector<std::string> first_failures;
   MeshArrays first_violations;
   const TargetBoundary boundary = target_boundary(ctx);  // the target is the same in every run
   for (int k = 0; k < runs; ++k) {
-    const int rounds = k == 0 ? options.room_rounds : std::numeric_limits<int>::max();
+    const int rounds = options.room_rounds;
     const int room = k == 0 ? std::numeric_limits<int>::max() : options.room_rounds / 8;
     if (k > 0) {
       r.failures.clear();

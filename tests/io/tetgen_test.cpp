@@ -54,7 +54,9 @@ TEST(Tetgen, ReadsWhatTetgenWritesOneAndZeroBased) {
   ASSERT_EQ(a.num_cells(), ntets + nfaces);
   for (std::size_t c = 0; c < a.num_cells(); ++c) {
     EXPECT_EQ(a.cell_types[c], c < ntets ? CellType::tetrahedron : CellType::triangle) << c;
-    if (c < ntets) EXPECT_GT(signed_volume(a, c), 0) << a.typed_cell_name(c);
+    if (c < ntets) {
+      EXPECT_GT(signed_volume(a, c), 0) << a.typed_cell_name(c);
+    }
   }
   // -A: one region (attribute 1) for the cube's one volume, 0 on the faces; -p: the faces carry
   // the facet markers 1..6 of cube.poly, every one present, 0 on the tetrahedra.
