@@ -136,7 +136,9 @@ TEST(MshData, ArraysAndPhysicalNamesSurviveEveryVariant) {
       // (entity, physical) pair its own entity: msh_write.cpp).
       EXPECT_EQ(r.cell_data.at("gmsh:physical"), m.cell_data.at("gmsh:physical")) << f;
       EXPECT_EQ(r.cell_data.at("origin"), m.cell_data.at("origin")) << f;
-      if (version == "2.2") EXPECT_EQ(r.cell_data, m.cell_data) << f;
+      if (version == "2.2") {
+        EXPECT_EQ(r.cell_data, m.cell_data) << f;
+      }
       EXPECT_EQ(r.physical_names.at({3, 7}), "part a") << f;
       EXPECT_EQ(r.physical_names.at({3, 8}), "part 'b'") << f;  // a quote cannot be written
     }

@@ -97,14 +97,18 @@ TEST(SecondOrder, LinearGivesGmshsOrderOneMeshAndCountsTheDroppedNodes) {
     // ASCII, else within the last digit Gmsh's %.16g ASCII reference loses) and cells.
     ASSERT_EQ(m.num_points(), ref.num_points());
     const bool binary = std::string(c.file).find("b.msh") != std::string::npos;
-    if (!binary) EXPECT_EQ(m.points, ref.points);
+    if (!binary) {
+      EXPECT_EQ(m.points, ref.points);
+    }
     for (std::size_t v = 0; binary && v < m.num_points(); ++v)
       for (int k = 0; k < 3; ++k) ASSERT_NEAR(m.points[v][k], ref.points[v][k], 1e-15) << m.node_name(v);
     EXPECT_EQ(m.cell_types, ref.cell_types);
     EXPECT_EQ(m.offsets, ref.offsets);
     EXPECT_EQ(m.connectivity, ref.connectivity);
     EXPECT_EQ(report.linearized_cells, m.num_cells());
-    if (c.points > 0) EXPECT_EQ(report.dropped_nodes, c.points - m.num_points());
+    if (c.points > 0) {
+      EXPECT_EQ(report.dropped_nodes, c.points - m.num_points());
+    }
     EXPECT_GT(report.dropped_nodes, m.num_points());  // every order-2 file has more mid nodes than corners
     for (std::size_t k = 0; k < m.num_cells(); ++k)
       if (dimension(m.cell_types[k]) == 3) {
