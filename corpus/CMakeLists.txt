@@ -40,9 +40,10 @@ foreach(_row IN LISTS _rows)
   if("nightly" IN_LIST _labels)
     set_tests_properties(corpus.${_id} PROPERTIES TIMEOUT 900)
   endif()
-  # unfilled: every remedy runs before the failure is reported (real-decimated-max: 32 room
-  # rounds of a growing hole, then two thicker-gap runs of 32 rounds each: 2815 s at load 4-7)
-  if("unfilled" IN_LIST _labels)
+  # unfilled, and pending rows that are nightly: every remedy runs before the failure is
+  # reported (real-decimated-max: 32 room rounds of a growing hole, then two thicker-gap runs of
+  # 32 rounds each: 2815 s at load 4-7)
+  if("unfilled" IN_LIST _labels OR ("pending" IN_LIST _labels AND "nightly" IN_LIST _labels))
     set_tests_properties(corpus.${_id} PROPERTIES TIMEOUT 3600)
   endif()
   # "pending" rows run too: a known failure must be reported and write nothing (judge.cpp).
