@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
+#include <set>
 #include <unordered_map>
 
 #include "reference/faces.hpp"
@@ -103,8 +104,25 @@ void check_faces(const MeshArrays& m, const FaceGroups& g, Verdict& v) {
   v.tallies["interior_faces"] = interior;
 }
 
-void check_surface_edges(const MeshArrays& m, Verdict& v) {
-  struct E { index_t a, b; bool forward; };
+// The orientation rule (README "Orientation"), the oracle's own code (it shares none with
+// src/mesh/surface_orientation.cpp): two 2D cells on a manifold edge traverse it in opposite
+// directions. A break is a violation where the cells lie on a closed surface: the 2D cells
+// connected across manifold edges whose every edge is used an even number of times (an open
+// sheet, such as a surface target, may be non-orientable, so there it is a tally only). Exempt
+// as well: a 2D cell on a face of a 3D cell (a boundary label as Gmsh and MEDIT write them: the
+// 3D cells' faces carry the orientation, face_same_orientation judges it) and two 2D cells on the
+// same nodes (a duplicate, which the overlap oracle names).
+void check_surface_edges(const MeshArrays& m, const FaceGroups& g, Verdict& v) {
+  auto key_of = [&](index_t c) {
+    std::array<index_t, 4> k{invalid_index, invalid_index, invalid_index, invalid_index};
+    const auto n = m.cell(c);
+    for (std::size_t i = 0; i < n.size() && i < 4; ++i) k[i] = n[i];
+    std::sort(k.begin(), k.end());  // invalid_index (the largest) pads the end, as FaceRef::key
+    return k;
+  };
+  std::set<std::array<index_t, 4>> faces_3d;
+  for (std::size_t gi = 0; gi < g.num_groups(); ++gi) faces_3d.insert(g.faces[g.start[gi]].key);
+  struct E { index_t a, b; bool forward; index_t cell; };
   std::vector<E> es;
   for (std::size_t c = 0; c < m.num_cells(); ++c) {
     const RefCell rc = ref_cell(m.cell_types[c]);
@@ -112,27 +130,62 @@ void check_surface_edges(const MeshArrays& m, Verdict& v) {
     const auto n = m.cell(c);
     for (const auto& le : rc.edges) {
       const index_t a = n[le[0]], b = n[le[1]];
-      es.push_back({std::min(a, b), std::max(a, b), a < b});
+      if (a == b) continue;
+      es.push_back({std::min(a, b), std::max(a, b), a < b, static_cast<index_t>(c)});
     }
   }
   if (es.empty()) return;
-  std::sort(es.begin(), es.end(), [](const E& x, const E& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
-  std::size_t bnd = 0, man = 0, nonman = 0, incons = 0;
+  std::sort(es.begin(), es.end(), [](const E& x, const E& y) {
+    return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.cell < y.cell;
+  });
+  std::vector<index_t> comp(m.num_cells());  // union-find over the 2D cells, across manifold edges
+  for (std::size_t c = 0; c < comp.size(); ++c) comp[c] = static_cast<index_t>(c);
+  auto root = [&](index_t c) {
+    while (comp[c] != c) c = comp[c] = comp[comp[c]];
+    return c;
+  };
+  std::vector<char> odd(m.num_cells(), 0);  // the cell has an edge used an odd number of times
+  std::vector<std::size_t> flipped;         // index in es of the first use of each inconsistent edge
+  std::size_t bnd = 0, man = 0, nonman = 0;
   for (std::size_t i = 0; i < es.size();) {
     std::size_t j = i;
     while (j < es.size() && es[j].a == es[i].a && es[j].b == es[i].b) ++j;
     const std::size_t k = j - i;
+    if (k % 2 == 1)
+      for (std::size_t u = i; u < j; ++u) odd[es[u].cell] = 1;
     if (k == 1) ++bnd;
     else if (k == 2) {
       ++man;
-      if (es[i].forward == es[i + 1].forward) ++incons;
+      comp[root(es[i].cell)] = root(es[i + 1].cell);
+      if (es[i].forward == es[i + 1].forward) flipped.push_back(i);
     } else ++nonman;
     i = j;
+  }
+  std::vector<char> open_comp(m.num_cells(), 0);
+  for (std::size_t c = 0; c < m.num_cells(); ++c)
+    if (odd[c]) open_comp[root(static_cast<index_t>(c))] = 1;
+  std::size_t closed_bad = 0;
+  for (std::size_t i : flipped) {
+    const E& e0 = es[i];
+    const E& e1 = es[i + 1];
+    if (open_comp[root(e0.cell)]) continue;
+    const auto k0 = key_of(e0.cell), k1 = key_of(e1.cell);
+    if (k0 == k1 || faces_3d.count(k0) || faces_3d.count(k1)) continue;
+    ++closed_bad;
+    Offender o = with_nodes(m, "surface_orientation_inconsistent", {e0.cell, e1.cell}, {e0.a, e0.b},
+                            fmt::format("{} and {} share edge (nodes {}) of a closed surface and traverse it in the "
+                                        "same direction (two 2D cells on a manifold edge must traverse it in "
+                                        "opposite directions)",
+                                        m.typed_cell_name(e0.cell), m.typed_cell_name(e1.cell),
+                                        m.node_list({e0.a, e0.b})));
+    o.face = {e0.a, e0.b};
+    v.add(std::move(o));
   }
   v.tallies["surface_boundary_edges"] = bnd;
   v.tallies["surface_manifold_edges"] = man;
   v.tallies["surface_non_manifold_edges"] = nonman;
-  v.tallies["surface_inconsistent_edges"] = incons;
+  v.tallies["surface_inconsistent_edges"] = flipped.size();
+  v.tallies["surface_inconsistent_edges_closed"] = closed_bad;
 }
 
 /// Nodes used by cells, in id order.
@@ -287,7 +340,7 @@ Verdict check_conformity(const MeshArrays& m, std::size_t max_offenders) {
   v.oracle = "conformity";
   const FaceGroups g = group_faces(m);
   check_faces(m, g, v);
-  check_surface_edges(m, v);
+  check_surface_edges(m, g, v);
   const auto used = used_nodes(m);
   check_coincident(m, used, v);
   check_hanging(m, g, used, v);

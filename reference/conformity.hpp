@@ -8,9 +8,15 @@
 namespace nhmd::ref {
 
 /// Violation kinds: face_shared_by_more_than_two, face_same_orientation, quad_met_by_triangles,
-/// hanging_node, coincident_nodes. Tallies (integer counts, not violations): boundary_faces,
-/// interior_faces, surface_boundary_edges, surface_manifold_edges, surface_non_manifold_edges,
-/// surface_inconsistent_edges (2D cells sharing an edge with the same orientation).
+/// hanging_node, coincident_nodes, surface_orientation_inconsistent (two 2D cells of a closed
+/// surface, the 2D cells connected across manifold edges with every edge used an even number of
+/// times, traverse their manifold edge in the same direction: README "Orientation"; judged by
+/// this file's own code, not src/mesh/surface_orientation.cpp; 2D cells on faces of 3D cells,
+/// boundary labels, and duplicated 2D cells are exempt). Tallies (integer counts, not
+/// violations): boundary_faces, interior_faces, surface_boundary_edges, surface_manifold_edges,
+/// surface_non_manifold_edges, surface_inconsistent_edges (manifold edges whose two 2D cells
+/// traverse it alike, on open sheets too), surface_inconsistent_edges_closed (those on a closed
+/// surface: the violations).
 [[nodiscard]] Verdict check_conformity(const MeshArrays& mesh, std::size_t max_offenders = default_max_offenders);
 
 }  // namespace nhmd::ref

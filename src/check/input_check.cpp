@@ -141,9 +141,9 @@ InputCheck check_tool(const MeshArrays& tool, const std::string& source, unsigne
   for (std::size_t i = 0; i < defects.misoriented_edges.size(); ++i) {
     const insert::EdgeUse& e = defects.misoriented_edges[i];
     out.add({ProblemKind::surface_misoriented, i < kNamed ? cells_of_edge(e.a, e.b) : std::vector<index_t>{},
-             fmt::format("the tool's surface is not consistently oriented: the edge of nodes {} is used {} times "
-                         "from the first to the second and {} times back",
-                         tool.node_list({e.a, e.b}), e.forward, e.uses - e.forward)});
+             fmt::format("the tool's surface is not consistently oriented: its two cells on the edge of nodes {} "
+                         "traverse it in the same direction (they must traverse it in opposite directions)",
+                         tool.node_list({e.a, e.b}))});
   }
   if (!defects.ok()) return out;  // the tests below need a closed surface
 

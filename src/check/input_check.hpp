@@ -36,7 +36,7 @@ enum class ProblemKind : std::uint8_t {
   quad_met_by_triangles,        // a quad face whose node set is covered by triangle faces
   cells_fold_over_face,         // two cells whose cones over their common face overlap
   surface_open,                 // the tool's surface has edges used an odd number of times
-  surface_misoriented,          // ... or used more often in one direction than the other
+  surface_misoriented,          // ... or two cells of a manifold edge traverse it alike
   surface_self_intersection,    // two triangles of the tool's surface meet beyond shared nodes
   tool_covered_twice,           // a point inside a tool cell is covered by another part too
   cells_overlap,                // two target 2D/1D cells meet beyond their shared nodes

@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <tuple>
 
 #include "insert/polygon_surface.hpp"
 #include "mesh/error.hpp"
@@ -33,28 +32,12 @@ ToolSurface extract_tool_surface(const MeshArrays& tool, const std::string& sour
 }
 
 SurfaceDefects find_defects(const ToolSurface& s) {
-  // (low node, high node, 1 if used low -> high): three per triangle, sorted, then counted.
-  std::vector<std::tuple<index_t, index_t, std::uint8_t>> uses;
-  uses.reserve(3 * s.triangles.size());
-  for (const auto& t : s.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const index_t u = t[k], v = t[(k + 1) % 3];
-      uses.emplace_back(std::min(u, v), std::max(u, v), static_cast<std::uint8_t>(u < v));
-    }
-  std::sort(uses.begin(), uses.end());
-  SurfaceDefects d;
-  for (std::size_t i = 0; i < uses.size();) {
-    std::size_t j = i;
-    EdgeUse e{std::get<0>(uses[i]), std::get<1>(uses[i]), 0, 0};
-    for (; j < uses.size() && std::get<0>(uses[j]) == e.a && std::get<1>(uses[j]) == e.b; ++j) {
-      ++e.uses;
-      e.forward += std::get<2>(uses[j]);
-    }
-    if (e.uses % 2 != 0) d.open_edges.push_back(e);
-    else if (2 * e.forward != e.uses) d.misoriented_edges.push_back(e);
-    i = j;
-  }
-  return d;
+  Polygons polys;
+  polys.nodes.reserve(3 * s.triangles.size());
+  polys.start.reserve(s.triangles.size() + 1);
+  for (const auto& t : s.triangles) polys.add(t);
+  SurfaceEdges e = judge_surface_edges(polys);
+  return {std::move(e.open), std::move(e.inconsistent)};
 }
 
 void validate_tool_surface(const ToolSurface& s, const std::string& source) {
@@ -65,8 +48,9 @@ void validate_tool_surface(const ToolSurface& s, const std::string& source) {
                                  "triangles); {}",
                                  source, d.open_edges.size(), describe(s, d.open_edges)));
   if (!d.misoriented_edges.empty())
-    throw InputError(fmt::format("{}: the tool surface is not consistently oriented: {} edges are used more often "
-                                 "in one direction than in the other; {}",
+    throw InputError(fmt::format("{}: the tool surface is not consistently oriented: {} edges are traversed in "
+                                 "the same direction by their two triangles (the two cells of a manifold edge must "
+                                 "traverse it in opposite directions); {}",
                                  source, d.misoriented_edges.size(), describe(s, d.misoriented_edges)));
 }
 

@@ -16,9 +16,10 @@
 // - Triangles with a repeated node id (collapsed quads) are dropped: they bound nothing.
 // - Closed means: every edge is used by an even number of triangles (2 for a manifold
 //   surface; 4, 6, ... where closed sheets touch along an edge, e.g. two cubes sharing an
-//   edge). Consistently oriented means: every edge is used as often in one direction as in
-//   the other. Both hold for the boundary of any valid volume mesh, non-manifold ones
-//   included, and are exactly what the parity inside test needs to be well defined.
+//   edge): what the parity inside test needs to be well defined. Consistently oriented is the
+//   one orientation rule of mesh/surface_orientation.hpp (README "Orientation"): the two
+//   triangles of a manifold edge traverse it in opposite directions; non-manifold edges are
+//   exempt. Both hold for the boundary of any valid volume mesh, non-manifold ones included.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -29,6 +30,7 @@
 #include "geometry/vec3.hpp"
 #include "mesh/index.hpp"
 #include "mesh/mesh_arrays.hpp"
+#include "mesh/surface_orientation.hpp"
 
 namespace nhmd::insert {
 
@@ -48,17 +50,13 @@ struct ToolSurface {
   bool from_volume = false;
 };
 
-/// An edge whose use breaks a rule: its nodes (a < b), how many triangles use it, and how
-/// many of those go a -> b.
-struct EdgeUse {
-  index_t a = 0, b = 0;
-  std::uint32_t uses = 0;
-  std::uint32_t forward = 0;
-};
+/// An edge whose use breaks a rule: its nodes (a < b), how many triangles use it, how many of
+/// those go a -> b, and the first two triangles (mesh/surface_orientation.hpp).
+using EdgeUse = SurfaceEdge;
 
 struct SurfaceDefects {
   std::vector<EdgeUse> open_edges;        // odd number of uses, ascending (a, b)
-  std::vector<EdgeUse> misoriented_edges; // even, but forward != uses - forward, ascending
+  std::vector<EdgeUse> misoriented_edges; // two triangles in the same direction, ascending
   [[nodiscard]] bool ok() const { return open_edges.empty() && misoriented_edges.empty(); }
 };
 
@@ -66,7 +64,8 @@ struct SurfaceDefects {
 /// (prefixed by `source`) if the tool has no 2D or 3D cell or its arrays are inconsistent.
 [[nodiscard]] ToolSurface extract_tool_surface(const MeshArrays& tool, const std::string& source);
 
-/// The edges that make `surface` not closed or not consistently oriented.
+/// The edges that make `surface` not closed or not consistently oriented (judge_surface_edges
+/// of mesh/surface_orientation.hpp on its triangles).
 [[nodiscard]] SurfaceDefects find_defects(const ToolSurface& surface);
 
 /// Throws InputError (prefixed by `source`) unless `surface` is closed and consistently
