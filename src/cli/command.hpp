@@ -20,6 +20,7 @@ Command add_generate(CLI::App& root);
 Command add_check(CLI::App& root);  // cmd_check.cpp: the oracles of reference/
 #endif
 Command add_inside(CLI::App& root);
+Command add_orient(CLI::App& root);  // cmd_orient.cpp: orient 2D cells (closed ones outward)
 Command add_offset(CLI::App& root);  // cmd_offset.cpp: S' (paper 3.3), a debugging aid
 Command add_section(CLI::App& root);  // cmd_section.cpp: cross-section pictures
 

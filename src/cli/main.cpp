@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   commands.push_back(cli::add_check(root));
 #endif
   commands.push_back(cli::add_inside(root));
+  commands.push_back(cli::add_orient(root));
   commands.push_back(cli::add_offset(root));
   commands.push_back(cli::add_section(root));
   // --linear is global: before the command (nhmd --linear check ...) or among the options of
