@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fmt/format.h>
 
 #include "reference/conformity.hpp"
@@ -45,6 +46,18 @@ void name_offenders(CheckReport& r, const MeshArrays& m) {
 }
 }  // namespace
 
+double tolerance_of(const MeshArrays& m, const CheckOptions& opt) {
+  double d = opt.tolerance;
+  if (opt.tolerance_rel > 0 && !m.points.empty()) {
+    std::array<double, 3> lo = m.points[0], hi = lo;
+    for (const auto& p : m.points)
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+    const double dx = hi[0] - lo[0], dy = hi[1] - lo[1], dz = hi[2] - lo[2];
+    d = std::max(d, opt.tolerance_rel * std::sqrt(dx * dx + dy * dy + dz * dz));
+  }
+  return d;
+}
+
 CheckReport check_mesh(const MeshArrays& m, const CheckOptions& opt) {
   validate_arrays(m, "mesh to check");
   CheckReport r;
@@ -53,7 +66,7 @@ CheckReport check_mesh(const MeshArrays& m, const CheckOptions& opt) {
   r.timings = opt.timings;
   const std::size_t keep = opt.max_offenders;
   timed(r, opt, "validity", [&] { return check_validity(m, opt.rule, keep); });
-  timed(r, opt, "conformity", [&] { return check_conformity(m, keep); });
+  timed(r, opt, "conformity", [&] { return check_conformity(m, keep, tolerance_of(m, opt)); });
   timed(r, opt, "overlap", [&] { return check_overlap(m, keep); });
   name_offenders(r, m);
   return r;

@@ -28,6 +28,11 @@ struct CheckOptions {
   std::size_t max_offenders = default_max_offenders;    // kept per oracle (JSON, violations mesh)
   std::size_t text_offenders = default_text_offenders;  // shown per oracle by summary_text
   bool timings = false;  // CheckReport::timings
+  /// Nodes at most this far apart are duplicates (check_conformity's tolerance): the larger of
+  /// `tolerance` (absolute) and `tolerance_rel` times the diagonal of the mesh's bounding box.
+  /// Both 0 (the default): exact, equal coordinates only (README "Tolerance").
+  double tolerance = 0;
+  double tolerance_rel = 0;
   /// Called with an oracle's name before it runs (nhmd check's progress on stderr); may be empty.
   std::function<void(std::string_view)> progress;
 };
@@ -62,6 +67,8 @@ struct CheckReport {
 };
 
 /// Validity (whole-cell by default, see validity.hpp), conformity and overlap of one mesh.
+/// The distance within which nodes of `mesh` are duplicates under `options` (0: exact).
+[[nodiscard]] double tolerance_of(const MeshArrays& mesh, const CheckOptions& options);
 [[nodiscard]] CheckReport check_mesh(const MeshArrays& mesh, const CheckOptions& options);
 [[nodiscard]] CheckReport check_mesh(const MeshArrays& mesh, ValidityRule rule = ValidityRule::whole_cell);
 /// The same plus the insertion oracle for output = insert(target, tool).

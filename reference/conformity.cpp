@@ -198,16 +198,6 @@ std::vector<index_t> used_nodes(const MeshArrays& m) {
   return out;
 }
 
-void check_coincident(const MeshArrays& m, const std::vector<index_t>& used, Verdict& v) {
-  std::vector<index_t> s = used;
-  std::sort(s.begin(), s.end(), [&](index_t a, index_t b) { return m.points[a] != m.points[b] ? m.points[a] < m.points[b] : a < b; });
-  for (std::size_t i = 1; i < s.size(); ++i)
-    if (m.points[s[i]] == m.points[s[i - 1]])
-      v.add(with_nodes(m, "coincident_nodes", {}, {s[i - 1], s[i]},
-                       fmt::format("{} and {} have the same coordinates but different ids", m.node_name(s[i - 1]),
-                                   m.node_name(s[i]))));
-}
-
 /// Uniform grid over the used nodes (about one node per cell) to find the nodes in a box.
 class NodeGrid {
  public:
@@ -240,6 +230,13 @@ class NodeGrid {
     std::array<double, 3> a = m.points[ids[0]], b = a;
     for (index_t i : ids)
       for (int k = 0; k < 3; ++k) a[k] = std::min(a[k], m.points[i][k]), b[k] = std::max(b[k], m.points[i][k]);
+    for_each_in_range(m, a, b, f);
+  }
+  /// Calls f(node) for every grid node inside the closed box [a, b].
+  template <class F>
+  void for_each_in_range(const MeshArrays& m, const std::array<double, 3>& a, const std::array<double, 3>& b,
+                         F&& f) const {
+    if (items_.empty()) return;
     int ia[3], ib[3];
     for (int k = 0; k < 3; ++k) ia[k] = index(k, a[k]), ib[k] = index(k, b[k]);
     for (int z = ia[2]; z <= ib[2]; ++z)
@@ -270,7 +267,65 @@ class NodeGrid {
   std::vector<index_t> items_;
 };
 
-void check_hanging(const MeshArrays& m, const FaceGroups& g, const std::vector<index_t>& used, Verdict& v) {
+/// Coincident nodes: used nodes with the same coordinates (tolerance 0: exact) or, with a
+/// tolerance D > 0, at a distance of at most D (floating point: a tolerance is a measurement),
+/// grouped transitively. Each node of a group but its first (smallest id) is one offender, named
+/// with the group's first node. Returns each node's group representative (itself where alone),
+/// so that the hanging-node test skips a node on an edge or face of its own duplicate.
+std::vector<index_t> check_coincident(const MeshArrays& m, const std::vector<index_t>& used, const NodeGrid& grid,
+                                      double tolerance, Verdict& v) {
+  std::vector<index_t> rep(m.num_points());
+  for (std::size_t i = 0; i < rep.size(); ++i) rep[i] = static_cast<index_t>(i);
+  auto root = [&](index_t a) {
+    while (rep[a] != a) a = rep[a] = rep[rep[a]];
+    return a;
+  };
+  auto join = [&](index_t a, index_t b) {
+    a = root(a), b = root(b);
+    if (a != b) rep[std::max(a, b)] = std::min(a, b);  // the smallest id stays the root
+  };
+  if (tolerance > 0) {
+    const double d2 = tolerance * tolerance;
+    for (index_t p : used) {
+      const auto& x = m.points[p];
+      const std::array<double, 3> lo{x[0] - tolerance, x[1] - tolerance, x[2] - tolerance};
+      const std::array<double, 3> hi{x[0] + tolerance, x[1] + tolerance, x[2] + tolerance};
+      grid.for_each_in_range(m, lo, hi, [&](index_t q) {
+        if (q <= p) return;
+        const auto& y = m.points[q];
+        const double dx = x[0] - y[0], dy = x[1] - y[1], dz = x[2] - y[2];
+        if (dx * dx + dy * dy + dz * dz <= d2) join(p, q);
+      });
+    }
+  } else {
+    std::vector<index_t> s = used;
+    std::sort(s.begin(), s.end(),
+              [&](index_t a, index_t b) { return m.points[a] != m.points[b] ? m.points[a] < m.points[b] : a < b; });
+    for (std::size_t i = 1; i < s.size(); ++i)
+      if (m.points[s[i]] == m.points[s[i - 1]]) join(s[i - 1], s[i]);
+  }
+  for (index_t p : used) {
+    const index_t r = root(p);
+    if (r == p) continue;
+    const auto &x = m.points[p], &y = m.points[r];
+    if (x == y)
+      v.add(with_nodes(m, "coincident_nodes", {}, {r, p},
+                       fmt::format("{} and {} have the same coordinates but different ids", m.node_name(r),
+                                   m.node_name(p))));
+    else
+      v.add(with_nodes(m, "coincident_nodes", {}, {r, p},
+                       fmt::format("{} and {} are duplicates: {:.3g} apart, within the tolerance {:.3g}",
+                                   m.node_name(r), m.node_name(p),
+                                   std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
+                                             (x[2] - y[2]) * (x[2] - y[2])),
+                                   tolerance)));
+  }
+  for (std::size_t i = 0; i < rep.size(); ++i) rep[i] = root(static_cast<index_t>(i));
+  return rep;
+}
+
+void check_hanging(const MeshArrays& m, const FaceGroups& g, const NodeGrid& grid, const std::vector<index_t>& dup,
+                   Verdict& v) {
   const auto edges = unique_edges(m);
   // Faces to test: one per 3D face group, and every 2D cell.
   std::vector<std::array<index_t, 4>> faces;
@@ -281,9 +336,10 @@ void check_hanging(const MeshArrays& m, const FaceGroups& g, const std::vector<i
       faces.push_back({n[0], n[1], n[2], n.size() == 4 ? n[3] : invalid_index});
     }
   constexpr std::uint64_t face_bit = 1ull << 63;
-  const NodeGrid grid(m, used);
   std::vector<std::pair<index_t, std::uint64_t>> hits;  // (node, witness) of hanging nodes
-  auto same_xyz = [&](index_t a, index_t b) { return m.points[a] == m.points[b]; };
+  // Duplicates (check_coincident: equal coordinates, or within the tolerance) are reported as
+  // such, not as hanging on each other's edges and faces.
+  auto same_xyz = [&](index_t a, index_t b) { return dup[a] == dup[b]; };
   auto on_triangle = [&](index_t p, index_t a, index_t b, index_t c) {
     const P3 A = pt(m.points[a]), B = pt(m.points[b]), C = pt(m.points[c]), X = pt(m.points[p]);
     if (CGAL::collinear(A, B, C) || !CGAL::coplanar(A, B, C, X)) return false;
@@ -334,7 +390,7 @@ void check_hanging(const MeshArrays& m, const FaceGroups& g, const std::vector<i
 }
 }  // namespace
 
-Verdict check_conformity(const MeshArrays& m, std::size_t max_offenders) {
+Verdict check_conformity(const MeshArrays& m, std::size_t max_offenders, double tolerance) {
   Verdict v;
   v.max_offenders = max_offenders;
   v.oracle = "conformity";
@@ -342,8 +398,10 @@ Verdict check_conformity(const MeshArrays& m, std::size_t max_offenders) {
   check_faces(m, g, v);
   check_surface_edges(m, g, v);
   const auto used = used_nodes(m);
-  check_coincident(m, used, v);
-  check_hanging(m, g, used, v);
+  const NodeGrid grid(m, used);
+  const std::vector<index_t> dup = check_coincident(m, used, grid, tolerance, v);
+  if (tolerance > 0) v.measures["tolerance"] = tolerance;
+  check_hanging(m, g, grid, dup, v);
   return v;
 }
 

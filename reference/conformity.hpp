@@ -17,6 +17,11 @@ namespace nhmd::ref {
 /// surface_non_manifold_edges, surface_inconsistent_edges (manifold edges whose two 2D cells
 /// traverse it alike, on open sheets too), surface_inconsistent_edges_closed (those on a closed
 /// surface: the violations).
-[[nodiscard]] Verdict check_conformity(const MeshArrays& mesh, std::size_t max_offenders = default_max_offenders);
+/// `tolerance` (absolute, >= 0): 0 (the default) finds coincident nodes by exactly equal
+/// coordinates; D > 0 also reports used nodes at most D apart (Euclidean, floating point) as
+/// coincident_nodes, grouped transitively, and no longer as hanging on each other's edges or
+/// faces (README "Tolerance"); measure `tolerance` then says which D was used.
+[[nodiscard]] Verdict check_conformity(const MeshArrays& mesh, std::size_t max_offenders = default_max_offenders,
+                                       double tolerance = 0);
 
 }  // namespace nhmd::ref

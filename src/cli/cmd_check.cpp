@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/check_options.hpp"
+#include "cli/check_tolerance.hpp"
 #include "cli/check_outputs.hpp"
 #include "cli/command.hpp"
 #include "cli/read_input.hpp"
@@ -24,6 +25,7 @@ Command add_check(CLI::App& root) {
     std::string output, target, tool, json, violations, validity = "whole-cell", max_offenders;
     bool quiet = false, timings = false;
     CLI::Option* max_offenders_given = nullptr;
+    ToleranceArgs tolerance;
   };
   auto a = std::make_shared<Args>();
   app->add_option("OUTPUT", a->output, "Mesh to check (any format nhmd reads)")->required();
@@ -39,12 +41,14 @@ Command add_check(CLI::App& root) {
                   "Offenders kept per oracle, N or 'all' (default: the text shows 5, the JSON 100)");
   app->add_flag("--quiet", a->quiet, "No progress messages on stderr");
   app->add_flag("--timings", a->timings, "Seconds per oracle in the JSON (without, two runs give the same bytes)");
+  add_tolerance_options(*app, a->tolerance);
   return {app, [a]() {
             if (a->target.empty() != a->tool.empty()) throw UsageError("check: --target and --tool go together");
             const CheckOutputs outputs{a->json, a->violations};
             validate_check_outputs(outputs);  // every option before any mesh is read
             const auto max = a->max_offenders_given->count() ? std::optional(a->max_offenders) : std::nullopt;
-            const ref::CheckOptions options = check_options(a->validity, max, a->quiet, a->timings);
+            ref::CheckOptions options = check_options(a->validity, max, a->quiet, a->timings);
+            apply_tolerance(a->tolerance, options);
             const MeshArrays out = read_input(a->output);
             ref::CheckReport r;
             if (a->target.empty()) {
