@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
+#include <set>
 #include <unordered_map>
 
 #include "reference/faces.hpp"
@@ -103,8 +104,25 @@ void check_faces(const MeshArrays& m, const FaceGroups& g, Verdict& v) {
   v.tallies["interior_faces"] = interior;
 }
 
-void check_surface_edges(const MeshArrays& m, Verdict& v) {
-  struct E { index_t a, b; bool forward; };
+// The orientation rule (README "Orientation"), the oracle's own code (it shares none with
+// src/mesh/surface_orientation.cpp): two 2D cells on a manifold edge traverse it in opposite
+// directions. A break is a violation where the cells lie on a closed surface: the 2D cells
+// connected across manifold edges whose every edge is used an even number of times (an open
+// sheet, such as a surface target, may be non-orientable, so there it is a tally only). Exempt
+// as well: a 2D cell on a face of a 3D cell (a boundary label as Gmsh and MEDIT write them: the
+// 3D cells' faces carry the orientation, face_same_orientation judges it) and two 2D cells on the
+// same nodes (a duplicate, which the overlap oracle names).
+void check_surface_edges(const MeshArrays& m, const FaceGroups& g, Verdict& v) {
+  auto key_of = [&](index_t c) {
+    std::array<index_t, 4> k{invalid_index, invalid_index, invalid_index, invalid_index};
+    const auto n = m.cell(c);
+    for (std::size_t i = 0; i < n.size() && i < 4; ++i) k[i] = n[i];
+    std::sort(k.begin(), k.end());  // invalid_index (the largest) pads the end, as FaceRef::key
+    return k;
+  };
+  std::set<std::array<index_t, 4>> faces_3d;
+  for (std::size_t gi = 0; gi < g.num_groups(); ++gi) faces_3d.insert(g.faces[g.start[gi]].key);
+  struct E { index_t a, b; bool forward; index_t cell; };
   std::vector<E> es;
   for (std::size_t c = 0; c < m.num_cells(); ++c) {
     const RefCell rc = ref_cell(m.cell_types[c]);
@@ -112,27 +130,62 @@ void check_surface_edges(const MeshArrays& m, Verdict& v) {
     const auto n = m.cell(c);
     for (const auto& le : rc.edges) {
       const index_t a = n[le[0]], b = n[le[1]];
-      es.push_back({std::min(a, b), std::max(a, b), a < b});
+      if (a == b) continue;
+      es.push_back({std::min(a, b), std::max(a, b), a < b, static_cast<index_t>(c)});
     }
   }
   if (es.empty()) return;
-  std::sort(es.begin(), es.end(), [](const E& x, const E& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
-  std::size_t bnd = 0, man = 0, nonman = 0, incons = 0;
+  std::sort(es.begin(), es.end(), [](const E& x, const E& y) {
+    return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.cell < y.cell;
+  });
+  std::vector<index_t> comp(m.num_cells());  // union-find over the 2D cells, across manifold edges
+  for (std::size_t c = 0; c < comp.size(); ++c) comp[c] = static_cast<index_t>(c);
+  auto root = [&](index_t c) {
+    while (comp[c] != c) c = comp[c] = comp[comp[c]];
+    return c;
+  };
+  std::vector<char> odd(m.num_cells(), 0);  // the cell has an edge used an odd number of times
+  std::vector<std::size_t> flipped;         // index in es of the first use of each inconsistent edge
+  std::size_t bnd = 0, man = 0, nonman = 0;
   for (std::size_t i = 0; i < es.size();) {
     std::size_t j = i;
     while (j < es.size() && es[j].a == es[i].a && es[j].b == es[i].b) ++j;
     const std::size_t k = j - i;
+    if (k % 2 == 1)
+      for (std::size_t u = i; u < j; ++u) odd[es[u].cell] = 1;
     if (k == 1) ++bnd;
     else if (k == 2) {
       ++man;
-      if (es[i].forward == es[i + 1].forward) ++incons;
+      comp[root(es[i].cell)] = root(es[i + 1].cell);
+      if (es[i].forward == es[i + 1].forward) flipped.push_back(i);
     } else ++nonman;
     i = j;
+  }
+  std::vector<char> open_comp(m.num_cells(), 0);
+  for (std::size_t c = 0; c < m.num_cells(); ++c)
+    if (odd[c]) open_comp[root(static_cast<index_t>(c))] = 1;
+  std::size_t closed_bad = 0;
+  for (std::size_t i : flipped) {
+    const E& e0 = es[i];
+    const E& e1 = es[i + 1];
+    if (open_comp[root(e0.cell)]) continue;
+    const auto k0 = key_of(e0.cell), k1 = key_of(e1.cell);
+    if (k0 == k1 || faces_3d.count(k0) || faces_3d.count(k1)) continue;
+    ++closed_bad;
+    Offender o = with_nodes(m, "surface_orientation_inconsistent", {e0.cell, e1.cell}, {e0.a, e0.b},
+                            fmt::format("{} and {} share edge (nodes {}) of a closed surface and traverse it in the "
+                                        "same direction (two 2D cells on a manifold edge must traverse it in "
+                                        "opposite directions)",
+                                        m.typed_cell_name(e0.cell), m.typed_cell_name(e1.cell),
+                                        m.node_list({e0.a, e0.b})));
+    o.face = {e0.a, e0.b};
+    v.add(std::move(o));
   }
   v.tallies["surface_boundary_edges"] = bnd;
   v.tallies["surface_manifold_edges"] = man;
   v.tallies["surface_non_manifold_edges"] = nonman;
-  v.tallies["surface_inconsistent_edges"] = incons;
+  v.tallies["surface_inconsistent_edges"] = flipped.size();
+  v.tallies["surface_inconsistent_edges_closed"] = closed_bad;
 }
 
 /// Nodes used by cells, in id order.
@@ -143,16 +196,6 @@ std::vector<index_t> used_nodes(const MeshArrays& m) {
   for (std::size_t i = 0; i < used.size(); ++i)
     if (used[i]) out.push_back(static_cast<index_t>(i));
   return out;
-}
-
-void check_coincident(const MeshArrays& m, const std::vector<index_t>& used, Verdict& v) {
-  std::vector<index_t> s = used;
-  std::sort(s.begin(), s.end(), [&](index_t a, index_t b) { return m.points[a] != m.points[b] ? m.points[a] < m.points[b] : a < b; });
-  for (std::size_t i = 1; i < s.size(); ++i)
-    if (m.points[s[i]] == m.points[s[i - 1]])
-      v.add(with_nodes(m, "coincident_nodes", {}, {s[i - 1], s[i]},
-                       fmt::format("{} and {} have the same coordinates but different ids", m.node_name(s[i - 1]),
-                                   m.node_name(s[i]))));
 }
 
 /// Uniform grid over the used nodes (about one node per cell) to find the nodes in a box.
@@ -187,6 +230,13 @@ class NodeGrid {
     std::array<double, 3> a = m.points[ids[0]], b = a;
     for (index_t i : ids)
       for (int k = 0; k < 3; ++k) a[k] = std::min(a[k], m.points[i][k]), b[k] = std::max(b[k], m.points[i][k]);
+    for_each_in_range(m, a, b, f);
+  }
+  /// Calls f(node) for every grid node inside the closed box [a, b].
+  template <class F>
+  void for_each_in_range(const MeshArrays& m, const std::array<double, 3>& a, const std::array<double, 3>& b,
+                         F&& f) const {
+    if (items_.empty()) return;
     int ia[3], ib[3];
     for (int k = 0; k < 3; ++k) ia[k] = index(k, a[k]), ib[k] = index(k, b[k]);
     for (int z = ia[2]; z <= ib[2]; ++z)
@@ -217,7 +267,65 @@ class NodeGrid {
   std::vector<index_t> items_;
 };
 
-void check_hanging(const MeshArrays& m, const FaceGroups& g, const std::vector<index_t>& used, Verdict& v) {
+/// Coincident nodes: used nodes with the same coordinates (tolerance 0: exact) or, with a
+/// tolerance D > 0, at a distance of at most D (floating point: a tolerance is a measurement),
+/// grouped transitively. Each node of a group but its first (smallest id) is one offender, named
+/// with the group's first node. Returns each node's group representative (itself where alone),
+/// so that the hanging-node test skips a node on an edge or face of its own duplicate.
+std::vector<index_t> check_coincident(const MeshArrays& m, const std::vector<index_t>& used, const NodeGrid& grid,
+                                      double tolerance, Verdict& v) {
+  std::vector<index_t> rep(m.num_points());
+  for (std::size_t i = 0; i < rep.size(); ++i) rep[i] = static_cast<index_t>(i);
+  auto root = [&](index_t a) {
+    while (rep[a] != a) a = rep[a] = rep[rep[a]];
+    return a;
+  };
+  auto join = [&](index_t a, index_t b) {
+    a = root(a), b = root(b);
+    if (a != b) rep[std::max(a, b)] = std::min(a, b);  // the smallest id stays the root
+  };
+  if (tolerance > 0) {
+    const double d2 = tolerance * tolerance;
+    for (index_t p : used) {
+      const auto& x = m.points[p];
+      const std::array<double, 3> lo{x[0] - tolerance, x[1] - tolerance, x[2] - tolerance};
+      const std::array<double, 3> hi{x[0] + tolerance, x[1] + tolerance, x[2] + tolerance};
+      grid.for_each_in_range(m, lo, hi, [&](index_t q) {
+        if (q <= p) return;
+        const auto& y = m.points[q];
+        const double dx = x[0] - y[0], dy = x[1] - y[1], dz = x[2] - y[2];
+        if (dx * dx + dy * dy + dz * dz <= d2) join(p, q);
+      });
+    }
+  } else {
+    std::vector<index_t> s = used;
+    std::sort(s.begin(), s.end(),
+              [&](index_t a, index_t b) { return m.points[a] != m.points[b] ? m.points[a] < m.points[b] : a < b; });
+    for (std::size_t i = 1; i < s.size(); ++i)
+      if (m.points[s[i]] == m.points[s[i - 1]]) join(s[i - 1], s[i]);
+  }
+  for (index_t p : used) {
+    const index_t r = root(p);
+    if (r == p) continue;
+    const auto &x = m.points[p], &y = m.points[r];
+    if (x == y)
+      v.add(with_nodes(m, "coincident_nodes", {}, {r, p},
+                       fmt::format("{} and {} have the same coordinates but different ids", m.node_name(r),
+                                   m.node_name(p))));
+    else
+      v.add(with_nodes(m, "coincident_nodes", {}, {r, p},
+                       fmt::format("{} and {} are duplicates: {:.3g} apart, within the tolerance {:.3g}",
+                                   m.node_name(r), m.node_name(p),
+                                   std::sqrt((x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
+                                             (x[2] - y[2]) * (x[2] - y[2])),
+                                   tolerance)));
+  }
+  for (std::size_t i = 0; i < rep.size(); ++i) rep[i] = root(static_cast<index_t>(i));
+  return rep;
+}
+
+void check_hanging(const MeshArrays& m, const FaceGroups& g, const NodeGrid& grid, const std::vector<index_t>& dup,
+                   Verdict& v) {
   const auto edges = unique_edges(m);
   // Faces to test: one per 3D face group, and every 2D cell.
   std::vector<std::array<index_t, 4>> faces;
@@ -228,9 +336,10 @@ void check_hanging(const MeshArrays& m, const FaceGroups& g, const std::vector<i
       faces.push_back({n[0], n[1], n[2], n.size() == 4 ? n[3] : invalid_index});
     }
   constexpr std::uint64_t face_bit = 1ull << 63;
-  const NodeGrid grid(m, used);
   std::vector<std::pair<index_t, std::uint64_t>> hits;  // (node, witness) of hanging nodes
-  auto same_xyz = [&](index_t a, index_t b) { return m.points[a] == m.points[b]; };
+  // Duplicates (check_coincident: equal coordinates, or within the tolerance) are reported as
+  // such, not as hanging on each other's edges and faces.
+  auto same_xyz = [&](index_t a, index_t b) { return dup[a] == dup[b]; };
   auto on_triangle = [&](index_t p, index_t a, index_t b, index_t c) {
     const P3 A = pt(m.points[a]), B = pt(m.points[b]), C = pt(m.points[c]), X = pt(m.points[p]);
     if (CGAL::collinear(A, B, C) || !CGAL::coplanar(A, B, C, X)) return false;
@@ -281,16 +390,18 @@ void check_hanging(const MeshArrays& m, const FaceGroups& g, const std::vector<i
 }
 }  // namespace
 
-Verdict check_conformity(const MeshArrays& m, std::size_t max_offenders) {
+Verdict check_conformity(const MeshArrays& m, std::size_t max_offenders, double tolerance) {
   Verdict v;
   v.max_offenders = max_offenders;
   v.oracle = "conformity";
   const FaceGroups g = group_faces(m);
   check_faces(m, g, v);
-  check_surface_edges(m, v);
+  check_surface_edges(m, g, v);
   const auto used = used_nodes(m);
-  check_coincident(m, used, v);
-  check_hanging(m, g, used, v);
+  const NodeGrid grid(m, used);
+  const std::vector<index_t> dup = check_coincident(m, used, grid, tolerance, v);
+  if (tolerance > 0) v.measures["tolerance"] = tolerance;
+  check_hanging(m, g, grid, dup, v);
   return v;
 }
 
