@@ -154,47 +154,4 @@ nlohmann::json to_json(const CheckReport& r) {
   return j;
 }
 
-MeshArrays violations_mesh(const MeshArrays& m, const CheckReport& r) {
-  MeshArrays out;
-  out.points = m.points;
-  auto& oracle = out.cell_data["oracle"];
-  auto& offender = out.cell_data["offender"];
-  auto& role = out.cell_data["role"];
-  auto tag = [&](std::size_t vi, std::size_t oi, int ro) {
-    oracle.push_back(static_cast<std::int64_t>(vi));
-    offender.push_back(static_cast<std::int64_t>(oi));
-    role.push_back(ro);
-  };
-  for (std::size_t vi = 0; vi < r.verdicts.size(); ++vi) {
-    const auto& offs = r.verdicts[vi].offenders;
-    for (std::size_t oi = 0; oi < offs.size(); ++oi) {
-      const Offender& f = offs[oi];
-      for (index_t c : f.cells) {
-        if (c >= m.num_cells()) continue;
-        out.add_cell(m.cell_types[c], m.cell(c));
-        tag(vi, oi, 0);
-      }
-      if (f.face.size() >= 2 && f.face.size() <= 4) {
-        const CellType t = f.face.size() == 2 ? CellType::line
-                           : f.face.size() == 3 ? CellType::triangle
-                                                : CellType::quadrilateral;
-        out.add_cell(t, f.face);
-        tag(vi, oi, 1);
-      }
-      for (index_t n : f.nodes) {
-        out.add_cell(CellType::line, {n, n});
-        tag(vi, oi, 2);
-      }
-      if (f.nodes.empty() && f.cells.empty())
-        for (const auto& p : f.points) {
-          out.points.push_back(p);
-          const index_t n = static_cast<index_t>(out.points.size() - 1);
-          out.add_cell(CellType::line, {n, n});
-          tag(vi, oi, 2);
-        }
-    }
-  }
-  return out;
-}
-
 }  // namespace nhmd::ref

@@ -86,9 +86,7 @@ struct CheckReport {
 ///  and face are 0-based positions; the *_ids are the file's numbers of the same entities (Gmsh
 ///  tags, MEDIT's 1-based indices, VTK's ids; the positions for a mesh not read from a file).
 [[nodiscard]] nlohmann::json to_json(const CheckReport& r);
-/// The offenders as a mesh for ParaView: the offending cells (copied), faces (as 2D cells or
-/// lines) and nodes (as zero-length lines), with cell data "oracle" (index in r.verdicts),
-/// "offender" (index in that oracle's offenders) and "role" (0 cell, 1 face, 2 node/point).
-[[nodiscard]] MeshArrays violations_mesh(const MeshArrays& checked, const CheckReport& r);
-
 }  // namespace nhmd::ref
+
+#include "reference/violations.hpp"  // violations_mesh: the offenders as a mesh for ParaView and meshio
+

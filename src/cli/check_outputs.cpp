@@ -57,7 +57,7 @@ void validate_check_outputs(const CheckOutputs& o) {
 }
 
 int finish_check(const CheckOutputs& o, bool passed, const std::string& text,
-                 const std::function<std::string()>& json, const std::function<MeshArrays()>& violations) {
+                 const std::function<std::string()>& json, const std::function<io::AnnotatedVtk()>& violations) {
   bool output_failed = false;
   auto failed = [&](const std::string& what) {
     output_failed = true;
@@ -83,7 +83,7 @@ int finish_check(const CheckOutputs& o, bool passed, const std::string& text,
   }
   if (!o.violations.empty()) {
     try {
-      io::write_mesh(o.violations, violations());
+      io::write_annotated_vtk(o.violations, violations());
     } catch (const std::exception& e) {
       failed(fmt::format("--violations: {}", e.what()));
     }

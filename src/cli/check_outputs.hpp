@@ -6,7 +6,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "mesh/mesh_arrays.hpp"
+#include "io/vtk_annotated.hpp"
 
 namespace nhmd::cli {
 
@@ -28,6 +28,6 @@ void validate_check_outputs(const CheckOutputs& o);
 /// be written (named on stderr); else 0.
 [[nodiscard]] int finish_check(const CheckOutputs& o, bool passed, const std::string& text,
                                const std::function<std::string()>& json,
-                               const std::function<MeshArrays()>& violations);
+                               const std::function<io::AnnotatedVtk()>& violations);
 
 }  // namespace nhmd::cli

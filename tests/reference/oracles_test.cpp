@@ -181,9 +181,10 @@ TEST(Oracles, CheckReportJsonAndViolationsMesh) {
   EXPECT_EQ(j["oracles"][2]["oracle"], "overlap");
   EXPECT_EQ(j["oracles"][2]["violations"], 1);
   EXPECT_EQ(j["oracles"][2]["offenders"][0]["cells"][1], 1);
-  const MeshArrays v = ref::violations_mesh(b.m, r);
+  const io::AnnotatedVtk v = ref::violations_mesh(b.m, r);
   EXPECT_EQ(v.num_cells(), 2u);
-  validate_arrays(v, "violations");
+  EXPECT_TRUE(v.vertices.empty());
+  validate_arrays(v.mesh, "violations");
   EXPECT_NE(ref::summary_text(r).find("overlap:    FAIL"), std::string::npos) << ref::summary_text(r);
 }
 
