@@ -26,22 +26,23 @@ void name_offenders(CheckReport& r, const MeshArrays& m) {
   r.numbering = m.numbering_line();
   r.id_format = m.file_ids.format;
   for (Verdict& v : r.verdicts)
-    for (Offender& o : v.offenders) {
-      if (o.cell_names.size() == o.cells.size() && !o.cells.empty()) continue;  // named already
-      o.cell_ids.clear();
-      o.cell_names.clear();
-      o.node_ids.clear();
-      o.face_ids.clear();
-      for (index_t c : o.cells) {
-        if (c >= m.num_cells()) continue;
-        o.cell_ids.push_back(m.cell_file_id(c));
-        o.cell_names.push_back(m.cell_name(c));
+    for (auto* list : {&v.offenders, &v.warnings})
+      for (Offender& o : *list) {
+        if (o.cell_names.size() == o.cells.size() && !o.cells.empty()) continue;  // named already
+        o.cell_ids.clear();
+        o.cell_names.clear();
+        o.node_ids.clear();
+        o.face_ids.clear();
+        for (index_t c : o.cells) {
+          if (c >= m.num_cells()) continue;
+          o.cell_ids.push_back(m.cell_file_id(c));
+          o.cell_names.push_back(m.cell_name(c));
+        }
+        for (index_t n : o.nodes)
+          if (n < m.num_points()) o.node_ids.push_back(m.node_file_id(n));
+        for (index_t n : o.face)
+          if (n < m.num_points()) o.face_ids.push_back(m.node_file_id(n));
       }
-      for (index_t n : o.nodes)
-        if (n < m.num_points()) o.node_ids.push_back(m.node_file_id(n));
-      for (index_t n : o.face)
-        if (n < m.num_points()) o.face_ids.push_back(m.node_file_id(n));
-    }
 }
 }  // namespace
 
@@ -105,13 +106,29 @@ std::string summary_text(const CheckReport& r) {
     s += "\n";
     for (const auto& n : v.notes) s += fmt::format("  note: {}\n", n);
     const std::size_t shown = std::min(v.offenders.size(), r.text_offenders);
-    for (std::size_t i = 0; i < shown; ++i) s += fmt::format("  {}\n", v.offenders[i].detail);
+    for (std::size_t i = 0; i < shown; ++i) {
+      const Offender& o = v.offenders[i];
+      s += o.hint.empty() ? fmt::format("  {}\n", o.detail) : fmt::format("  {}; hint: {}\n", o.detail, o.hint);
+    }
     if (v.violations > shown)
       s += fmt::format("  ... and {} more (--max-offenders all to see them)\n", v.violations - shown);
+    const std::size_t warned = std::min(v.warnings.size(), r.text_offenders);
+    for (std::size_t i = 0; i < warned; ++i) s += fmt::format("  warning: {}\n", v.warnings[i].detail);
+    if (v.warnings_total > warned)
+      s += fmt::format("  ... and {} more warning(s) (--max-offenders all to see them)\n", v.warnings_total - warned);
   }
   s += r.passed() ? "check: PASS\n" : "check: FAIL\n";
   return s;
 }
+
+namespace {
+nlohmann::json offender_json(const Offender& f) {
+  return {{"kind", f.kind},     {"cells", f.cells},         {"nodes", f.nodes},
+          {"face", f.face},     {"points", f.points},       {"detail", f.detail}, {"hint", f.hint},
+          {"cell_ids", f.cell_ids}, {"cell_names", f.cell_names}, {"node_ids", f.node_ids},
+          {"face_ids", f.face_ids}};
+}
+}  // namespace
 
 nlohmann::json to_json(const CheckReport& r) {
   nlohmann::json j;
@@ -140,10 +157,10 @@ nlohmann::json to_json(const CheckReport& r) {
     o["truncated"] = v.offenders.size() < v.violations;
     o["offenders_total"] = v.violations;
     o["offenders"] = nlohmann::json::array();
-    for (const Offender& f : v.offenders)
-      o["offenders"].push_back({{"kind", f.kind}, {"cells", f.cells}, {"nodes", f.nodes}, {"face", f.face},
-                                {"points", f.points}, {"detail", f.detail}, {"cell_ids", f.cell_ids},
-                                {"cell_names", f.cell_names}, {"node_ids", f.node_ids}, {"face_ids", f.face_ids}});
+    for (const Offender& f : v.offenders) o["offenders"].push_back(offender_json(f));
+    o["warnings_total"] = v.warnings_total;
+    o["warnings"] = nlohmann::json::array();
+    for (const Offender& f : v.warnings) o["warnings"].push_back(offender_json(f));
     j["oracles"].push_back(o);
   }
   j["ids"] = {{"format", r.id_format}, {"numbering", r.numbering}};

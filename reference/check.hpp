@@ -16,7 +16,7 @@
 
 namespace nhmd::ref {
 
-inline constexpr int check_schema_version = 2;  // 2: tallies apart from measures, truncation, inputs
+inline constexpr int check_schema_version = 3;  // 2: tallies apart from measures, truncation, inputs; 3: warnings, hint
 
 /// Offenders the text shows per oracle unless told otherwise (the JSON has every kept one).
 inline constexpr std::size_t default_text_offenders = 5;
@@ -73,14 +73,17 @@ struct CheckReport {
 
 /// One line per oracle: PASS/FAIL, violations by kind, and its measures (min quality per type),
 /// then its first r.text_offenders offenders and, where it found more, "... and N more
-/// (--max-offenders all to see them)".
+/// (--max-offenders all to see them)", then as many warnings ("  warning: node 7 is used by no
+/// cell (isolated)") and "... and N more warning(s) ...".
 [[nodiscard]] std::string summary_text(const CheckReport& r);
 /// {"schema": "nhmd-check", "schema_version", "nhmd_version", "verdict" ("pass"/"fail"), "passed",
 ///  "inputs": [{"role", "path", "nodes", "cells": {type: n}}], "max_offenders", "oracles": [{"oracle", "passed",
 ///  "violations", "counts" (violations by kind), "tallies" (integer
 ///  counts: faces, edges, pairs, cells), "measures" (reals: qualities, volumes), "notes", "seconds" (only with
 ///  r.timings), "truncated", "offenders_total", "offenders": [{"kind", "cells",
-///  "nodes", "face", "points", "detail", "cell_ids", "cell_names", "node_ids", "face_ids"}]}],
+///  "nodes", "face", "points", "detail", "hint" (a likely cause or ""), "cell_ids", "cell_names", "node_ids",
+///  "face_ids"}],
+///  "warnings_total", "warnings": [offenders that do not fail the oracle: isolated nodes]}],
 ///  "ids": {"format", "numbering"}}; offenders are the first r.max_offenders of each oracle,
 ///  "truncated" says whether it found more, "offenders_total" how many (its violations). cells, nodes
 ///  and face are 0-based positions; the *_ids are the file's numbers of the same entities (Gmsh

@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "reference/faces.hpp"
+#include "reference/isolated_nodes.hpp"
 
 namespace nhmd::ref {
 namespace {
@@ -37,7 +38,19 @@ std::vector<index_t> face_vec(const std::array<index_t, 4>& f) {
 }
 
 void check_faces(const MeshArrays& m, const FaceGroups& g, Verdict& v) {
-  std::size_t boundary = 0, interior = 0;
+  std::size_t boundary = 0, interior = 0, faces_of_invalid = 0;
+  // A cell with a corner tet that is not positive (exact): the validity oracle's violation. Two
+  // cells that list a shared face the same way because one of them is inverted are not counted
+  // here again (tally same_orientation_faces_of_invalid_cells).
+  auto inverted = [&](index_t c) {
+    const RefCell rc = ref_cell(m.cell_types[c]);
+    const auto n = m.cell(c);
+    for (const CornerTet& ct : rc.corners)
+      if (CGAL::orientation(pt(m.points[n[ct[0]]]), pt(m.points[n[ct[1]]]), pt(m.points[n[ct[2]]]),
+                            pt(m.points[n[ct[3]]])) != CGAL::POSITIVE)
+        return true;
+    return false;
+  };
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> open_tris;  // hash -> group ids
   auto tri_hash = [](index_t a, index_t b, index_t c) {
     return (static_cast<std::uint64_t>(a) * 0x9E3779B97F4A7C15ull) ^ (static_cast<std::uint64_t>(b) * 0xC2B2AE3D27D4EB4Full) ^
@@ -65,7 +78,9 @@ void check_faces(const MeshArrays& m, const FaceGroups& g, Verdict& v) {
       continue;
     }
     const auto n1 = face_nodes(m, g.faces[b + 1]);
-    if (!opposite_orientation(n0, n1, f0.size)) {
+    if (!opposite_orientation(n0, n1, f0.size) && (inverted(cells[0]) || inverted(cells[1]))) {
+      ++faces_of_invalid;  // the validity oracle names the cell: one bad cell is one violation
+    } else if (!opposite_orientation(n0, n1, f0.size)) {
       Offender o = with_nodes(m, "face_same_orientation", cells, face_vec(n0),
                               fmt::format("{} and {} share face (nodes {}) with the same orientation",
                                           m.typed_cell_name(cells[0]), m.typed_cell_name(cells[1]),
@@ -101,6 +116,7 @@ void check_faces(const MeshArrays& m, const FaceGroups& g, Verdict& v) {
   }
   v.tallies["boundary_faces"] = boundary;
   v.tallies["interior_faces"] = interior;
+  v.tallies["same_orientation_faces_of_invalid_cells"] = faces_of_invalid;
 }
 
 void check_surface_edges(const MeshArrays& m, Verdict& v) {
@@ -285,6 +301,7 @@ Verdict check_conformity(const MeshArrays& m, std::size_t max_offenders) {
   Verdict v;
   v.max_offenders = max_offenders;
   v.oracle = "conformity";
+  report_isolated_nodes(m, v);  // warnings, not violations
   const FaceGroups g = group_faces(m);
   check_faces(m, g, v);
   check_surface_edges(m, v);

@@ -11,6 +11,10 @@ namespace nhmd::ref {
 /// hanging_node, coincident_nodes. Tallies (integer counts, not violations): boundary_faces,
 /// interior_faces, surface_boundary_edges, surface_manifold_edges, surface_non_manifold_edges,
 /// surface_inconsistent_edges (2D cells sharing an edge with the same orientation).
+/// same_orientation_faces_of_invalid_cells: faces listed the same way by two cells one of which
+/// has a corner tet that is not positive (the validity oracle's violation, not counted again).
+/// Warnings (Verdict::warnings, not violations): isolated_node, with the tally isolated_nodes
+/// (isolated_nodes.hpp).
 [[nodiscard]] Verdict check_conformity(const MeshArrays& mesh, std::size_t max_offenders = default_max_offenders);
 
 }  // namespace nhmd::ref

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <limits>
 #include <string>
 #include <tuple>
@@ -51,6 +52,65 @@ Offender cell_offender(std::string kind, std::size_t c, const Nodes& nodes, cons
   o.detail = std::move(detail);
   return o;
 }
+
+/// "tetra 502: inverted (all 4 corner tets negative)", "hexahedron 7: corner tets at local
+/// nodes 0, 3 inverted, at 5 flat".
+std::string corner_detail(const std::string& cell, std::size_t corners, const std::vector<int>& negative,
+                          const std::vector<int>& flat) {
+  if (negative.size() == corners) return fmt::format("{}: inverted (all {} corner tets negative)", cell, corners);
+  if (flat.size() == corners) return fmt::format("{}: flat (all {} corner tets of zero volume)", cell, corners);
+  auto list = [](const std::vector<int>& k) {
+    return fmt::format("{} {}", k.size() == 1 ? "node" : "nodes", fmt::join(k, ", "));
+  };
+  std::string s = fmt::format("{}: corner {} at local ", cell, negative.size() + flat.size() == 1 ? "tet" : "tets");
+  if (!negative.empty()) s += list(negative) + " inverted";
+  if (!negative.empty() && !flat.empty()) s += ", at ";
+  if (!flat.empty()) s += list(flat) + " flat";
+  return s;
+}
+
+/// The cell's nodes mirrored: the order of the same cell with the opposite orientation
+/// (internal order = Gmsh's). For the prism it is also VTK's wedge order ({0,2,1,3,5,4}).
+std::vector<int> mirror_order(CellType t) {
+  switch (t) {
+    case CellType::tetrahedron: return {0, 2, 1, 3};
+    case CellType::pyramid: return {0, 3, 2, 1, 4};
+    case CellType::prism: return {0, 2, 1, 3, 5, 4};
+    case CellType::hexahedron: return {0, 3, 2, 1, 4, 7, 6, 5};
+    default: return {};
+  }
+}
+
+/// Whether the cell would be valid (by `rule`, exactly) with its nodes mirrored.
+bool valid_mirrored(CellType t, const std::vector<std::array<double, 3>>& pts, ValidityRule rule) {
+  const std::vector<int> order = mirror_order(t);
+  if (order.empty()) return false;
+  std::vector<std::array<double, 3>> q;
+  for (int k : order) q.push_back(pts[static_cast<std::size_t>(k)]);
+  for (const CornerTet& ct : ref_cell(t).corners)
+    if (cgal_orientation(q[ct[0]], q[ct[1]], q[ct[2]], q[ct[3]]) <= 0) return false;
+  if (rule == ValidityRule::corners || t == CellType::tetrahedron) return true;
+  return whole_cell_validity_and_ratio(t, q, -std::numeric_limits<double>::infinity()).first == WholeCell::valid;
+}
+
+/// What a cell valid in the mirrored order says about the file: for a prism, the VTK/Gmsh
+/// convention (README "Node order"); for the other types, a left-handed node order.
+std::string mirror_hint(CellType t, const std::string& format) {
+  const bool vtk = format == "VTK" || format == "VTU";
+  if (t == CellType::prism && vtk)
+    return "valid if read in Gmsh's prism order (nodes 1-2 and 4-5 swapped): the file lists its wedges in Gmsh's "
+           "order, VTK_WEDGE's is {0,2,1,3,5,4} of Gmsh's (README \"Node order\")";
+  if (t == CellType::prism && format == "Gmsh MSH")
+    return "valid if read in VTK's wedge order (nodes 1-2 and 4-5 swapped): the file lists its prisms in VTK's "
+           "order, Gmsh's is {0,2,1,3,5,4} of VTK_WEDGE's (README \"Node order\")";
+  if (t == CellType::prism)
+    return "valid with nodes 1-2 and 4-5 swapped: VTK's wedge order where Gmsh's prism order is wanted, or the "
+           "other way round (README \"Node order\")";
+  const std::vector<int> order = mirror_order(t);
+  return fmt::format("valid in the mirrored node order ({{{}}}): the cell is listed with the opposite orientation "
+                     "(left-handed); Gmsh, VTK and nhmd list a {} with positive volume (README \"Node order\")",
+                     fmt::join(order, ","), name(t));
+}
 }  // namespace
 
 int cgal_orientation(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c,
@@ -68,6 +128,7 @@ Verdict check_validity(const MeshArrays& m, ValidityRule rule, std::size_t max_o
   std::size_t undecided = 0;
   std::vector<std::array<double, 3>> pts;
   std::array<std::size_t, 7> n_type{};
+  std::array<std::size_t, 7> invalid_cells{}, mirrored_valid{};
   for (std::size_t c = 0; c < m.num_cells(); ++c) {
     const CellType t = m.cell_types[c];
     const RefCell rc = ref_cell(t);
@@ -76,23 +137,28 @@ Verdict check_validity(const MeshArrays& m, ValidityRule rule, std::size_t max_o
     ++n_type[static_cast<int>(t)];
     if (rc.dim == 3) {
       double q = std::numeric_limits<double>::infinity();
-      bool corners_positive = true;
+      std::vector<int> negative, flat;  // local nodes of the corner tets that are not positive
       for (const CornerTet& ct : rc.corners) {
         const int s = cgal_orientation(P(ct[0]), P(ct[1]), P(ct[2]), P(ct[3]));
-        if (s <= 0) {
-          corners_positive = false;
-          Offender o;
-          o.kind = s == 0 ? "degenerate_corner" : "negative_corner";
-          o.cells = {static_cast<index_t>(c)};
-          for (int k = 0; k < 4; ++k) {
-            o.nodes.push_back(nodes[ct[k]]);
-            o.points.push_back(P(ct[k]));
-          }
-          o.detail = fmt::format("{}: corner tet at local node {} is {}", m.typed_cell_name(c), ct[0],
-                                 s == 0 ? "flat" : "inverted");
-          v.add(std::move(o));
-        }
+        if (s < 0) negative.push_back(ct[0]);
+        if (s == 0) flat.push_back(ct[0]);
         q = std::min(q, rc.jacobian_scale * scaled_corner(P(ct[0]), P(ct[1]), P(ct[2]), P(ct[3])));
+      }
+      const bool corners_positive = negative.empty() && flat.empty();
+      if (!corners_positive) {  // one violation of the cell, whatever the number of bad corners
+        std::vector<index_t> bad;
+        for (int k : negative) bad.push_back(nodes[k]);
+        for (int k : flat) bad.push_back(nodes[k]);
+        Offender o = cell_offender(negative.empty() ? "degenerate_corner" : "negative_corner", c, bad, m,
+                                   corner_detail(m.typed_cell_name(c), rc.corners.size(), negative, flat));
+        pts.assign(nodes.size(), {});
+        for (std::size_t k = 0; k < nodes.size(); ++k) pts[k] = m.points[nodes[k]];
+        if (valid_mirrored(t, pts, rule)) {
+          o.hint = mirror_hint(t, m.file_ids.format);
+          ++mirrored_valid[static_cast<int>(t)];
+        }
+        ++invalid_cells[static_cast<int>(t)];
+        v.add(std::move(o));
       }
       min_q[static_cast<int>(t)] = std::min(min_q[static_cast<int>(t)], q);
       if (rule == ValidityRule::whole_cell) {
@@ -139,6 +205,11 @@ Verdict check_validity(const MeshArrays& m, ValidityRule rule, std::size_t max_o
       }
     }
   }
+  for (CellType t : all_cell_types)
+    if (mirrored_valid[static_cast<int>(t)] > 0)
+      v.notes.push_back(fmt::format("hint: {} of the {} invalid {} cells are valid in the mirrored node order: {}",
+                                    mirrored_valid[static_cast<int>(t)], invalid_cells[static_cast<int>(t)], name(t),
+                                    mirror_hint(t, m.file_ids.format)));
   for (CellType t : all_cell_types)
     if (dimension(t) == 3 && n_type[static_cast<int>(t)] > 0)
       v.measures[fmt::format("min_scaled_jacobian.{}", name(t))] = min_q[static_cast<int>(t)];

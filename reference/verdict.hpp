@@ -21,6 +21,7 @@ struct Offender {
   std::vector<index_t> face;                 // nodes of an offending face, if any
   std::vector<std::array<double, 3>> points; // coordinates: of the nodes, or witness points
   std::string detail;                        // names cells and nodes by the file's numbers (mesh/file_ids.hpp)
+  std::string hint;                          // a likely cause, where one is known (a cell valid in the mirrored node order); may be empty
   // The file's numbers of cells, nodes and face (the positions where the mesh was not read
   // from a file), and the cells' names as the text prints them ("element 502 (position 1)");
   // filled by check.cpp from the checked mesh's file ids: plain data, no check.
@@ -36,6 +37,9 @@ struct Verdict {
   std::map<std::string, double> measures;    // informative measurements (min quality, volumes): reals
   std::vector<Offender> offenders;           // the first max_offenders violations
   std::vector<std::string> notes;            // what was skipped and why
+  /// Findings that do not fail the oracle (isolated nodes): counted, the first max_offenders kept.
+  std::vector<Offender> warnings;
+  std::size_t warnings_total = 0;
   std::size_t max_offenders = default_max_offenders;  // SIZE_MAX: every one
 
   [[nodiscard]] bool passed() const { return violations == 0; }
@@ -44,6 +48,11 @@ struct Verdict {
     ++violations;
     ++counts[o.kind];
     if (offenders.size() < max_offenders) offenders.push_back(std::move(o));
+  }
+  /// Records one warning (counted always, kept while fewer than max_offenders); passed() is unchanged.
+  void warn(Offender o) {
+    ++warnings_total;
+    if (warnings.size() < max_offenders) warnings.push_back(std::move(o));
   }
 };
 

@@ -37,7 +37,7 @@ TEST(CheckCli, ExitCodesJsonAndViolations) {
   nlohmann::json j = nlohmann::json::parse(std::ifstream(d.path("good.json")));
   expect_valid_check_report(j, "good");
   EXPECT_EQ(j["schema"], "nhmd-check");
-  EXPECT_EQ(j["schema_version"], 2);
+  EXPECT_EQ(j["schema_version"], 3);
   EXPECT_TRUE(j["passed"].get<bool>());
   EXPECT_EQ(j["oracles"].size(), 3u);
 

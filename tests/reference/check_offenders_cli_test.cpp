@@ -54,7 +54,7 @@ const nlohmann::json& validity(const Report& r) {
 
 TEST(CheckOffendersCli, DefaultCapsAreSaidOutLoud) {
   TempDir d;
-  io::write_mesh(d / "m.vtk", inverted_tets(30));
+  io::write_mesh(d / "m.vtk", inverted_tets(130));
   const Report r = check(d, "");
   ASSERT_EQ(r.code, 1) << r.text;
   const nlohmann::json& v = validity(r);
@@ -64,7 +64,7 @@ TEST(CheckOffendersCli, DefaultCapsAreSaidOutLoud) {
   EXPECT_EQ(v["offenders"].size(), 100u);
   EXPECT_TRUE(v["truncated"].get<bool>());
   EXPECT_EQ(r.json["max_offenders"], 100);
-  EXPECT_EQ(count_of(r.text, "is inverted"), 5u) << r.text;
+  EXPECT_EQ(count_of(r.text, ": inverted (all 4 corner tets negative)"), 5u) << r.text;
   EXPECT_NE(r.text.find("  ... and " + std::to_string(total - 5) + " more (--max-offenders all to see them)\n"),
             std::string::npos)
       << r.text;
@@ -76,7 +76,7 @@ TEST(CheckOffendersCli, DefaultCapsAreSaidOutLoud) {
 
 TEST(CheckOffendersCli, FewOffendersAreNotTruncatedInTheJson) {
   TempDir d;
-  io::write_mesh(d / "m.vtk", inverted_tets(2));
+  io::write_mesh(d / "m.vtk", inverted_tets(8));
   const Report r = check(d, "");
   const nlohmann::json& v = validity(r);
   const std::size_t total = v["violations"].get<std::size_t>();
@@ -96,7 +96,7 @@ TEST(CheckOffendersCli, MaxOffendersSetsTextAndJson) {
   EXPECT_EQ(validity(r)["offenders"].size(), 3u);
   EXPECT_TRUE(validity(r)["truncated"].get<bool>());
   EXPECT_EQ(r.json["max_offenders"], 3);
-  EXPECT_EQ(count_of(r.text, "is inverted"), 3u) << r.text;
+  EXPECT_EQ(count_of(r.text, ": inverted (all 4 corner tets negative)"), 3u) << r.text;
   EXPECT_NE(r.text.find("... and " + std::to_string(total - 3) + " more"), std::string::npos) << r.text;
   // The violations mesh: the kept offenders (cell data "offender": 0, 1, 2).
   const MeshArrays vm = io::read_mesh(d / "v.vtu");
@@ -108,7 +108,7 @@ TEST(CheckOffendersCli, MaxOffendersSetsTextAndJson) {
   EXPECT_EQ(validity(r)["offenders"].size(), total);
   EXPECT_FALSE(validity(r)["truncated"].get<bool>());
   EXPECT_EQ(r.json["max_offenders"], "all");
-  EXPECT_EQ(count_of(r.text, "is inverted"), total) << r.text;
+  EXPECT_EQ(count_of(r.text, ": inverted (all 4 corner tets negative)"), total) << r.text;
   EXPECT_EQ(r.text.find("more (--max-offenders"), std::string::npos) << r.text;
 
   for (const char* bad : {"-1", "x", "3.5", ""}) {

@@ -51,7 +51,7 @@ TEST(CheckReportCli, VersionsInputsAndVerdict) {
   const std::string version = run_command(std::string(NHMD_CLI) + " --version").output;  // "nhmd 0.1.0\n"
   nlohmann::json j = nlohmann::json::parse(run_json(shell_quote(d / "bad.vtk"), 1));
   EXPECT_EQ(j["schema"], "nhmd-check");
-  EXPECT_EQ(j["schema_version"], 2);
+  EXPECT_EQ(j["schema_version"], 3);
   EXPECT_EQ("nhmd " + j["nhmd_version"].get<std::string>() + "\n", version);
   EXPECT_EQ(j["verdict"], "fail");
   ASSERT_EQ(j["inputs"].size(), 1u);

@@ -84,7 +84,7 @@ TEST(FileIdsCli, CheckNamesOffendersByTheFilesNumbersInTextAndJson) {
     const auto r = run_command(fmt::format("{} check {} --json {} 2>&1", NHMD_CLI, shell_quote(d / e.file), shell_quote(json)));
     EXPECT_EQ(r.exit_code, 1) << r.output;
     // Validity: the inverted tet, by its file number.
-    EXPECT_TRUE(contains(r.output, fmt::format("tetra {}: corner tet at local node 0 is inverted", e.bad_cell))) << r.output;
+    EXPECT_TRUE(contains(r.output, fmt::format("tetra {}: inverted (all 4 corner tets negative)", e.bad_cell))) << r.output;
     // Conformity: the coincident nodes, by their file numbers.
     EXPECT_TRUE(contains(r.output, fmt::format("{} and {} have the same coordinates but different ids", e.node_a, e.node_b)))
         << r.output;
@@ -215,7 +215,7 @@ TEST(FileIdsCli, AMeshMadeInMemoryIsNamedByPositionAndSaysSo) {
   m.file_ids = {};
   const ref::CheckReport rep = ref::check_mesh(m);
   const std::string text = ref::summary_text(rep);
-  EXPECT_TRUE(contains(text, "tetra at position 1: corner tet at local node 0 is inverted")) << text;
+  EXPECT_TRUE(contains(text, "tetra at position 1: inverted (all 4 corner tets negative)")) << text;
   EXPECT_TRUE(contains(text, "ids: 0-based positions in the mesh's order (the mesh was not read from a file")) << text;
   const nlohmann::json j = ref::to_json(rep);
   expect_valid_check_report(j);
@@ -239,7 +239,7 @@ TEST(FileIdsCli, ConvertedVtkIsNamedByItsNewPositions) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = run_command(fmt::format("{} check {} 2>&1", NHMD_CLI, shell_quote(d / "p.vtk")));
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_TRUE(contains(r.output, "tetra cell 1: corner tet at local node 0 is inverted")) << r.output;
+  EXPECT_TRUE(contains(r.output, "tetra cell 1: inverted (all 4 corner tets negative)")) << r.output;
 }
 
 }  // namespace

@@ -40,7 +40,12 @@ TEST(Oracles, InvertedHexIsInvalidOnly) {
   Builder b;  // top and bottom swapped: every corner tet is negative
   b.cell(CellType::hexahedron, {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
   const Outcome o = run(b.m);
-  EXPECT_EQ(count(o.validity, "negative_corner"), 8u);
+  // One violation of the cell, not one per corner; mirrored it is valid: the hint says so.
+  ASSERT_EQ(o.validity.violations, 1u) << why(o.validity);
+  EXPECT_EQ(count(o.validity, "negative_corner"), 1u);
+  EXPECT_EQ(o.validity.offenders[0].detail, "hexahedron at position 0: inverted (all 8 corner tets negative)");
+  EXPECT_NE(o.validity.offenders[0].hint.find("mirrored node order ({0,3,2,1,4,7,6,5})"), std::string::npos)
+      << o.validity.offenders[0].hint;
   EXPECT_TRUE(o.conformity.passed()) << why(o.conformity);
   EXPECT_TRUE(o.overlap.passed()) << why(o.overlap);
 }
@@ -77,6 +82,7 @@ TEST(Oracles, SingleFoldedCornerIsInvalidOnly) {
   const Outcome o = run(m);
   ASSERT_EQ(o.validity.violations, 1u) << why(o.validity);
   EXPECT_EQ(o.validity.offenders[0].nodes[0], m.cell(0)[0]);
+  EXPECT_EQ(o.validity.offenders[0].hint, "");  // folded: no node order makes it valid
   EXPECT_LT(o.validity.measures.at("min_scaled_jacobian.hexahedron"), 0.0);
   EXPECT_TRUE(o.conformity.passed()) << why(o.conformity);
   EXPECT_TRUE(o.overlap.passed()) << why(o.overlap);
@@ -140,13 +146,17 @@ TEST(Oracles, PrismsInVtkOrderAreInvalidOnly) {
       std::swap(n[4], n[5]);
     }
   const Outcome o = run(m);
-  EXPECT_EQ(count(o.validity, "negative_corner"), 12u) << why(o.validity);
-  EXPECT_EQ(o.validity.violations, 12u);
+  EXPECT_EQ(count(o.validity, "negative_corner"), 2u) << why(o.validity);  // one per prism
+  EXPECT_EQ(o.validity.violations, 2u);
+  for (const auto& f : o.validity.offenders)
+    EXPECT_NE(f.hint.find("valid with nodes 1-2 and 4-5 swapped"), std::string::npos) << f.hint;
   EXPECT_LT(o.validity.measures.at("min_scaled_jacobian.wedge"), 0.0);
   EXPECT_GT(o.validity.measures.at("min_scaled_jacobian.hexahedron"), 0.0);
   // The swapped prisms face their neighbours the wrong way: the faces they share with the hex
   // and the pyramid keep the same orientation as those cells' faces.
-  EXPECT_EQ(count(o.conformity, "face_same_orientation"), 2u) << why(o.conformity);
+  // That is the invalid prisms' fault, named by validity: not counted again here.
+  EXPECT_EQ(count(o.conformity, "face_same_orientation"), 0u) << why(o.conformity);
+  EXPECT_EQ(o.conformity.tallies.at("same_orientation_faces_of_invalid_cells"), 2u) << why(o.conformity);
   EXPECT_TRUE(o.overlap.passed()) << why(o.overlap);
 }
 
