@@ -16,6 +16,7 @@ template <class F>
 void timed(CheckReport& r, const CheckOptions& opt, const char* oracle, F&& f) {
   if (opt.progress) opt.progress(oracle);
   const auto t0 = std::chrono::steady_clock::now();
+  const ScopedHeartbeat beat(oracle, opt.heartbeat);
   r.verdicts.push_back(f());
   r.seconds[r.verdicts.back().oracle] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

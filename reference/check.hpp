@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mesh/mesh_arrays.hpp"
+#include "reference/heartbeat.hpp"
 #include "reference/validity.hpp"
 #include "reference/verdict.hpp"
 
@@ -30,6 +31,9 @@ struct CheckOptions {
   bool timings = false;  // CheckReport::timings
   /// Called with an oracle's name before it runs (nhmd check's progress on stderr); may be empty.
   std::function<void(std::string_view)> progress;
+  /// The oracles' heartbeat inside their long loops (heartbeat.hpp: oracle, stage, done, total);
+  /// may be empty. Neither changes the report.
+  HeartbeatSink heartbeat;
 };
 
 /// A checked file as the JSON report names it: its role ("output", "target", "tool"), the path

@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "reference/faces.hpp"
+#include "reference/heartbeat.hpp"
 #include "reference/isolated_nodes.hpp"
 
 namespace nhmd::ref {
@@ -255,6 +256,7 @@ void check_hanging(const MeshArrays& m, const FaceGroups& g, const std::vector<i
            CGAL::coplanar_orientation(C, A, B, X) != CGAL::NEGATIVE;
   };
   for (std::size_t i = 0; i < edges.size(); ++i) {
+    heartbeat("hanging nodes on edges", i, edges.size());
     const auto& e = edges[i];
     grid.for_each_in_box(m, e, [&](index_t p) {
       if (e[0] == p || e[1] == p || same_xyz(e[0], p) || same_xyz(e[1], p)) return;
@@ -263,6 +265,7 @@ void check_hanging(const MeshArrays& m, const FaceGroups& g, const std::vector<i
     });
   }
   for (std::size_t i = 0; i < faces.size(); ++i) {
+    heartbeat("hanging nodes on faces", i, faces.size());
     const auto& f = faces[i];
     const int k = f[3] == invalid_index ? 3 : 4;
     grid.for_each_in_box(m, std::span<const index_t>(f.data(), k), [&](index_t p) {
@@ -302,6 +305,7 @@ Verdict check_conformity(const MeshArrays& m, std::size_t max_offenders) {
   v.max_offenders = max_offenders;
   v.oracle = "conformity";
   report_isolated_nodes(m, v);  // warnings, not violations
+  heartbeat("faces");
   const FaceGroups g = group_faces(m);
   check_faces(m, g, v);
   check_surface_edges(m, v);

@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "reference/faces.hpp"
+#include "reference/heartbeat.hpp"
 #include "reference/inside.hpp"
 #include "reference/validity.hpp"
 #include "reference/origin.hpp"
@@ -500,6 +501,7 @@ void check_gap(const MeshArrays& out, Verdict& v) {
     }
     plc.triangles.push_back(r);
   }
+  heartbeat("TetGen -d on the filled gap");
   const auto rep = tetgen::detect_self_intersections(plc);
   v.tallies["gap_intersecting_pairs"] = rep.intersecting_pairs;
   if (rep.intersecting_pairs > 0) {
@@ -561,8 +563,10 @@ Verdict check_insertion(const MeshArrays& out, const MeshArrays& target, const M
   std::unordered_map<P, index_t, PointHash> out_node;
   for (std::size_t i = 0; i < out.num_points(); ++i) out_node.emplace(out.points[i], static_cast<index_t>(i));
   std::vector<char> is_tool(out.num_cells(), 0);
+  heartbeat("tool kept");
   check_tool_kept(out, tool, v, out_node, is_tool);
   const Surface surface = tool_surface(tool);
+  heartbeat("tool overlap");
   check_tool_overlap(out, is_tool, surface, v);
 
   // Nodes strictly inside the tool (by the warped-quad rule too).
@@ -572,6 +576,7 @@ Verdict check_insertion(const MeshArrays& out, const MeshArrays& target, const M
   std::vector<char> used(out.num_points(), 0);
   for (index_t n : out.connectivity) used[n] = 1;
   for (std::size_t i = 0; i < out.num_points(); ++i) {
+    heartbeat("nodes inside the tool", i, out.num_points());
     if (!used[i] || tool_pts.count(out.points[i])) continue;
     if (inside.side(out.points[i]) != Side::inside) continue;
     Offender o;
@@ -584,6 +589,7 @@ Verdict check_insertion(const MeshArrays& out, const MeshArrays& target, const M
 
   // Boundary: O's = T's (+ the tool shell when the tool is a surface in a volume target).
   const bool tool_is_volume = tool.dimension() == 3;
+  heartbeat("boundary and volume balance");
   if (target.dimension() == 3) {
     std::map<std::vector<P>, int> balance;
     for (const auto& f : boundary_faces(out)) ++balance[sorted_coords(out, f)];

@@ -10,6 +10,7 @@
 // filtered orientation and coplanar_orientation; a floating-point filter, then Epeck, for the
 // edge-edge planes, whose normal is a construction).
 #include "reference/overlap.hpp"
+#include "reference/heartbeat.hpp"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -480,6 +481,7 @@ class PairSink {
     if (buf_.size() == kChunk) flush();
   }
   void flush() {
+    heartbeat("candidate pairs decided", candidates_ & ~std::size_t{4095});
     candidates_ += buf_.size();
     const std::size_t nthreads = buf_.size() >= 20000 ? 2 : 1;
     std::vector<Pair> found[2];

@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "reference/cell_tables.hpp"
+#include "reference/heartbeat.hpp"
 #include "reference/whole_cell.hpp"
 
 namespace nhmd::ref {
@@ -130,6 +131,7 @@ Verdict check_validity(const MeshArrays& m, ValidityRule rule, std::size_t max_o
   std::array<std::size_t, 7> n_type{};
   std::array<std::size_t, 7> invalid_cells{}, mirrored_valid{};
   for (std::size_t c = 0; c < m.num_cells(); ++c) {
+    heartbeat("cells", c, m.num_cells());
     const CellType t = m.cell_types[c];
     const RefCell rc = ref_cell(t);
     const auto nodes = m.cell(c);

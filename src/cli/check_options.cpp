@@ -35,6 +35,19 @@ ref::CheckOptions check_options(const std::string& validity, const std::optional
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (s >= 1.0) fmt::print(stderr, "nhmd check: {:.1f} s: {}\n", s, oracle);
     };
+    // Inside an oracle: at most one line a second, "nhmd check: 4.2 s: overlap: candidate pairs decided 3145728".
+    o.heartbeat = [t0, last = 0.0](std::string_view oracle, std::string_view stage, std::size_t done,
+                                   std::size_t total) mutable {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (s < 1.0 || s - last < 1.0) return;
+      last = s;
+      if (total > 0)
+        fmt::print(stderr, "nhmd check: {:.1f} s: {}: {} {}%\n", s, oracle, stage, 100 * done / total);
+      else if (done > 0)
+        fmt::print(stderr, "nhmd check: {:.1f} s: {}: {} {}\n", s, oracle, stage, done);
+      else
+        fmt::print(stderr, "nhmd check: {:.1f} s: {}: {}\n", s, oracle, stage);
+    };
   }
   return o;
 }
