@@ -17,6 +17,7 @@ template <class F>
 void timed(CheckReport& r, const CheckOptions& opt, const char* oracle, F&& f) {
   if (opt.progress) opt.progress(oracle);
   const auto t0 = std::chrono::steady_clock::now();
+  const ScopedHeartbeat beat(oracle, opt.heartbeat);
   r.verdicts.push_back(f());
   r.seconds[r.verdicts.back().oracle] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -27,22 +28,23 @@ void name_offenders(CheckReport& r, const MeshArrays& m) {
   r.numbering = m.numbering_line();
   r.id_format = m.file_ids.format;
   for (Verdict& v : r.verdicts)
-    for (Offender& o : v.offenders) {
-      if (o.cell_names.size() == o.cells.size() && !o.cells.empty()) continue;  // named already
-      o.cell_ids.clear();
-      o.cell_names.clear();
-      o.node_ids.clear();
-      o.face_ids.clear();
-      for (index_t c : o.cells) {
-        if (c >= m.num_cells()) continue;
-        o.cell_ids.push_back(m.cell_file_id(c));
-        o.cell_names.push_back(m.cell_name(c));
+    for (auto* list : {&v.offenders, &v.warnings})
+      for (Offender& o : *list) {
+        if (o.cell_names.size() == o.cells.size() && !o.cells.empty()) continue;  // named already
+        o.cell_ids.clear();
+        o.cell_names.clear();
+        o.node_ids.clear();
+        o.face_ids.clear();
+        for (index_t c : o.cells) {
+          if (c >= m.num_cells()) continue;
+          o.cell_ids.push_back(m.cell_file_id(c));
+          o.cell_names.push_back(m.cell_name(c));
+        }
+        for (index_t n : o.nodes)
+          if (n < m.num_points()) o.node_ids.push_back(m.node_file_id(n));
+        for (index_t n : o.face)
+          if (n < m.num_points()) o.face_ids.push_back(m.node_file_id(n));
       }
-      for (index_t n : o.nodes)
-        if (n < m.num_points()) o.node_ids.push_back(m.node_file_id(n));
-      for (index_t n : o.face)
-        if (n < m.num_points()) o.face_ids.push_back(m.node_file_id(n));
-    }
 }
 }  // namespace
 
@@ -118,13 +120,29 @@ std::string summary_text(const CheckReport& r) {
     s += "\n";
     for (const auto& n : v.notes) s += fmt::format("  note: {}\n", n);
     const std::size_t shown = std::min(v.offenders.size(), r.text_offenders);
-    for (std::size_t i = 0; i < shown; ++i) s += fmt::format("  {}\n", v.offenders[i].detail);
+    for (std::size_t i = 0; i < shown; ++i) {
+      const Offender& o = v.offenders[i];
+      s += o.hint.empty() ? fmt::format("  {}\n", o.detail) : fmt::format("  {}; hint: {}\n", o.detail, o.hint);
+    }
     if (v.violations > shown)
       s += fmt::format("  ... and {} more (--max-offenders all to see them)\n", v.violations - shown);
+    const std::size_t warned = std::min(v.warnings.size(), r.text_offenders);
+    for (std::size_t i = 0; i < warned; ++i) s += fmt::format("  warning: {}\n", v.warnings[i].detail);
+    if (v.warnings_total > warned)
+      s += fmt::format("  ... and {} more warning(s) (--max-offenders all to see them)\n", v.warnings_total - warned);
   }
   s += r.passed() ? "check: PASS\n" : "check: FAIL\n";
   return s;
 }
+
+namespace {
+nlohmann::json offender_json(const Offender& f) {
+  return {{"kind", f.kind},     {"cells", f.cells},         {"nodes", f.nodes},
+          {"face", f.face},     {"points", f.points},       {"detail", f.detail}, {"hint", f.hint},
+          {"cell_ids", f.cell_ids}, {"cell_names", f.cell_names}, {"node_ids", f.node_ids},
+          {"face_ids", f.face_ids}};
+}
+}  // namespace
 
 nlohmann::json to_json(const CheckReport& r) {
   nlohmann::json j;
@@ -153,10 +171,10 @@ nlohmann::json to_json(const CheckReport& r) {
     o["truncated"] = v.offenders.size() < v.violations;
     o["offenders_total"] = v.violations;
     o["offenders"] = nlohmann::json::array();
-    for (const Offender& f : v.offenders)
-      o["offenders"].push_back({{"kind", f.kind}, {"cells", f.cells}, {"nodes", f.nodes}, {"face", f.face},
-                                {"points", f.points}, {"detail", f.detail}, {"cell_ids", f.cell_ids},
-                                {"cell_names", f.cell_names}, {"node_ids", f.node_ids}, {"face_ids", f.face_ids}});
+    for (const Offender& f : v.offenders) o["offenders"].push_back(offender_json(f));
+    o["warnings_total"] = v.warnings_total;
+    o["warnings"] = nlohmann::json::array();
+    for (const Offender& f : v.warnings) o["warnings"].push_back(offender_json(f));
     j["oracles"].push_back(o);
   }
   j["ids"] = {{"format", r.id_format}, {"numbering", r.numbering}};
@@ -165,49 +183,6 @@ nlohmann::json to_json(const CheckReport& r) {
   else
     j["max_offenders"] = r.max_offenders;
   return j;
-}
-
-MeshArrays violations_mesh(const MeshArrays& m, const CheckReport& r) {
-  MeshArrays out;
-  out.points = m.points;
-  auto& oracle = out.cell_data["oracle"];
-  auto& offender = out.cell_data["offender"];
-  auto& role = out.cell_data["role"];
-  auto tag = [&](std::size_t vi, std::size_t oi, int ro) {
-    oracle.push_back(static_cast<std::int64_t>(vi));
-    offender.push_back(static_cast<std::int64_t>(oi));
-    role.push_back(ro);
-  };
-  for (std::size_t vi = 0; vi < r.verdicts.size(); ++vi) {
-    const auto& offs = r.verdicts[vi].offenders;
-    for (std::size_t oi = 0; oi < offs.size(); ++oi) {
-      const Offender& f = offs[oi];
-      for (index_t c : f.cells) {
-        if (c >= m.num_cells()) continue;
-        out.add_cell(m.cell_types[c], m.cell(c));
-        tag(vi, oi, 0);
-      }
-      if (f.face.size() >= 2 && f.face.size() <= 4) {
-        const CellType t = f.face.size() == 2 ? CellType::line
-                           : f.face.size() == 3 ? CellType::triangle
-                                                : CellType::quadrilateral;
-        out.add_cell(t, f.face);
-        tag(vi, oi, 1);
-      }
-      for (index_t n : f.nodes) {
-        out.add_cell(CellType::line, {n, n});
-        tag(vi, oi, 2);
-      }
-      if (f.nodes.empty() && f.cells.empty())
-        for (const auto& p : f.points) {
-          out.points.push_back(p);
-          const index_t n = static_cast<index_t>(out.points.size() - 1);
-          out.add_cell(CellType::line, {n, n});
-          tag(vi, oi, 2);
-        }
-    }
-  }
-  return out;
 }
 
 }  // namespace nhmd::ref

@@ -17,6 +17,10 @@ namespace nhmd::ref {
 /// surface_non_manifold_edges, surface_inconsistent_edges (manifold edges whose two 2D cells
 /// traverse it alike, on open sheets too), surface_inconsistent_edges_closed (those on a closed
 /// surface: the violations).
+/// same_orientation_faces_of_invalid_cells: faces listed the same way by two cells one of which
+/// has a corner tet that is not positive (the validity oracle's violation, not counted again).
+/// Warnings (Verdict::warnings, not violations): isolated_node, with the tally isolated_nodes
+/// (isolated_nodes.hpp).
 /// `tolerance` (absolute, >= 0): 0 (the default) finds coincident nodes by exactly equal
 /// coordinates; D > 0 also reports used nodes at most D apart (Euclidean, floating point) as
 /// coincident_nodes, grouped transitively, and no longer as hanging on each other's edges or
