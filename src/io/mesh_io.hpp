@@ -1,5 +1,5 @@
 // Reading and writing meshes, format chosen by file extension:
-//   .vtk (legacy 4.2 written; 4.2 and 5.1 read), .vtu, .msh (2.2 and 4.1; 4.1 written),
+//   .vtk (legacy 4.2 written; 4.2 and 5.1 read), .vtu, .msh (2.2, 4.0 and 4.1 read, MSH 1 refused; 4.1 or 2.2 written),
 //   .mesh (MEDIT; versions 1-4 read, 2 written), .node .ele .face (TetGen, tetgen.cpp), .e .exo (Exodus II, exodus.cpp), .cgns (cgns.cpp), .off .obj .stl .ply (surfaces; see read_surface below).
 // Readers return cells in file order with the internal node order (mesh/cell_type.hpp) and
 // keep physical/elementary tags and MEDIT references as cell data, and the file's own node and

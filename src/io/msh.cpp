@@ -1,5 +1,11 @@
-// Gmsh MSH reader: versions 2.x (2.0-2.2) and 4.1, ASCII and binary (either byte order, size_t
-// of 4 or 8 bytes in 4.1). What is kept and what is not:
+// Gmsh MSH reader: versions 2.x (2.0-2.2), 4.0 and 4.1, ASCII and binary (either byte order,
+// size_t of 4 or 8 bytes in 4.1). MSH 1 ($NOD/$ELM, no $MeshFormat) is refused, naming it.
+// MSH 4.0 (Gmsh 4.0; `gmsh -format msh40` still writes it, in ASCII only) differs from 4.1 in
+// its $Entities (points have a 6-value bounding box), $Nodes and $Elements (headers without
+// the min/max tags, block headers entity tag first, then dimension; each node's tag beside its
+// coordinates) and, in binary, in its integer widths (the Gmsh 4.0 manual's layout: node and
+// element tags int32, counts "unsigned long", read as 8 bytes, so data-size must be 8).
+// What is kept and what is not:
 // - $Nodes: node tags may be sparse and in any order; they become dense indices in file order.
 //   The tags are kept as the mesh's file ids (MeshArrays::file_ids, mesh/file_ids.hpp), and so
 //   are the element tags of the kept cells: messages name nodes and elements by them.
@@ -89,7 +95,8 @@ class MshReader {
   TextCursor tc_;
   int major_ = 0;
   bool binary_ = false;
-  int size_bytes_ = 8;  // sizeof(size_t) in 4.1 binary files
+  bool v40_ = false;    // MSH 4.0 (major_ == 4)
+  int size_bytes_ = 8;  // sizeof(size_t) in 4.1 binary files; unsigned long (8) in 4.0
   bool swap_ = false;
   bool have_nodes_ = false;
   bool have_elements_ = false;
@@ -172,12 +179,15 @@ void MshReader::read_format() {
   } else if (version == "2" || version == "2.0" || version == "2.1" || version == "2.2") {
     major_ = 2;
   } else if (version == "4" || version == "4.0") {
-    fail("MSH version 4.0 is not supported (nhmd reads 2.2 and 4.1; re-save the file with Gmsh)");
+    major_ = 4;
+    v40_ = true;
   } else {
-    fail(fmt::format("unsupported MSH version '{}' (nhmd reads 2.2 and 4.1)", shown(version)));
+    fail(fmt::format("unsupported MSH version '{}' (nhmd reads 2.2, 4.0 and 4.1)", shown(version)));
   }
   if (major_ == 2 && data_size != 8)
     fail(fmt::format("data-size {} is not supported (MSH 2 files store 8-byte doubles)", data_size));
+  if (v40_ && data_size != 8)
+    fail(fmt::format("data-size {} is not supported (MSH 4.0 files store 8-byte doubles and unsigned longs)", data_size));
   if (major_ == 4 && data_size != 4 && data_size != 8)
     fail(fmt::format("data-size {} is not supported (sizeof(size_t) must be 4 or 8)", data_size));
   size_bytes_ = static_cast<int>(data_size);
@@ -327,7 +337,7 @@ void MshReader::read_elements_v2() {
   tc_.seek(bc.offset());
 }
 
-// ---- MSH 4.1 ----------------------------------------------------------------------------
+// ---- MSH 4.0 and 4.1 -----------------------------------------------------------------------
 
 void MshReader::read_entities_v4() {
   std::array<std::uint64_t, 4> counts{};
@@ -336,7 +346,7 @@ void MshReader::read_entities_v4() {
     for (int d = 0; d < 4; ++d) {
       for (std::uint64_t i = 0; i < counts[d]; ++i) {
         const std::int64_t tag = tc_.integer();
-        for (int k = 0; k < (d == 0 ? 3 : 6); ++k) (void)tc_.token();  // bounding box: unused
+        for (int k = 0; k < (d == 0 && !v40_ ? 3 : 6); ++k) (void)tc_.token();  // bounding box: unused
         const std::uint64_t np = text_count(2, "physical tags");
         std::int64_t first = 0;
         for (std::uint64_t k = 0; k < np; ++k) {
@@ -357,7 +367,7 @@ void MshReader::read_entities_v4() {
       bc.check_count(counts[d], 4 + 24 + static_cast<std::uint64_t>(size_bytes_), "entities");
       for (std::uint64_t i = 0; i < counts[d]; ++i) {
         const std::int32_t tag = bc.read<std::int32_t>();
-        (void)bc.bytes(d == 0 ? 24 : 48);
+        (void)bc.bytes(d == 0 && !v40_ ? 24 : 48);
         const std::uint64_t np = size_value(bc);
         bc.check_count(np, 4, "physical tags");
         std::int64_t first = 0;
@@ -393,18 +403,30 @@ void MshReader::read_nodes_v4() {
   if (!binary_) {
     const std::uint64_t blocks = text_count(8, "node blocks");
     total = text_count(8, "nodes");
-    (void)tc_.integer();  // min and max node tags: not needed
-    (void)tc_.integer();
+    if (!v40_) {
+      (void)tc_.integer();  // min and max node tags: not needed
+      (void)tc_.integer();
+    }
     start_nodes(total);
     for (std::uint64_t b = 0; b < blocks; ++b) {
+      if (v40_) (void)tc_.integer();  // 4.0: the entity tag comes first
       const int dim = static_cast<int>(tc_.integer_in(0, 3, "entity dimension"));
-      (void)tc_.integer();  // entity tag
+      if (!v40_) (void)tc_.integer();  // entity tag
       const bool parametric = tc_.integer_in(0, 1, "parametric flag") == 1;
       const std::uint64_t n = text_count(8, "nodes in block");
       check_block(n, total, at_cursor);
+      const int extra = parametric ? dim : 0;
+      if (v40_) {  // each node's tag beside its coordinates
+        for (std::uint64_t i = 0; i < n; ++i) {
+          tags.push_back(positive_tag(tc_.integer(), "node tag"));
+          const double x = tc_.real(), y = tc_.real(), z = tc_.real();
+          mesh_.points.push_back({x, y, z});
+          for (int k = 0; k < extra; ++k) (void)tc_.real();
+        }
+        continue;
+      }
       const std::size_t first = tags.size();
       for (std::uint64_t i = 0; i < n; ++i) tags.push_back(positive_tag(tc_.integer(), "node tag"));
-      const int extra = parametric ? dim : 0;
       for (std::uint64_t i = first; i < tags.size(); ++i) {
         const double x = tc_.real(), y = tc_.real(), z = tc_.real();
         mesh_.points.push_back({x, y, z});
@@ -416,22 +438,36 @@ void MshReader::read_nodes_v4() {
     const std::uint64_t sz = static_cast<std::uint64_t>(size_bytes_);
     const std::uint64_t blocks = size_value(bc);
     total = size_value(bc);
-    (void)size_value(bc);
-    (void)size_value(bc);
+    if (!v40_) {
+      (void)size_value(bc);
+      (void)size_value(bc);
+    }
+    const std::uint64_t tag_bytes = v40_ ? 4 : sz;  // 4.0: int node tags
     bc.check_count(blocks, 12 + sz, "node blocks");
-    bc.check_count(total, sz + 24, "nodes");
+    bc.check_count(total, tag_bytes + 24, "nodes");
     start_nodes(total);
     for (std::uint64_t b = 0; b < blocks; ++b) {
       const std::size_t at = bc.offset();
-      const std::int32_t dim = bc.read<std::int32_t>();
-      (void)bc.read<std::int32_t>();  // entity tag
+      const std::int32_t first_int = bc.read<std::int32_t>();
+      const std::int32_t second_int = bc.read<std::int32_t>();
+      const std::int32_t dim = v40_ ? second_int : first_int;  // 4.0: entity tag, then dimension
       const std::int32_t parametric = bc.read<std::int32_t>();
       const std::uint64_t n = size_value(bc);
       if (dim < 0 || dim > 3) fail(fmt::format("entity dimension {} out of range [0, 3]", dim), at);
       if (parametric != 0 && parametric != 1) fail(fmt::format("parametric flag {} is not 0 or 1", parametric), at);
       check_block(n, total, at);
       const int extra = parametric ? dim : 0;
-      bc.check_count(n, sz + 8 * (3 + static_cast<std::uint64_t>(extra)), "nodes in block");
+      bc.check_count(n, tag_bytes + 8 * (3 + static_cast<std::uint64_t>(extra)), "nodes in block");
+      if (v40_) {  // each node: int tag, then its coordinates
+        for (std::uint64_t i = 0; i < n; ++i) {
+          const std::size_t tat = bc.offset();
+          tags.push_back(positive_tag(bc.read<std::int32_t>(), "node tag", tat));
+          const double x = coordinate(bc), y = coordinate(bc), z = coordinate(bc);
+          mesh_.points.push_back({x, y, z});
+          (void)bc.bytes(8 * static_cast<std::size_t>(extra));
+        }
+        continue;
+      }
       for (std::uint64_t i = 0; i < n; ++i) {
         const std::size_t tat = bc.offset();
         const std::uint64_t t = size_value(bc);
@@ -458,11 +494,14 @@ void MshReader::read_elements_v4() {
   if (!binary_) {
     const std::uint64_t blocks = text_count(8, "element blocks");
     total = text_count(4, "elements");
-    (void)tc_.integer();  // min and max element tags: not needed
-    (void)tc_.integer();
+    if (!v40_) {
+      (void)tc_.integer();  // min and max element tags: not needed
+      (void)tc_.integer();
+    }
     for (std::uint64_t b = 0; b < blocks; ++b) {
+      std::int64_t entity = v40_ ? tc_.integer() : 0;  // 4.0: the entity tag comes first
       const int dim = static_cast<int>(tc_.integer_in(0, 3, "entity dimension"));
-      const std::int64_t entity = tc_.integer();
+      if (!v40_) entity = tc_.integer();
       const std::int64_t type = tc_.integer();
       int nn = (type > 0 && type < 1000) ? msh::supported_type_nodes(static_cast<int>(type)) : 0;
       if (const auto ho = msh::high_order_type(type); ho && linearizer_.enabled()) nn = ho->nodes;
@@ -494,33 +533,44 @@ void MshReader::read_elements_v4() {
     const std::uint64_t sz = static_cast<std::uint64_t>(size_bytes_);
     const std::uint64_t blocks = size_value(bc);
     total = size_value(bc);
-    (void)size_value(bc);
-    (void)size_value(bc);
+    if (!v40_) {
+      (void)size_value(bc);
+      (void)size_value(bc);
+    }
+    // 4.0: int element and node tags; 4.1: size_t.
+    const auto tag_value = [&](ByteCursor& c) -> std::int64_t {
+      if (v40_) return c.read<std::int32_t>();
+      return static_cast<std::int64_t>(size_value(c));
+    };
+    const std::uint64_t tag_bytes = v40_ ? 4 : sz;
     bc.check_count(blocks, 12 + sz, "element blocks");
     for (std::uint64_t b = 0; b < blocks; ++b) {
       const std::size_t at = bc.offset();
-      const std::int32_t dim = bc.read<std::int32_t>();
-      const std::int32_t entity = bc.read<std::int32_t>();
+      const std::int32_t first_int = bc.read<std::int32_t>();
+      const std::int32_t second_int = bc.read<std::int32_t>();
+      const std::int32_t dim = v40_ ? second_int : first_int;  // 4.0: entity tag, then dimension
+      const std::int32_t entity = v40_ ? first_int : second_int;
       const std::int32_t type = bc.read<std::int32_t>();
       const std::uint64_t n = size_value(bc);
       if (dim < 0 || dim > 3) fail(fmt::format("entity dimension {} out of range [0, 3]", dim), at);
       std::int64_t first_tag = 0;  // the block's first element names it in a message
-      if (n > 0 && bc.remaining() >= static_cast<std::size_t>(size_bytes_)) {
+      if (n > 0 && bc.remaining() >= tag_bytes) {
         ByteCursor peek = bc;
-        first_tag = static_cast<std::int64_t>(size_value(peek));
+        first_tag = tag_value(peek);
       }
       const int nn = file_type_nodes(type, first_tag, at);
       if (n > total - done)
         fail(fmt::format("element blocks hold more elements than the {} the $Elements header declares", total), at);
-      bc.check_count(n, sz * (1 + static_cast<std::uint64_t>(nn)), "elements in block");
+      bc.check_count(n, tag_bytes * (1 + static_cast<std::uint64_t>(nn)), "elements in block");
       for (std::uint64_t e = 0; e < n; ++e) {
         const std::size_t eat = bc.offset();
-        const std::uint64_t tag = size_value(bc);
+        const std::int64_t tag = tag_value(bc);
         for (int j = 0; j < nn; ++j) {
-          const std::uint64_t t = size_value(bc);
-          nodes[j] = node_index(t, static_cast<std::int64_t>(tag), eat);
+          const std::int64_t t = tag_value(bc);
+          if (t <= 0) fail(fmt::format("element {} refers to node {}, which is not a positive tag", tag, t), eat);
+          nodes[j] = node_index(static_cast<std::uint64_t>(t), tag, eat);
         }
-        add_cell(static_cast<std::int64_t>(tag), type, std::span<const index_t>(nodes.data(), nn), entity, 0, dim, eat);
+        add_cell(tag, type, std::span<const index_t>(nodes.data(), nn), entity, 0, dim, eat);
       }
       done += n;
     }
@@ -631,7 +681,11 @@ void MshReader::read_data(std::string_view section) {
 
 MeshArrays MshReader::read(ReadReport* report) {
   if (tc_.at_end()) fail("empty file: expected $MeshFormat");
-  if (tc_.token() != "$MeshFormat") fail("not a Gmsh MSH file: expected $MeshFormat first");
+  const std::string_view first = tc_.token();
+  if (first == "$NOD" || first == "$ELM")
+    fail("MSH 1 file ($NOD/$ELM sections, no $MeshFormat): nhmd reads MSH 2.2, 4.0 and 4.1; re-save it as 2.2 "
+         "or 4.1 with Gmsh (gmsh FILE -save -format msh41 -o NEW.msh)");
+  if (first != "$MeshFormat") fail("not a Gmsh MSH file: expected $MeshFormat first");
   read_format();
   while (!tc_.at_end()) {
     const std::string_view t = tc_.token();
