@@ -5,7 +5,8 @@
 // Prisms, Hexahedra (also spelt Hexaedra), End (required: a file without it is taken as
 // truncated). Keywords are matched without regard to case; a '#' starts a comment that runs to
 // the end of the line. Element indices are 1-based with a reference after each element, kept as
-// cell data "medit:ref". Cells come in section order (types grouped as the file has them), in
+// cell data "medit:ref" (as "origin" where the file has the comment line medit::origin_marker, which
+// nhmd's writer puts in an insertion's output). Cells come in section order (types grouped as the file has them), in
 // MEDIT's node order, which is the internal one (medit_common.hpp). Other keywords (Corners,
 // Ridges, RequiredVertices, Normals, ...) are skipped with their items. The file's numbering is
 // kept (MeshArrays::file_ids): vertices 1-based, elements 1-based within their keyword section.
@@ -72,6 +73,7 @@ class MeditReader {
   bool have_vertices_ = false;
   MeshArrays mesh_;
   std::vector<std::int64_t> refs_;
+  bool origin_ = false;  // the file has medit::origin_marker: the references are "origin"
   std::uint64_t max_index_ = 0;       // largest vertex index used by an element...
   std::uint64_t max_index_line_ = 0;  // ...and the line where it first appears
   std::array<std::int64_t, num_cell_types> section_count_{};  // elements read per keyword so far
@@ -140,7 +142,8 @@ MeshArrays MeditReader::read() {
     if (tc_.at_end()) tc_.fail("missing End keyword (file truncated?)");
     const std::string_view kw = tc_.token();
     if (kw[0] == '#') {
-      tc_.skip_line();
+      const std::string comment = std::string(kw) + " " + std::string(tc_.rest_of_line());
+      if (comment == medit::origin_marker) origin_ = true;
       continue;
     }
     if (!std::isalpha(static_cast<unsigned char>(kw[0])))
@@ -177,7 +180,7 @@ MeshArrays MeditReader::read() {
                      fmt::format("vertex index {} out of range (the file has {} vertices)", max_index_,
                                  mesh_.points.size()));
   if (version_ == 0) tc_.fail("no MeshVersionFormatted keyword");
-  mesh_.cell_data["medit:ref"] = std::move(refs_);
+  mesh_.cell_data[origin_ ? "origin" : "medit:ref"] = std::move(refs_);
   mesh_.file_ids.format = "MEDIT";
   mesh_.file_ids.cells_are = "MEDIT's 1-based index within each keyword section (Tetrahedra 3: the third tetrahedron)";
   mesh_.file_ids.nodes_are = "MEDIT's 1-based vertex indices";

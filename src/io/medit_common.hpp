@@ -27,4 +27,10 @@ inline constexpr std::array<ElementKeyword, 7> element_keywords = {{
     {"Hexahedra", CellType::hexahedron},
 }};
 
+/// The comment line the writer puts after the header when the element references are the cell
+/// data "origin" (an insertion's output, which has neither "medit:ref" nor "gmsh:physical"); the
+/// reader, finding it, keeps the references as "origin" instead of "medit:ref", so that
+/// `nhmd check OUT.mesh --target T --tool S` judges the filled gap as it does for other formats.
+inline constexpr std::string_view origin_marker = "# nhmd: the element references are the cell data \"origin\"";
+
 }  // namespace nhmd::io::medit

@@ -2,7 +2,9 @@
 // Cells are written grouped by type (MEDIT has one section per type, in the order of
 // medit::element_keywords), in their order within each type, in MEDIT's node order (the
 // internal one, see medit_common.hpp). The reference after each element is cell data "medit:ref", else
-// "gmsh:physical", else 0. Coordinates are shortest round-trip decimals (bit-exact).
+// "gmsh:physical", else "origin" (an insertion's output; a comment line, medit::origin_marker,
+// says so, and the reader reads it back as "origin"), else 0. Coordinates are shortest
+// round-trip decimals (bit-exact).
 #include <fmt/format.h>
 
 #include <ostream>
@@ -15,10 +17,12 @@ namespace nhmd::io {
 
 void format_medit(std::ostream& out, const MeshArrays& mesh) {
   const std::vector<std::int64_t>* refs = nullptr;
-  for (const char* key : {"medit:ref", "gmsh:physical"}) {
+  bool origin = false;
+  for (const char* key : {"medit:ref", "gmsh:physical", "origin"}) {
     auto it = mesh.cell_data.find(key);
     if (it != mesh.cell_data.end()) {
       refs = &it->second;
+      origin = std::string_view(key) == "origin";
       break;
     }
   }
@@ -30,7 +34,9 @@ void format_medit(std::ostream& out, const MeshArrays& mesh) {
     }
   };
   auto o = std::back_inserter(buf);
-  fmt::format_to(o, "MeshVersionFormatted 2\n\nDimension 3\n\nVertices\n{}\n", mesh.num_points());
+  fmt::format_to(o, "MeshVersionFormatted 2\n");
+  if (origin) fmt::format_to(o, "{}\n", medit::origin_marker);
+  fmt::format_to(o, "\nDimension 3\n\nVertices\n{}\n", mesh.num_points());
   for (const auto& p : mesh.points) {
     fmt::format_to(o, "{} {} {} 0\n", p[0], p[1], p[2]);
     flush(false);
