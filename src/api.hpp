@@ -29,6 +29,16 @@ namespace nhmd::api {
 /// data (physical and elementary tags, MEDIT references). Throws InputError on bad input.
 [[nodiscard]] inline MeshArrays read_mesh(const std::string& path) { return io::read_mesh(path); }
 
+/// The same with the read options of the command line: `options.linear` (--linear) reads
+/// second-order cells (tri6, tet10, hex20/27, ...) as the linear cells of their corners instead
+/// of refusing them; `options.format` (--format) names the format of a path without a known
+/// extension, and of "-" (stdin). `report` (optional) receives what --linear changed: the cells
+/// kept as their corners and the nodes dropped.
+[[nodiscard]] inline MeshArrays read_mesh(const std::string& path, const io::ReadOptions& options,
+                                          io::ReadReport* report = nullptr) {
+  return io::read_mesh(path, options, report);
+}
+
 /// Writes `mesh` to `path` (format by extension) atomically: a temporary file renamed at the
 /// end, so a failure leaves no half-written file. Throws UsageError for a format that cannot
 /// hold the mesh (e.g. a volume mesh to .off).

@@ -1,4 +1,5 @@
-// nhmd convert IN OUT: rewrite a mesh in another format (formats chosen by extension).
+// nhmd convert IN OUT: rewrite a mesh in another format (formats chosen by extension; --format
+// for a name without one and for '-', stdin as IN and stdout as OUT).
 #include "cli/command.hpp"
 #include "cli/read_input.hpp"
 #include "io/mesh_io.hpp"
@@ -10,15 +11,19 @@ Command add_convert(CLI::App& root) {
   auto in = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto opts = std::make_shared<io::WriteOptions>();
-  app->add_option("IN", *in, "Input mesh")->required();
-  app->add_option("OUT", *out, "Output mesh (.vtk .vtu .msh .mesh .e .exo .cgns .ele .off .obj .stl .ply)")->required();
+  app->add_option("IN", *in, "Input mesh ('-': stdin, with --format)")->required();
+  app->add_option("OUT", *out,
+                  "Output mesh (.vtk .vtu .msh .mesh .e .exo .cgns .ele .off .obj .stl .ply; '-': stdout, with --format)")
+      ->required();
   app->add_flag("--binary", opts->binary, "Write binary where the format allows (VTK, VTU, MSH, STL, PLY)");
   app->add_option("--msh-version", opts->msh_version, "MSH version to write")
       ->check(CLI::IsMember({"4.1", "2.2"}))
       ->default_val("4.1");
   return {app, [in, out, opts]() {
             const MeshArrays mesh = read_input(*in);
-            io::write_mesh(*out, mesh, *opts);
+            io::WriteOptions w = *opts;
+            w.format = read_options().format;  // for an OUT without a known extension, and '-'
+            io::write_mesh(*out, mesh, w);
             return 0;
           }};
 }

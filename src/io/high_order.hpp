@@ -10,6 +10,7 @@
 #pragma once
 #include <cstddef>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "mesh/index.hpp"
@@ -20,6 +21,9 @@ namespace nhmd::io {
 /// How a reader treats what nhmd cannot hold as it is.
 struct ReadOptions {
   bool linear = false;  // second-order cells: keep their corners (true) or refuse the file (false)
+  /// The format (a known extension without its dot: "msh", "vtk", ...) of a path that has no
+  /// known extension, and of "-" (stdin); "" = by extension only (mesh_io.hpp, read_mesh).
+  std::string format{};
 };
 
 /// What a reader changed on the way in, for the caller to say (the CLI prints it on stderr).

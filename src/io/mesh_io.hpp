@@ -21,11 +21,22 @@ namespace nhmd::io {
 struct WriteOptions {
   bool binary = false;            // VTK/VTU/MSH/STL/PLY: binary instead of ASCII
   std::string msh_version = "4.1";  // "4.1" or "2.2"
+  /// As ReadOptions::format: the format of a path without a known extension, and of "-".
+  std::string format{};
 };
 
-/// `report` (optional) receives what --linear changed.
+/// `report` (optional) receives what --linear changed. The format is the path's extension; a
+/// path without a known extension takes options.format (an InputError names the path if there
+/// is none); "-" reads stdin (messages name it "<stdin>") in a format parsed from bytes (vtk vtu
+/// msh mesh off obj stl ply; the others are a UsageError: Exodus and CGNS need a seekable file,
+/// TetGen a set of named files).
 [[nodiscard]] MeshArrays read_mesh(const std::string& path, const ReadOptions& options = {}, ReadReport* report = nullptr);
+/// The format as read_mesh chooses it; "-" writes stdout (the whole output is made in memory
+/// first, so a refused mesh writes nothing), in the same formats as stdin.
 void write_mesh(const std::string& path, const MeshArrays& mesh, const WriteOptions& options = {});
+
+/// The format names --format accepts (the known extensions without "gz").
+[[nodiscard]] bool is_format_name(const std::string& name);
 
 /// True if the extension names a format nhmd reads.
 [[nodiscard]] bool is_supported_extension(const std::string& ext);
