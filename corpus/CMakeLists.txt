@@ -58,7 +58,7 @@ set_tests_properties(corpus.regenerate PROPERTIES LABELS "corpus;smoke" TIMEOUT 
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(nhmd_corpus_tests tests/boundary_cells_test.cpp tests/gate_test.cpp tests/gmsh_cases_test.cpp
-                                 boundary_cells.cpp gate.cpp)
+                                 tests/catalog_corpus_test.cpp boundary_cells.cpp gate.cpp manifest.cpp)
 target_include_directories(nhmd_corpus_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(nhmd_corpus_tests PRIVATE nhmd::test_support nhmd::core nhmd::generators GTest::gtest_main
                       fmt::fmt)

@@ -249,28 +249,51 @@ const Kind kKinds[] = {
     {"tri-torus", Role::tool, "closed triangle torus around z (genus 1)", "--center --radius --inner-radius --around --rings", make_tri_torus},
     {"tri-submarine", Role::tool, "closed elongated body of revolution along x, pointed stern", "--center (nose) --radius --length --layers --around", make_tri_submarine},
     {"tri-cone", Role::tool, "closed triangle cone along z (sharp tip)", "--center (base) --radius --length --around", make_tri_cone},
-    {"paper-fig11", Role::insertion_case, "tet sphere in a hex box (paper Fig. 11)", "--cells --radius --subdivisions", make_paper_fig11},
-    {"paper-fig8", Role::insertion_case, "hex cylinder in a hex box (paper Fig. 8)", "--cells --radius --length --block --rings --layers", make_paper_fig8},
-    {"paper-fig4", Role::insertion_case, "triangle submarine shell in a hex ocean (paper Figs. 4, 10, 14)", "--cells --radius --length", make_paper_fig4},
-    {"paper-fig6", Role::insertion_case, "hex cylinder in a line network (paper Fig. 6); --jitter J moves the tool's nodes by up to J radius (warped quads)", "--cells --spacing --radius --jitter", make_paper_fig6},
-    {"paper-fig7", Role::insertion_case, "hex cylinder through two perpendicular quad planes (paper Fig. 7)", "--cells --radius --length", make_paper_fig7},
-    {"paper-fig13", Role::insertion_case, "two hex stern tubes through a quad hull (paper Fig. 13)", "--radius --inner-radius --around --rings --layers", make_paper_fig13},
-    {"case-grid-planes", Role::insertion_case, "tool nodes on the target's grid planes (+x rays hit tool vertices/edges, run in face planes)", "--cells", make_case_grid_planes},
-    {"case-touch-boundary", Role::insertion_case, "hex cylinder whose end disc lies on the target's boundary face z=lo", "--cells " , make_case_touch_boundary},
-    {"case-partly-outside", Role::insertion_case, "tet ball centred on the target's face x=hi (half outside)", "--cells --radius --subdivisions", make_case_partly_outside},
-    {"case-coincident-nodes", Role::insertion_case, "hex block whose every node is a target node", "--cells", make_case_coincident_nodes},
-    {"case-narrow-gap", Role::insertion_case, "two hex blocks 0.3 target cells apart", "--cells", make_case_narrow_gap},
-    {"case-sharp-corners", Role::insertion_case, "hex block rotated into generic position (seeded): sharp corners and edges", "--cells", make_case_sharp_corners},
-    {"case-cone-tip", Role::insertion_case, "triangle cone whose tip is exactly a target node", "--cells --around", make_case_cone_tip},
-    {"case-smaller-than-cell", Role::insertion_case, "sphere inside one target cell: no target node inside, cell overlaps", "--cells --subdivisions", make_case_smaller_than_cell},
-    {"case-finer-tool", Role::insertion_case, "4^3 hex box, fine tet ball (cells ~ 1/10 of a target cell)", "--cells --radius", make_case_finer_tool},
-    {"case-coarser-tool", Role::insertion_case, "16^3 hex box, icosahedron of 20 big triangles", "--cells --subdivisions", make_case_coarser_tool},
+    {"paper-fig11", Role::insertion_case, "tet sphere in a hex box (paper Fig. 11)", "--cells --radius --subdivisions --lo --hi --jitter --center", make_paper_fig11},
+    {"paper-fig8", Role::insertion_case, "hex cylinder in a hex box (paper Fig. 8)", "--cells --radius --length --block --rings --layers --lo --hi --jitter --center --axis", make_paper_fig8},
+    {"paper-fig4", Role::insertion_case, "triangle submarine shell in a hex ocean (paper Figs. 4, 10, 14)", "--cells --radius --length --lo --hi --jitter --center", make_paper_fig4},
+    {"paper-fig6", Role::insertion_case, "hex cylinder in a line network (paper Fig. 6); --jitter J moves the tool's nodes by up to J radius (warped quads)", "--cells --spacing --radius --jitter --lo --hi --length --center --axis --block --rings --layers", make_paper_fig6},
+    {"paper-fig7", Role::insertion_case, "hex cylinder through two perpendicular quad planes (paper Fig. 7)", "--cells --radius --length --lo --hi --center --axis --block --rings --layers", make_paper_fig7},
+    {"paper-fig13", Role::insertion_case, "two hex stern tubes through a quad hull (paper Fig. 13)", "--radius --inner-radius --around --rings --layers --length --axis", make_paper_fig13},
+    {"case-grid-planes", Role::insertion_case, "tool nodes on the target's grid planes (+x rays hit tool vertices/edges, run in face planes)", "--cells --lo --hi --jitter", make_case_grid_planes},
+    {"case-touch-boundary", Role::insertion_case, "hex cylinder whose end disc lies on the target's boundary face z=lo", "--cells --lo --hi --jitter --radius --length --center --axis --block --rings --layers" , make_case_touch_boundary, InsertSupport::part3},
+    {"case-partly-outside", Role::insertion_case, "tet ball centred on the target's face x=hi (half outside)", "--cells --radius --subdivisions --lo --hi --jitter --center", make_case_partly_outside, InsertSupport::part3},
+    {"case-coincident-nodes", Role::insertion_case, "hex block whose every node is a target node", "--cells --lo --hi --jitter", make_case_coincident_nodes},
+    {"case-narrow-gap", Role::insertion_case, "two hex blocks 0.3 target cells apart", "--cells --lo --hi --jitter", make_case_narrow_gap},
+    {"case-sharp-corners", Role::insertion_case, "hex block rotated into generic position (seeded): sharp corners and edges", "--cells --lo --hi --jitter", make_case_sharp_corners, InsertSupport::part3},
+    {"case-cone-tip", Role::insertion_case, "triangle cone whose tip is exactly a target node", "--cells --around --lo --hi --jitter", make_case_cone_tip},
+    {"case-smaller-than-cell", Role::insertion_case, "sphere inside one target cell: no target node inside, cell overlaps", "--cells --subdivisions --lo --hi --jitter", make_case_smaller_than_cell},
+    {"case-finer-tool", Role::insertion_case, "4^3 hex box, fine tet ball (cells ~ 1/10 of a target cell)", "--cells --radius --lo --hi --jitter --center --subdivisions", make_case_finer_tool, InsertSupport::part3},
+    {"case-coarser-tool", Role::insertion_case, "16^3 hex box, icosahedron of 20 big triangles", "--cells --subdivisions --lo --hi --jitter", make_case_coarser_tool},
     {"volume-case", Role::insertion_case, "random volume case (issue 13): hex/tet/prism/hybrid box, one of 8 tools strictly inside, drawn from --seed (distribution: generators/volume_case.hpp)", "--param target= tool= cells=a,b,c split= jitter= res= elongation= rotation=a,b,c,d size= at=x,y,z (any subset; the rest drawn)", make_volume_case},
 };
 
 }  // namespace
 
 std::span<const Kind> all_kinds() { return kKinds; }
+
+std::vector<std::string_view> option_names(const Kind& kind) {
+  std::vector<std::string_view> names;
+  std::string_view s = kind.options;
+  while (!s.empty()) {
+    const std::size_t start = s.find_first_not_of(' ');
+    if (start == std::string_view::npos) break;
+    s.remove_prefix(start);
+    const std::size_t end = std::min(s.find(' '), s.size());
+    const std::string_view word = s.substr(0, end);
+    if (word.starts_with("--")) names.push_back(word);
+    s.remove_prefix(end);
+  }
+  return names;
+}
+
+std::span<const std::string_view> shape_options() {
+  static constexpr std::string_view kAll[] = {"--lo",     "--hi",           "--cells",  "--jitter",       "--split",
+                                              "--radius", "--inner-radius", "--length", "--center",       "--axis",
+                                              "--subdivisions", "--block",  "--rings",  "--layers",       "--around",
+                                              "--spacing",      "--param"};
+  return kAll;
+}
 
 const Kind* find_kind(std::string_view name) {
   for (const Kind& k : kKinds)

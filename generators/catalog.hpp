@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "mesh/mesh_arrays.hpp"
 
@@ -40,13 +41,33 @@ struct Generated {
   std::optional<MeshArrays> tool;  // set for cases only
 };
 
+/// Case kinds: whether `nhmd insert` handles the case a kind makes with its defaults. The
+/// corpus holds the evidence (corpus/tests/catalog_corpus_test.cpp): the row named after a
+/// kind carries the label "pending" exactly when its kind says part3.
+enum class InsertSupport : std::uint8_t {
+  yes,    // inserts and passes the oracles
+  part3,  // the tool meets, leaves or comes too near the target's boundary, or a region is
+          // narrow: issue 14 (part 3); today refused (exit 3) or reported (exit 1), nothing written
+};
+
 struct Kind {
   std::string_view name;
   Role role;
   std::string_view summary;  // one line: what it makes and what is special about it
-  std::string_view options;  // the Params it reads, e.g. "--cells --lo --hi --jitter"
+  /// Exactly the options that change what the kind makes, e.g. "--lo --hi --cells --jitter"
+  /// (words starting with "--"; the rest is explanation). `nhmd generate` refuses any other
+  /// shape option for the kind; --seed, --transform, --binary and -o apply to every kind.
+  /// tests/generators/catalog_options_test.cpp proves the list: each option it names changes
+  /// the output, each other option does not.
+  std::string_view options;
   Generated (*make)(const Params&);
+  InsertSupport insert = InsertSupport::yes;  // case kinds only
 };
+
+/// The option names of kind.options (its words that start with "--"), in order.
+[[nodiscard]] std::vector<std::string_view> option_names(const Kind& kind);
+/// Every shape option of `nhmd generate`: the options some kinds read and others do not.
+[[nodiscard]] std::span<const std::string_view> shape_options();
 
 [[nodiscard]] std::span<const Kind> all_kinds();
 /// nullptr if there is no kind of that name.

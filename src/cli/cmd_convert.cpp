@@ -2,6 +2,7 @@
 // for a name without one and for '-', stdin as IN and stdout as OUT).
 #include "cli/command.hpp"
 #include "cli/read_input.hpp"
+#include "cli/write_options.hpp"
 #include "io/mesh_io.hpp"
 
 namespace nhmd::cli {
@@ -16,13 +17,16 @@ Command add_convert(CLI::App& root) {
                   "Output mesh (.vtk .vtu .msh .mesh .e .exo .cgns .ele .off .obj .stl .ply; '-': stdout, with --format)")
       ->required();
   app->add_flag("--binary", opts->binary, "Write binary where the format allows (VTK, VTU, MSH, STL, PLY)");
-  app->add_option("--msh-version", opts->msh_version, "MSH version to write")
-      ->check(CLI::IsMember({"4.1", "2.2"}))
-      ->default_val("4.1");
-  return {app, [in, out, opts]() {
-            const MeshArrays mesh = read_input(*in);
+  auto* version = app->add_option("--msh-version", opts->msh_version, "MSH version to write (MSH output only)")
+                      ->check(CLI::IsMember({"4.1", "2.2"}))
+                      ->default_val("4.1");
+  return {app, [in, out, opts, version]() {
             io::WriteOptions w = *opts;
             w.format = read_options().format;  // for an OUT without a known extension, and '-'
+            // Options the output format ignores are refused before anything is read.
+            require_binary_form(w.binary, {*out}, "convert", w);
+            require_msh_output(version->count() > 0, *out, "convert", w);
+            const MeshArrays mesh = read_input(*in);
             io::write_mesh(*out, mesh, w);
             return 0;
           }};

@@ -9,6 +9,7 @@
 
 #include "cli/command.hpp"
 #include "cli/read_input.hpp"
+#include "cli/write_options.hpp"
 #include "generators/catalog.hpp"
 #include "generators/transform.hpp"
 #include "io/mesh_io.hpp"
@@ -37,10 +38,37 @@ std::string_view role_name(gen::Role r) {
   }
 }
 
+std::string_view insert_note(const gen::Kind& k) {
+  if (k.role != gen::Role::insertion_case) return "";
+  return k.insert == gen::InsertSupport::yes ? "yes"
+                                             : "part 3 (issue 14): the tool meets or nears the target's boundary, or a "
+                                               "region is narrow; refused (exit 3) or reported (exit 1), nothing written";
+}
+
 void print_kinds() {
-  for (const gen::Kind& k : gen::all_kinds())
+  for (const gen::Kind& k : gen::all_kinds()) {
     std::cout << fmt::format("{:<24} {:<7} {}\n{:33}options: {}\n", k.name, role_name(k.role), k.summary, "",
-                             k.options);
+                             k.options.empty() ? "(none)" : k.options);
+    if (k.role == gen::Role::insertion_case) std::cout << fmt::format("{:33}nhmd insert: {}\n", "", insert_note(k));
+  }
+  std::cout << "\nEvery kind also takes --seed, --transform, --binary and -o (cases: --tool-output); kinds with\n"
+               "--lo/--hi take --fit FILE [--margin F] instead. Any other option is refused for a kind.\n";
+}
+
+// An option the kind does not read is a usage error, not silence (the lists are exact:
+// tests/generators/catalog_options_test.cpp).
+void require_read(const gen::Kind& kind, const CLI::App& app, bool fit, bool margin) {
+  const std::vector<std::string_view> reads = gen::option_names(kind);
+  auto reads_it = [&](std::string_view o) { return std::find(reads.begin(), reads.end(), o) != reads.end(); };
+  const std::string list = kind.options.empty() ? std::string("none") : std::string(kind.options);
+  for (std::string_view o : gen::shape_options())
+    if (app.count(std::string(o)) > 0 && !reads_it(o))
+      throw UsageError(fmt::format("generate {}: {} does not apply to this kind (its options: {}; nhmd generate --list)",
+                                   kind.name, o, list));
+  if (fit && !reads_it("--lo"))
+    throw UsageError(fmt::format("generate {}: --fit does not apply: the kind has no --lo/--hi box (its options: {})",
+                                 kind.name, list));
+  if (margin && !fit) throw UsageError(fmt::format("generate {}: --margin applies only with --fit", kind.name));
 }
 
 std::array<double, 3> triple(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
@@ -61,7 +89,7 @@ Command add_generate(CLI::App& root) {
   auto* o_lo = app->add_option("--lo", a->lo, "Box corner x y z")->expected(3);
   auto* o_hi = app->add_option("--hi", a->hi, "Box corner x y z")->expected(3);
   app->add_option("--fit", a->fit, "Box kinds: set --lo/--hi to this mesh's bounding box grown by --margin");
-  app->add_option("--margin", a->margin, "With --fit: growth on each side, as a fraction of the extent (0.25)");
+  auto* o_margin = app->add_option("--margin", a->margin, "With --fit: growth on each side, as a fraction of the extent (0.25)");
   auto* o_cells = app->add_option("--cells", a->cells, "Cells per axis nx ny nz (quad-hull: along around 0)")->expected(3);
   auto* o_center = app->add_option("--center", a->center, "Centre (ball, shell), base centre (cylinder, cone) or nose x y z")->expected(3);
   auto* o_jitter = app->add_option("--jitter", a->jitter, "Interior node jitter as a fraction of a cell, <= 0.1");
@@ -86,6 +114,8 @@ Command add_generate(CLI::App& root) {
             if (a->kind.empty()) throw UsageError("generate: KIND is required (nhmd generate --list)");
             if (!kind) throw UsageError(fmt::format("generate: unknown kind '{}' (nhmd generate --list)", a->kind));
             if (a->output.empty()) throw UsageError("generate: -o FILE is required");
+            require_read(*kind, *app, !a->fit.empty(), o_margin->count() > 0);
+            require_binary_form(a->binary, {a->output, a->tool_output}, "generate");
             const bool is_case = kind->role == gen::Role::insertion_case;
             if (is_case && a->tool_output.empty())
               throw UsageError(fmt::format("generate: {} is a case: give --tool-output FILE for its tool", a->kind));

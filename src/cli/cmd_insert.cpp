@@ -102,6 +102,30 @@ nlohmann::json report_json(const InsertArgs& a, const insert::InsertReport& r, d
 
 }  // namespace
 
+// Options that do nothing for this target or next to another option are usage errors, not
+// silence (README "Exit codes": 3). Checked once the target is read (its dimension decides).
+void require_options_apply(const CLI::App& app, const InsertArgs& a, const MeshArrays& target) {
+  auto given = [&](const char* o) { return app.count(o) > 0; };
+  const int dim = target.dimension();
+  if (dim != 3) {
+    const std::string kind = dim == 1 ? "line" : "surface";
+    for (const char* o : {"--violations", "--no-extraction", "--no-merge-pockets", "--no-move-back", "--offset-fraction"})
+      if (given(o))
+        throw UsageError(fmt::format("insert: {} applies to volume targets only; {} is a {} target", o, a.target, kind));
+    if (dim == 1 && given("--room-rounds"))
+      throw UsageError(fmt::format("insert: --room-rounds applies to surface and volume targets; {} is a line target",
+                                   a.target));
+  }
+  if (a.paper_only)
+    for (const char* o : {"--room-rounds", "--no-merge-pockets", "--no-move-back"})
+      if (given(o))
+        throw UsageError(fmt::format("insert: {} has no effect with --paper-only, which has no room rounds, "
+                                     "merged pockets or moves back",
+                                     o));
+  if (a.no_extraction && given("--no-move-back"))
+    throw UsageError("insert: --no-move-back has no effect with --no-extraction (only moved nodes move back)");
+}
+
 Command add_insert(CLI::App& root) {
   auto* app = root.add_subcommand(
       "insert", "Insert a tool mesh into a line, surface or volume target mesh (paper section 3); a volume "
@@ -146,7 +170,7 @@ Command add_insert(CLI::App& root) {
   app->add_flag("--trust-inputs", a->trust_inputs,
                 "Skip the check of both inputs (valid cells, a conforming tool with a closed, oriented, "
                 "non-self-intersecting surface, non-overlapping target cells) for inputs checked already");
-  return {app, [a]() {
+  return {app, [a, app]() {
             using clock = std::chrono::steady_clock;
             const auto start = clock::now();
             auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
@@ -159,6 +183,7 @@ Command add_insert(CLI::App& root) {
             if (!a->violations.empty() && !io::is_supported_extension(io::extension_of(a->violations)))
               throw UsageError(fmt::format("{}: unsupported violations format", a->violations));
             const MeshArrays target = read_input(a->target);
+            require_options_apply(*app, *a, target);
             const MeshArrays tool = read_input(a->tool);
             const double read_s = elapsed();
             insert::InsertOptions options;

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <exception>
 #include <new>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "cli/command.hpp"
@@ -34,6 +36,27 @@ int main(int argc, char** argv) {
   cli::add_read_options(root);
   for (auto& c : commands)
     if (c.app->get_name() != "demo") cli::add_read_options(*c.app);
+  // The first word that is not an option names the command; CLI11 alone would only say that
+  // a subcommand is required.
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view word = argv[i];
+    if (word == "--format") {  // the one global option with a value (the others are flags)
+      ++i;
+      continue;
+    }
+    if (word.starts_with("-")) continue;
+    std::string names;
+    bool known = false;
+    for (const auto& c : commands) {
+      names += (names.empty() ? "" : ", ") + c.app->get_name();
+      known = known || c.app->check_name(std::string(word));
+    }
+    if (!known) {
+      fmt::print(stderr, "nhmd: usage error: unknown command '{}' (commands: {}; nhmd --help)\n", word, names);
+      return static_cast<int>(ExitCode::usage);
+    }
+    break;
+  }
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

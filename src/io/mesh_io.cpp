@@ -129,6 +129,14 @@ MeshArrays read_mesh(const std::string& path, const ReadOptions& options, ReadRe
   return m;
 }
 
+std::string write_format(const std::string& path, const WriteOptions& options) {
+  return format_of(path, options.format, false);
+}
+
+bool has_binary_form(const std::string& format) {
+  return format == "vtk" || format == "vtu" || format == "msh" || format == "stl" || format == "ply";
+}
+
 void write_mesh(const std::string& path, const MeshArrays& mesh, const WriteOptions& options) {
   const std::string format = format_of(path, options.format, false);
   validate_arrays(mesh, "mesh to write to " + path);

@@ -35,6 +35,12 @@ struct WriteOptions {
 /// first, so a refused mesh writes nothing), in the same formats as stdin.
 void write_mesh(const std::string& path, const MeshArrays& mesh, const WriteOptions& options = {});
 
+/// The format write_mesh(path, ..., options) writes: the path's known extension, else
+/// options.format (a UsageError names the path if there is neither).
+[[nodiscard]] std::string write_format(const std::string& path, const WriteOptions& options);
+/// True if write_mesh has a binary form of the format (vtk vtu msh stl ply).
+[[nodiscard]] bool has_binary_form(const std::string& format);
+
 /// The format names --format accepts (the known extensions without "gz").
 [[nodiscard]] bool is_format_name(const std::string& name);
 
