@@ -26,6 +26,7 @@ TEST(FormatOption, StdinAndStdoutGiveTheBytesOfNamedFiles) {
     SCOPED_TRACE(binary);
     for (const char* fmt : {"vtu", "vtk", "msh", "mesh"}) {
       SCOPED_TRACE(fmt);
+      if (!binary.empty() && std::string(fmt) == "mesh") continue;  // MEDIT has no binary form: --binary is refused (usage_errors_test)
       const std::string named = d.file(std::string("named.") + fmt), from_stdin = d.file(std::string("stdin.") + fmt);
       const std::string to_stdout = d.file(std::string("stdout-") + fmt), both = d.file(std::string("both-") + fmt);
       ASSERT_EQ(run_command(nhmd("convert " + in + " " + shell_quote(named) + binary)).exit_code, 0);
