@@ -16,6 +16,7 @@
 #include "io/io_test_util.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/error.hpp"
+#include "support/msh_sections.hpp"
 
 namespace nhmd::test {
 namespace {
@@ -40,30 +41,6 @@ std::string read_error_of(const std::string& text, const std::string& name = "t.
   return "";
 }
 
-// tag -> values of the first `section` ($NodeData or $ElementData) of an ASCII MSH file.
-std::map<long, std::vector<double>> ascii_data(const std::string& path, const std::string& section) {
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line) && line != "$" + section) {}
-  int ns = 0, nr = 0, ni = 0;
-  in >> ns;
-  std::getline(in, line);
-  for (int k = 0; k < ns; ++k) std::getline(in, line);
-  in >> nr;
-  for (int k = 0; k < nr; ++k) in >> line;
-  in >> ni;
-  std::vector<long> ints(ni);
-  for (auto& v : ints) in >> v;
-  std::map<long, std::vector<double>> out;
-  for (long e = 0; ni >= 3 && e < ints[2]; ++e) {
-    long tag = 0;
-    in >> tag;
-    std::vector<double> v(ints[1]);
-    for (auto& x : v) in >> x;
-    out[tag] = v;
-  }
-  return out;
-}
 
 void expect_same_as_41(const MeshArrays& m, const MeshArrays& ref, bool tags_and_entities) {
   EXPECT_EQ(m.points, ref.points);  // bit for bit: the same decimal text, or its binary transcription
@@ -115,8 +92,8 @@ TEST(Msh40, DataViewsAreTheValuesOfGmshsText) {
   // $NodeData "f" (3 components) and $ElementData "ICN 3D" (one value per 3D element, NaN on
   // the 2D ones), in ASCII and in both binary transcriptions; the ICN view also as Gmsh saved it
   // in 4.1.
-  const auto f = ascii_data(data_file("hybrid-40-f.msh"), "NodeData");
-  const auto icn = ascii_data(data_file("hybrid-40-icn.msh"), "ElementData");
+  const auto f = ascii_msh_data(data_file("hybrid-40-f.msh"), "NodeData");
+  const auto icn = ascii_msh_data(data_file("hybrid-40-icn.msh"), "ElementData");
   ASSERT_EQ(f.size(), 60u);
   ASSERT_GT(icn.size(), 50u);
   const MeshArrays icn41 = io::read_mesh(data_file("hybrid-41-icn.msh"));

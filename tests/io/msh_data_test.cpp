@@ -16,6 +16,7 @@
 #include "io/io_test_util.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/error.hpp"
+#include "support/msh_sections.hpp"
 
 namespace nhmd {
 namespace {
@@ -37,35 +38,11 @@ std::string make_gmsh_quality_file(const TempDir& d, const std::string& version,
   return out;
 }
 
-// element tag -> values, from an ASCII file's $ElementData section, parsed here on its own.
-std::map<long, std::vector<double>> ascii_element_data(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line) && line != "$ElementData") {}
-  int ns = 0, nr = 0, ni = 0;
-  in >> ns;
-  std::getline(in, line);
-  for (int k = 0; k < ns; ++k) std::getline(in, line);
-  in >> nr;
-  for (int k = 0; k < nr; ++k) in >> line;
-  in >> ni;
-  std::vector<long> ints(ni);
-  for (auto& v : ints) in >> v;
-  std::map<long, std::vector<double>> out;
-  for (long e = 0; e < ints[2]; ++e) {
-    long tag = 0;
-    in >> tag;
-    std::vector<double> v(ints[1]);
-    for (auto& x : v) in >> x;
-    out[tag] = v;
-  }
-  return out;
-}
 
 TEST(MshData, GmshQualityViewIsReadInEveryVariant) {
   const TempDir d;
   const std::string ascii22 = make_gmsh_quality_file(d, "2.2", false);
-  const auto expected = ascii_element_data(ascii22);
+  const auto expected = test::ascii_msh_data(ascii22, "ElementData");
   ASSERT_GT(expected.size(), 10u);
   for (const auto& [version, binary] : std::vector<std::pair<std::string, bool>>{
            {"2.2", false}, {"2.2", true}, {"4.1", false}, {"4.1", true}}) {
