@@ -120,9 +120,14 @@ Tagging assign_tags(const MeshArrays& m) {
       int tag = 0;
       if (g > 0 && g <= INT_MAX && !t.entities[d].contains(static_cast<int>(g))) {
         tag = static_cast<int>(g);
-      } else {
-        if (next[d] >= INT_MAX) throw InputError("too many Gmsh entities for 32-bit tags");
+      } else if (next[d] < INT_MAX) {
         tag = static_cast<int>(++next[d]);
+      } else {  // a geometrical tag of INT_MAX leaves none above it (fuzz/regressions/msh): the smallest free one
+        tag = 1;
+        for (const auto& entry : t.entities[d]) {
+          if (entry.first > tag) break;
+          if (entry.first == tag) ++tag;
+        }
       }
       t.entities[d][tag] = p;
       it->second = tag;

@@ -242,7 +242,10 @@ void VtuReader::scan() {
 }
 
 std::string VtuReader::binary_bytes(const ArrayRef& a, std::uint64_t count) {
-  const std::uint64_t want = count * static_cast<std::uint64_t>(vtk_scalar_size(a.type));
+  const std::uint64_t scalar = static_cast<std::uint64_t>(vtk_scalar_size(a.type));
+  if (count > std::numeric_limits<std::uint64_t>::max() / scalar)  // (fuzz/regressions/vtu: a wrapped byte count)
+    throw InputError(where(a) + fmt::format("{} values of {} bytes are more than any file holds", count, scalar));
+  const std::uint64_t want = count * scalar;
   const std::size_t word = header64_ ? 8 : 4;
   // Source of bytes: base64 text (inline binary, appended base64) or raw appended bytes.
   std::optional<Base64Reader> b64;
