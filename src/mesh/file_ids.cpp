@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
 
 namespace nhmd {
 namespace {
@@ -43,7 +44,8 @@ Numbering Numbering::from_ids(std::string word, std::vector<std::int64_t> ids) {
   n.count = ids.size();
   const std::size_t max_runs = ids.size() / 8 + 1;
   for (std::size_t p = 0; p < ids.size(); ++p) {
-    if (p > 0 && ids[p] == ids[p - 1] + 1) continue;
+    // (no + 1 past the largest id: fuzz/regressions/msh/node-id-int64-max)
+    if (p > 0 && ids[p - 1] < std::numeric_limits<std::int64_t>::max() && ids[p] == ids[p - 1] + 1) continue;
     if (n.runs.size() == max_runs) {  // too many stretches: keep the vector
       n.runs.assign(1, {0, 0, word});
       n.ids = std::move(ids);
