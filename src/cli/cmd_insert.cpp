@@ -100,8 +100,6 @@ nlohmann::json report_json(const InsertArgs& a, const insert::InsertReport& r, d
   return j;
 }
 
-}  // namespace
-
 // Options that do nothing for this target or next to another option are usage errors, not
 // silence (README "Exit codes": 3). Checked once the target is read (its dimension decides).
 void require_options_apply(const CLI::App& app, const InsertArgs& a, const MeshArrays& target) {
@@ -125,6 +123,8 @@ void require_options_apply(const CLI::App& app, const InsertArgs& a, const MeshA
   if (a.no_extraction && given("--no-move-back"))
     throw UsageError("insert: --no-move-back has no effect with --no-extraction (only moved nodes move back)");
 }
+
+}  // namespace
 
 Command add_insert(CLI::App& root) {
   auto* app = root.add_subcommand(

@@ -10,16 +10,15 @@
 #include <stdexcept>
 
 #include "generators/catalog.hpp"
+#include "support/mesh_checks.hpp"
 
 namespace nhmd::gen {
 namespace {
 
 bool same(const Generated& a, const Generated& b) {
-  auto eq = [](const MeshArrays& x, const MeshArrays& y) {
-    return x.points == y.points && x.cell_types == y.cell_types && x.offsets == y.offsets &&
-           x.connectivity == y.connectivity && x.cell_data == y.cell_data;
-  };
-  return eq(a.mesh, b.mesh) && a.tool.has_value() == b.tool.has_value() && (!a.tool || eq(*a.tool, *b.tool));
+  using gen_test::same_arrays;
+  return same_arrays(a.mesh, b.mesh) && a.tool.has_value() == b.tool.has_value() &&
+         (!a.tool || same_arrays(*a.tool, *b.tool));
 }
 
 // One setting per shape option, each a value that is no kind's default (the defaults are in

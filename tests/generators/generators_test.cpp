@@ -23,11 +23,6 @@ namespace {
 
 using namespace nhmd::gen_test;
 
-bool same(const MeshArrays& a, const MeshArrays& b) {
-  return a.points == b.points && a.cell_types == b.cell_types && a.offsets == b.offsets &&
-         a.connectivity == b.connectivity && a.cell_data == b.cell_data;
-}
-
 // The checks that apply to any generated mesh, by its dimension; `tool` adds closedness.
 std::string check_generated(const MeshArrays& m, bool tool) {
   if (m.num_cells() == 0) return "no cells";
@@ -71,12 +66,12 @@ TEST(Generators, SameSeedSameArraysAndRotationDependsOnSeed) {
     p.seed = 5;
     p.transform = "rotate";
     const Generated a = generate(kind, p), b = generate(kind, p);
-    EXPECT_TRUE(same(a.mesh, b.mesh)) << kind.name;
+    EXPECT_TRUE(same_arrays(a.mesh, b.mesh)) << kind.name;
     if (a.tool) {
-      EXPECT_TRUE(same(*a.tool, *b.tool)) << kind.name;
+      EXPECT_TRUE(same_arrays(*a.tool, *b.tool)) << kind.name;
     }
     p.seed = 6;
-    EXPECT_FALSE(same(a.mesh, generate(kind, p).mesh)) << kind.name;
+    EXPECT_FALSE(same_arrays(a.mesh, generate(kind, p).mesh)) << kind.name;
   }
 }
 
@@ -216,7 +211,7 @@ TEST(Tools, TetBallKeepsTheSphereSurface) {
   EXPECT_EQ(check_closed_boundary(ball), "");
   EXPECT_NEAR(volume_3d(ball), enclosed_volume(sphere), 1e-12);
   EXPECT_GT(ball.num_cells(), sphere.num_cells());
-  EXPECT_TRUE(same(ball, tet_ball(b)));
+  EXPECT_TRUE(same_arrays(ball, tet_ball(b)));
 }
 
 TEST(Tools, ShellsAreClosedOutwardAndNearTheirExactVolume) {

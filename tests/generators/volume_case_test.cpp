@@ -27,11 +27,6 @@ namespace {
 
 using namespace nhmd::gen_test;
 
-bool same(const MeshArrays& a, const MeshArrays& b) {
-  return a.points == b.points && a.cell_types == b.cell_types && a.offsets == b.offsets &&
-         a.connectivity == b.connectivity && a.cell_data == b.cell_data;
-}
-
 // The tests' own statement of "inside, one target cell from the boundary": no tool node lies
 // in the box (grown by the tool's longest edge over 2) of a target cell that has a node on the
 // target's boundary, and every tool node is strictly inside [0, 1]^3. Longest edge: the
@@ -156,7 +151,7 @@ TEST(VolumeCase, TheDrawIsDeterministicAndDependsOnTheSeed) {
     const VolumeCaseSpec a = draw_volume_case(seed), b = draw_volume_case(seed);
     EXPECT_EQ(a, b);
     const VolumeCase ca = build_volume_case(a), cb = build_volume_case(b);
-    EXPECT_TRUE(same(ca.target, cb.target) && same(ca.tool, cb.tool)) << a.command();
+    EXPECT_TRUE(same_arrays(ca.target, cb.target) && same_arrays(ca.tool, cb.tool)) << a.command();
   }
   std::set<std::string> commands;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) commands.insert(draw_volume_case(seed).command());

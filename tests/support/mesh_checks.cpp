@@ -219,4 +219,9 @@ double volume_3d(const MeshArrays& m) {
 
 double enclosed_volume(const MeshArrays& m) { return fan_volume(m, surface_cells(m)); }
 
+bool same_arrays(const MeshArrays& a, const MeshArrays& b) {
+  return a.points == b.points && a.cell_types == b.cell_types && a.offsets == b.offsets &&
+         a.connectivity == b.connectivity && a.cell_data == b.cell_data;
+}
+
 }  // namespace nhmd::gen_test

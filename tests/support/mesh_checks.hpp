@@ -38,6 +38,9 @@ namespace nhmd::gen_test {
 [[nodiscard]] std::string check_no_isolated_or_duplicate(const MeshArrays& m);
 
 /// Sum of 3D cell volumes (outward face fans from face centroids, divergence theorem).
+/// The same arrays: points bit for bit, cell types, offsets, connectivity and cell data (what a
+/// generator's determinism and an option's effect are judged by).
+[[nodiscard]] bool same_arrays(const MeshArrays& a, const MeshArrays& b);
 [[nodiscard]] double volume_3d(const MeshArrays& m);
 /// Volume enclosed by the 2D cells of a closed outward shell (divergence theorem).
 [[nodiscard]] double enclosed_volume(const MeshArrays& m);
